@@ -1,0 +1,660 @@
+package io.github.glandais.gpx.data;
+
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+
+/**
+ * A track or route: an ordered list of points stored column by column, one primitive {@code
+ * double[]} per {@link PropertyKeys} (allocated on first use) and one {@code int[]} of segment
+ * indexes. No per-point objects or maps are kept, so a million-point path costs about {@code 8 bytes
+ * × used columns} per point.
+ *
+ * <p>Missing values are {@link Double#NaN}. {@link #computeArrays()} fills the derived columns
+ * ({@link PropertyKeys#dist}, {@link PropertyKeys#elapsed}, {@link PropertyKeys#grade}, {@link
+ * PropertyKeys#bearing}, and {@link PropertyKeys#speed} where it is missing and times exist); the
+ * readers call it, and so does every algorithm that changes the geometry.
+ *
+ * <p>Not thread-safe for concurrent modification; concurrent reads are safe.
+ */
+public final class GPXPath {
+
+    private static final int INITIAL_CAPACITY = 16;
+
+    private String name;
+    private final PathType type;
+    private String activityType;
+    private int size;
+    private double[][] columns = new double[PropertyKeys.COUNT][];
+    private int[] segments = new int[0];
+    private int modCount;
+    private volatile AverageIndex[] averageIndexes = new AverageIndex[PropertyKeys.COUNT];
+
+    /**
+     * An empty path.
+     *
+     * @param name its name, may be {@code null}
+     * @param type track or route
+     */
+    public GPXPath(String name, PathType type) {
+        this.name = name;
+        this.type = Objects.requireNonNull(type, "type");
+        ensureColumn(PropertyKeys.lat);
+        ensureColumn(PropertyKeys.lon);
+    }
+
+    /**
+     * A path made of copies of points.
+     *
+     * @param name its name, may be {@code null}
+     * @param type track or route
+     * @param points the points, in order
+     * @return the path, with {@link #computeArrays()} applied
+     */
+    public static GPXPath of(String name, PathType type, List<Point> points) {
+        GPXPath path = new GPXPath(name, type);
+        for (Point p : points) {
+            path.addPoint(p);
+        }
+        path.computeArrays();
+        return path;
+    }
+
+    /** @return the name, or {@code null} */
+    public String getName() {
+        return name;
+    }
+
+    /** @param name the new name, may be {@code null} */
+    public void setName(String name) {
+        this.name = name;
+    }
+
+    /** @return track or route */
+    public PathType getType() {
+        return type;
+    }
+
+    /** @return the free-text activity type of the track ({@code <trk><type>}, e.g. "Cycling"), or {@code null} */
+    public String getActivityType() {
+        return activityType;
+    }
+
+    /** @param activityType the activity type, may be {@code null} */
+    public void setActivityType(String activityType) {
+        this.activityType = activityType;
+    }
+
+    /** @return the number of points */
+    public int size() {
+        return size;
+    }
+
+    /** @return whether the path has no point */
+    public boolean isEmpty() {
+        return size == 0;
+    }
+
+    /**
+     * Appends a point at a position, every other value missing, in the current last segment.
+     *
+     * @param latDeg latitude, degrees
+     * @param lonDeg longitude, degrees
+     * @return the index of the new point
+     */
+    public int addPoint(double latDeg, double lonDeg) {
+        int i = size;
+        grow(size + 1);
+        size++;
+        for (double[] c : columns) {
+            if (c != null) {
+                c[i] = Double.NaN;
+            }
+        }
+        columns[PropertyKeys.lat.ordinal()][i] = latDeg;
+        columns[PropertyKeys.lon.ordinal()][i] = lonDeg;
+        segments[i] = i == 0 ? 0 : segments[i - 1];
+        modCount++;
+        return i;
+    }
+
+    /**
+     * Appends a copy of a point (all its values and its segment).
+     *
+     * @param p the point
+     * @return the index of the new point
+     */
+    public int addPoint(Point p) {
+        int i = addPoint(p.getLatDeg(), p.getLonDeg());
+        setPoint(i, p);
+        return i;
+    }
+
+    /**
+     * @param key a property
+     * @param i a point index in [0, size)
+     * @return the value, {@code NaN} when missing
+     */
+    public double get(PropertyKeys key, int i) {
+        Objects.checkIndex(i, size);
+        double[] c = columns[key.ordinal()];
+        return c == null ? Double.NaN : c[i];
+    }
+
+    /**
+     * @param key a property
+     * @param i a point index in [0, size)
+     * @param value the value, {@code NaN} to clear it
+     */
+    public void set(PropertyKeys key, int i, double value) {
+        Objects.checkIndex(i, size);
+        double[] c = columns[key.ordinal()];
+        if (c == null) {
+            if (Double.isNaN(value)) {
+                return;
+            }
+            c = ensureColumn(key);
+        }
+        c[i] = value;
+        modCount++;
+    }
+
+    /** @return whether at least one point has a value for {@code key} */
+    public boolean has(PropertyKeys key) {
+        double[] c = columns[key.ordinal()];
+        if (c == null) {
+            return false;
+        }
+        for (int i = 0; i < size; i++) {
+            if (!Double.isNaN(c[i])) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** @return how many points have a value for {@code key} */
+    public int count(PropertyKeys key) {
+        double[] c = columns[key.ordinal()];
+        int n = 0;
+        if (c != null) {
+            for (int i = 0; i < size; i++) {
+                if (!Double.isNaN(c[i])) {
+                    n++;
+                }
+            }
+        }
+        return n;
+    }
+
+    /**
+     * @param key a property
+     * @return a new array of {@link #size()} values, NaN where missing
+     */
+    public double[] values(PropertyKeys key) {
+        double[] c = columns[key.ordinal()];
+        if (c == null) {
+            double[] r = new double[size];
+            Arrays.fill(r, Double.NaN);
+            return r;
+        }
+        return Arrays.copyOf(c, size);
+    }
+
+    /**
+     * Replaces a whole column.
+     *
+     * @param key a property
+     * @param values exactly {@link #size()} values (copied), NaN where missing
+     */
+    public void setValues(PropertyKeys key, double[] values) {
+        if (values.length != size) {
+            throw new IllegalArgumentException(
+                    "setValues(" + key + "): expected " + size + " values, got " + values.length);
+        }
+        double[] c = ensureColumn(key);
+        System.arraycopy(values, 0, c, 0, size);
+        modCount++;
+    }
+
+    /** Removes every value of {@code key} (lat and lon cannot be removed). */
+    public void clear(PropertyKeys key) {
+        if (key == PropertyKeys.lat || key == PropertyKeys.lon) {
+            throw new IllegalArgumentException("lat and lon cannot be cleared");
+        }
+        columns[key.ordinal()] = null;
+        modCount++;
+    }
+
+    /**
+     * The live storage of a column, for hot loops. The array may be longer than {@link #size()}; only
+     * the first {@code size()} entries are meaningful. Writing into it bypasses change tracking: call
+     * {@link #touch()} afterwards.
+     *
+     * @param key a property
+     * @return the live array, or {@code null} when no point ever had a value for {@code key}
+     */
+    public double[] rawColumn(PropertyKeys key) {
+        return columns[key.ordinal()];
+    }
+
+    /** Records that the path was modified through {@link #rawColumn(PropertyKeys)}. */
+    public void touch() {
+        modCount++;
+    }
+
+    /**
+     * @param i a point index
+     * @return the segment index of point {@code i} (0 for the first segment)
+     */
+    public int getSegment(int i) {
+        Objects.checkIndex(i, size);
+        return segments[i];
+    }
+
+    /**
+     * @param i a point index
+     * @param segment the segment index, {@code >= 0}
+     */
+    public void setSegment(int i, int segment) {
+        Objects.checkIndex(i, size);
+        if (segment < 0) {
+            throw new IllegalArgumentException("segment must be >= 0, got " + segment);
+        }
+        segments[i] = segment;
+    }
+
+    /** @return the number of distinct segments (0 for an empty path) */
+    public int getSegmentCount() {
+        int n = 0;
+        for (int i = 0; i < size; i++) {
+            if (i == 0 || segments[i] != segments[i - 1]) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /**
+     * @param i a point index
+     * @return a new, independent copy of point {@code i}
+     */
+    public Point getPoint(int i) {
+        Objects.checkIndex(i, size);
+        Point p = new Point();
+        double[] v = p.values();
+        for (int k = 0; k < v.length; k++) {
+            double[] c = columns[k];
+            if (c != null) {
+                v[k] = c[i];
+            }
+        }
+        p.setSegment(segments[i]);
+        return p;
+    }
+
+    /**
+     * Overwrites point {@code i} with all the values and the segment of {@code p}.
+     *
+     * @param i a point index
+     * @param p the values
+     */
+    public void setPoint(int i, Point p) {
+        Objects.checkIndex(i, size);
+        double[] v = p.values();
+        for (int k = 0; k < v.length; k++) {
+            double[] c = columns[k];
+            if (c == null && !Double.isNaN(v[k])) {
+                c = ensureColumn(PropertyKeys.all()[k]);
+            }
+            if (c != null) {
+                c[i] = v[k];
+            }
+        }
+        segments[i] = p.getSegment();
+        modCount++;
+    }
+
+    /** @return copies of all the points, in order */
+    public List<Point> getPoints() {
+        List<Point> points = new ArrayList<>(size);
+        for (int i = 0; i < size; i++) {
+            points.add(getPoint(i));
+        }
+        return points;
+    }
+
+    /**
+     * Replaces every point (copies them) and recomputes the derived columns.
+     *
+     * @param points the new points
+     */
+    public void setPoints(List<Point> points) {
+        size = 0;
+        columns = new double[PropertyKeys.COUNT][];
+        segments = new int[0];
+        ensureColumn(PropertyKeys.lat);
+        ensureColumn(PropertyKeys.lon);
+        for (Point p : points) {
+            addPoint(p);
+        }
+        computeArrays();
+    }
+
+    /**
+     * Keeps only the points whose index is {@code true} in {@code keep}.
+     *
+     * @param keep one flag per point
+     */
+    public void retain(boolean[] keep) {
+        if (keep.length != size) {
+            throw new IllegalArgumentException("retain: expected " + size + " flags, got " + keep.length);
+        }
+        int j = 0;
+        for (int i = 0; i < size; i++) {
+            if (keep[i]) {
+                for (double[] c : columns) {
+                    if (c != null) {
+                        c[j] = c[i];
+                    }
+                }
+                segments[j] = segments[i];
+                j++;
+            }
+        }
+        size = j;
+        modCount++;
+        computeArrays();
+    }
+
+    /** @return a deep copy */
+    public GPXPath copy() {
+        GPXPath c = new GPXPath(name, type);
+        c.activityType = activityType;
+        c.size = size;
+        for (int k = 0; k < columns.length; k++) {
+            c.columns[k] = columns[k] == null ? null : Arrays.copyOf(columns[k], Math.max(size, 1));
+        }
+        c.segments = Arrays.copyOf(segments, Math.max(size, 1));
+        return c;
+    }
+
+    /**
+     * Computes the derived columns: cumulative distance on the sphere ({@link Geo#distanceM}),
+     * elapsed seconds since the first timed point, and per point the grade and bearing towards the
+     * next point with a larger distance (the last points copy the previous value; a path of one point
+     * gets grade 0 and bearing 0). Speed is filled from times, by the same rule, only where it is
+     * missing. Zero-length steps never divide by zero.
+     */
+    public void computeArrays() {
+        int n = size;
+        double[] lat = columns[PropertyKeys.lat.ordinal()];
+        double[] lon = columns[PropertyKeys.lon.ordinal()];
+        double[] dist = ensureColumn(PropertyKeys.dist);
+        double[] grade = ensureColumn(PropertyKeys.grade);
+        double[] bearing = ensureColumn(PropertyKeys.bearing);
+        double[] ele = columns[PropertyKeys.ele.ordinal()];
+        double[] time = columns[PropertyKeys.time.ordinal()];
+        double d = 0;
+        for (int i = 0; i < n; i++) {
+            if (i > 0) {
+                d += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
+            }
+            dist[i] = d;
+        }
+        if (time != null) {
+            double[] elapsed = ensureColumn(PropertyKeys.elapsed);
+            double t0 = Double.NaN;
+            for (int i = 0; i < n; i++) {
+                if (!Double.isNaN(time[i])) {
+                    t0 = time[i];
+                    break;
+                }
+            }
+            for (int i = 0; i < n; i++) {
+                elapsed[i] = time[i] - t0;
+            }
+        }
+        double[] speed = time == null ? null : ensureColumn(PropertyKeys.speed);
+        int next = -1;
+        for (int i = n - 2; i >= 0; i--) {
+            if (dist[i + 1] > dist[i]) {
+                next = i + 1;
+            }
+            if (next < 0) {
+                continue;
+            }
+            double run = dist[next] - dist[i];
+            grade[i] = ele == null ? Double.NaN : (ele[next] - ele[i]) / run;
+            bearing[i] = Geo.bearingRad(lat[i], lon[i], lat[next], lon[next]);
+            if (speed != null && Double.isNaN(speed[i])) {
+                double dt = time[next] - time[i];
+                if (dt > 0) {
+                    speed[i] = run / dt;
+                }
+            }
+        }
+        // points with no further point farther away: copy the last computed values
+        int lastComputed = -1;
+        for (int i = 0; i < n; i++) {
+            if (i < n - 1 && dist[n - 1] > dist[i]) {
+                lastComputed = i;
+            } else if (lastComputed >= 0) {
+                grade[i] = grade[lastComputed];
+                bearing[i] = bearing[lastComputed];
+                if (speed != null && Double.isNaN(speed[i]) && i > 0) {
+                    speed[i] = speed[i - 1];
+                }
+            } else {
+                grade[i] = ele == null ? Double.NaN : 0.0;
+                bearing[i] = 0.0;
+            }
+        }
+        modCount++;
+    }
+
+    /** @return the total distance in metres (the last point's {@link PropertyKeys#dist}), 0 if empty */
+    public double getTotalDistanceM() {
+        if (size == 0) {
+            return 0;
+        }
+        double[] dist = columns[PropertyKeys.dist.ordinal()];
+        if (dist == null) {
+            computeArrays();
+            dist = columns[PropertyKeys.dist.ordinal()];
+        }
+        return dist[size - 1];
+    }
+
+    /** @return the time of the first timed point, empty when untimed */
+    public Optional<Instant> getStartTime() {
+        double[] time = columns[PropertyKeys.time.ordinal()];
+        if (time != null) {
+            for (int i = 0; i < size; i++) {
+                if (!Double.isNaN(time[i])) {
+                    return Optional.of(toInstant(time[i]));
+                }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /** @return the time of the last timed point, empty when untimed */
+    public Optional<Instant> getEndTime() {
+        double[] time = columns[PropertyKeys.time.ordinal()];
+        if (time != null) {
+            for (int i = size - 1; i >= 0; i--) {
+                if (!Double.isNaN(time[i])) {
+                    return Optional.of(toInstant(time[i]));
+                }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /**
+     * Time-weighted average of a property over an interval of elapsed seconds: the integral of the
+     * piecewise-linear interpolation of {@code key} (points where it or the elapsed time is missing
+     * are skipped) divided by the interval's length. The bounds may come in either order and are
+     * clamped to the first and last sample; an empty interval gives the interpolated value there. The
+     * first call after a change builds a prefix-integral index in O(n); every further call costs
+     * O(log n).
+     *
+     * @param fromS one bound, elapsed seconds
+     * @param toS the other bound, elapsed seconds
+     * @param key the property to average
+     * @return the average, {@code NaN} when the path has no sample of {@code key} with a time
+     */
+    public double getAverage(double fromS, double toS, PropertyKeys key) {
+        AverageIndex index = averageIndex(key);
+        return index.average(Math.min(fromS, toS), Math.max(fromS, toS));
+    }
+
+    private AverageIndex averageIndex(PropertyKeys key) {
+        AverageIndex[] indexes = averageIndexes;
+        AverageIndex index = indexes[key.ordinal()];
+        int stamp = modCount;
+        if (index == null || index.stamp != stamp) {
+            index = AverageIndex.build(columns[PropertyKeys.elapsed.ordinal()], columns[key.ordinal()], size, stamp);
+            AverageIndex[] copy = indexes.clone();
+            copy[key.ordinal()] = index;
+            averageIndexes = copy;
+        }
+        return index;
+    }
+
+    /** Prefix integrals of one property over elapsed time (immutable). */
+    private static final class AverageIndex {
+        final int stamp;
+        final double[] t;
+        final double[] v;
+        final double[] integral;
+
+        private AverageIndex(int stamp, double[] t, double[] v, double[] integral) {
+            this.stamp = stamp;
+            this.t = t;
+            this.v = v;
+            this.integral = integral;
+        }
+
+        static AverageIndex build(double[] elapsed, double[] values, int n, int stamp) {
+            if (elapsed == null || values == null) {
+                return new AverageIndex(stamp, new double[0], new double[0], new double[0]);
+            }
+            double[] t = new double[n];
+            double[] v = new double[n];
+            int m = 0;
+            for (int i = 0; i < n; i++) {
+                if (!Double.isNaN(elapsed[i]) && !Double.isNaN(values[i]) && (m == 0 || elapsed[i] >= t[m - 1])) {
+                    t[m] = elapsed[i];
+                    v[m] = values[i];
+                    m++;
+                }
+            }
+            t = Arrays.copyOf(t, m);
+            v = Arrays.copyOf(v, m);
+            double[] integral = new double[m];
+            for (int i = 1; i < m; i++) {
+                integral[i] = integral[i - 1] + (t[i] - t[i - 1]) * (v[i] + v[i - 1]) / 2;
+            }
+            return new AverageIndex(stamp, t, v, integral);
+        }
+
+        /** Index of the last sample with t <= x (x within [t0, tN]). */
+        private int floor(double x) {
+            int lo = 0;
+            int hi = t.length - 1;
+            while (lo < hi) {
+                int mid = (lo + hi + 1) >>> 1;
+                if (t[mid] <= x) {
+                    lo = mid;
+                } else {
+                    hi = mid - 1;
+                }
+            }
+            return lo;
+        }
+
+        private double valueAt(int i, double x) {
+            if (i >= t.length - 1 || t[i + 1] == t[i]) {
+                return v[i];
+            }
+            return v[i] + (v[i + 1] - v[i]) * (x - t[i]) / (t[i + 1] - t[i]);
+        }
+
+        private double integralTo(double x) {
+            int i = floor(x);
+            return integral[i] + (x - t[i]) * (v[i] + valueAt(i, x)) / 2;
+        }
+
+        double average(double a, double b) {
+            int m = t.length;
+            if (m == 0) {
+                return Double.NaN;
+            }
+            double lo = Math.max(t[0], Math.min(a, t[m - 1]));
+            double hi = Math.max(t[0], Math.min(b, t[m - 1]));
+            if (hi - lo <= 0) {
+                return valueAt(floor(lo), lo);
+            }
+            return (integralTo(hi) - integralTo(lo)) / (hi - lo);
+        }
+    }
+
+    /**
+     * @param epochSeconds seconds since the epoch, fractional
+     * @return the instant, rounded to the nanosecond
+     */
+    public static Instant toInstant(double epochSeconds) {
+        long s = (long) Math.floor(epochSeconds);
+        long nanos = Math.round((epochSeconds - s) * 1e9);
+        if (nanos >= 1_000_000_000L) {
+            s++;
+            nanos -= 1_000_000_000L;
+        }
+        return Instant.ofEpochSecond(s, nanos);
+    }
+
+    /**
+     * @param instant an instant
+     * @return seconds since the epoch, fractional (microsecond precision for present-day dates)
+     */
+    public static double toEpochSeconds(Instant instant) {
+        return instant.getEpochSecond() + instant.getNano() / 1e9;
+    }
+
+    private double[] ensureColumn(PropertyKeys key) {
+        double[] c = columns[key.ordinal()];
+        int capacity = Math.max(segments.length, INITIAL_CAPACITY);
+        if (c == null) {
+            c = new double[capacity];
+            Arrays.fill(c, Double.NaN);
+            columns[key.ordinal()] = c;
+        }
+        return c;
+    }
+
+    private void grow(int minCapacity) {
+        if (minCapacity <= segments.length) {
+            return;
+        }
+        int capacity = Math.max(INITIAL_CAPACITY, Math.max(minCapacity, segments.length + (segments.length >> 1)));
+        for (int k = 0; k < columns.length; k++) {
+            double[] c = columns[k];
+            if (c != null && c.length < capacity) {
+                double[] g = Arrays.copyOf(c, capacity);
+                Arrays.fill(g, c.length, capacity, Double.NaN);
+                columns[k] = g;
+            }
+        }
+        segments = Arrays.copyOf(segments, capacity);
+    }
+
+    @Override
+    public String toString() {
+        return "GPXPath{name=" + name + ", type=" + type + ", points=" + size + '}';
+    }
+}
