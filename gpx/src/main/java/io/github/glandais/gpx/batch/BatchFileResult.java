@@ -1,0 +1,27 @@
+package io.github.glandais.gpx.batch;
+
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * A file the batch processed.
+ *
+ * @param file the input file
+ * @param outputs the output files written for it, in the order the operation wrote them
+ * @param points the number of points the operation reported, {@code >= 0}
+ * @param duration the time spent on this file
+ */
+public record BatchFileResult(Path file, List<Path> outputs, long points, Duration duration) {
+
+    /** Validates the record and copies the list. */
+    public BatchFileResult {
+        Objects.requireNonNull(file, "file");
+        outputs = List.copyOf(outputs);
+        Objects.requireNonNull(duration, "duration");
+        if (points < 0) {
+            throw new IllegalArgumentException("points must be >= 0, got " + points);
+        }
+    }
+}

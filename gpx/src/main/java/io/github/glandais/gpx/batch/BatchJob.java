@@ -1,0 +1,346 @@
+package io.github.glandais.gpx.batch;
+
+import java.io.BufferedOutputStream;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.RejectedExecutionException;
+import java.util.concurrent.ThreadFactory;
+import java.util.concurrent.ThreadLocalRandom;
+import java.util.concurrent.ThreadPoolExecutor;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
+
+/**
+ * A running batch, started by {@link BatchRunner#submit}: wait for it with {@link #await()}, stop it
+ * with {@link #cancel()}.
+ *
+ * <p>Cancelling stops the files not yet started, interrupts the running ones and discards their
+ * outputs; files already committed stay, complete. Once {@link #await()} returns, no temporary file of
+ * the batch is left in the output folder.
+ */
+public final class BatchJob {
+
+    private static final AtomicInteger POOL_NUMBER = new AtomicInteger();
+
+    private final List<BatchInput> inputs;
+    private final Path outputDir;
+    private final BatchOperation operation;
+    private final BatchProgressListener listener;
+    private final ThreadPoolExecutor executor;
+    private final AtomicBoolean cancelled = new AtomicBoolean();
+    private final long startNanos;
+    private volatile long endNanos;
+    private final BatchFileResult[] results;
+    private final BatchFailure[] failures;
+    private final Object progressLock = new Object();
+    private int filesDone;
+    private int filesFailed;
+    private volatile Error fatal;
+
+    private BatchJob(
+            List<BatchInput> inputs,
+            Path outputDir,
+            BatchOperation operation,
+            int threads,
+            BatchProgressListener listener) {
+        this.inputs = inputs;
+        this.outputDir = outputDir;
+        this.operation = operation;
+        this.listener = listener;
+        this.results = new BatchFileResult[inputs.size()];
+        this.failures = new BatchFailure[inputs.size()];
+        int poolSize = Math.max(1, Math.min(threads, inputs.size()));
+        String prefix = "gpx2web-batch-" + POOL_NUMBER.incrementAndGet() + "-";
+        AtomicInteger threadNumber = new AtomicInteger();
+        ThreadFactory factory = r -> {
+            Thread t = new Thread(r, prefix + threadNumber.incrementAndGet());
+            t.setDaemon(true);
+            return t;
+        };
+        this.startNanos = System.nanoTime();
+        this.executor = new ThreadPoolExecutor(
+                poolSize, poolSize, 0, TimeUnit.MILLISECONDS, new LinkedBlockingQueue<>(), factory) {
+            @Override
+            protected void terminated() {
+                endNanos = System.nanoTime();
+            }
+        };
+    }
+
+    static BatchJob start(
+            List<BatchInput> inputs,
+            Path outputDir,
+            BatchOperation operation,
+            int threads,
+            BatchProgressListener listener)
+            throws IOException {
+        Files.createDirectories(outputDir);
+        BatchJob job = new BatchJob(inputs, outputDir, operation, threads, listener);
+        for (int i = 0; i < inputs.size(); i++) {
+            int index = i;
+            try {
+                job.executor.execute(() -> job.process(index));
+            } catch (RejectedExecutionException e) {
+                // cancelled while submitting (by a listener or a fatal error): the rest is not run
+                break;
+            }
+        }
+        job.executor.shutdown();
+        return job;
+    }
+
+    /**
+     * Cancels the batch: files not started are skipped, running files are interrupted and their
+     * outputs discarded. Returns at once; {@link #await()} waits for the running files to wind down.
+     * Calling it again, or after the batch ended, does nothing.
+     */
+    public void cancel() {
+        if (cancelled.compareAndSet(false, true)) {
+            executor.shutdownNow();
+        }
+    }
+
+    /** @return whether {@link #cancel()} was called */
+    public boolean isCancelled() {
+        return cancelled.get();
+    }
+
+    /** @return whether every file has been processed, failed or skipped */
+    public boolean isDone() {
+        return executor.isTerminated();
+    }
+
+    /**
+     * Waits for the end of the batch.
+     *
+     * @return the summary
+     * @throws InterruptedException when the waiting thread is interrupted (the batch goes on; {@link
+     *     BatchRunner#run} cancels it in that case)
+     * @throws Error a virtual machine error (such as {@link OutOfMemoryError}) raised by a file, which
+     *     cancelled the batch; a {@link StackOverflowError} is only that file's failure
+     */
+    public BatchSummary await() throws InterruptedException {
+        while (!executor.awaitTermination(1, TimeUnit.DAYS)) {
+            // keep waiting
+        }
+        return summary();
+    }
+
+    /**
+     * Waits for the end of the batch, ignoring interruption (the interrupt flag is restored).
+     *
+     * @return the summary
+     */
+    public BatchSummary awaitUninterruptibly() {
+        boolean interrupted = false;
+        try {
+            while (true) {
+                try {
+                    return await();
+                } catch (InterruptedException e) {
+                    interrupted = true;
+                }
+            }
+        } finally {
+            if (interrupted) {
+                Thread.currentThread().interrupt();
+            }
+        }
+    }
+
+    private BatchSummary summary() {
+        Error error = fatal;
+        if (error != null) {
+            throw error;
+        }
+        List<BatchFileResult> ok = new ArrayList<>();
+        List<BatchFailure> failed = new ArrayList<>();
+        long points = 0;
+        for (int i = 0; i < results.length; i++) {
+            if (results[i] != null) {
+                ok.add(results[i]);
+                points += results[i].points();
+            } else if (failures[i] != null) {
+                failed.add(failures[i]);
+            }
+        }
+        int total = inputs.size();
+        return new BatchSummary(
+                total,
+                ok.size(),
+                failed.size(),
+                total - ok.size() - failed.size(),
+                points,
+                Duration.ofNanos(endNanos - startNanos),
+                cancelled.get(),
+                ok,
+                failed);
+    }
+
+    private void process(int index) {
+        BatchInput input = inputs.get(index);
+        if (cancelled.get()) {
+            return;
+        }
+        long t0 = System.nanoTime();
+        progress(BatchProgress.Stage.STARTED, input.file(), null);
+        Outputs outputs = new Outputs(input);
+        try {
+            long points = operation.process(input.file(), outputs);
+            if (points < 0) {
+                throw new IllegalStateException("the operation returned a negative point count: " + points);
+            }
+            if (cancelled.get()) {
+                return;
+            }
+            List<Path> written = outputs.commit();
+            results[index] = new BatchFileResult(input.file(), written, points, Duration.ofNanos(System.nanoTime() - t0));
+            progress(BatchProgress.Stage.SUCCEEDED, input.file(), null);
+        } catch (VirtualMachineError e) {
+            if (e instanceof StackOverflowError) {
+                fail(index, input, e);
+            } else {
+                fatal = e;
+                cancel();
+            }
+        } catch (Exception | LinkageError | AssertionError e) {
+            fail(index, input, e);
+        } finally {
+            outputs.discard();
+        }
+    }
+
+    private void fail(int index, BatchInput input, Throwable error) {
+        if (cancelled.get()) {
+            // interrupted by the cancellation: the file was not run, it did not fail
+            return;
+        }
+        BatchFailure failure = BatchFailure.of(input.file(), error);
+        failures[index] = failure;
+        progress(BatchProgress.Stage.FAILED, input.file(), failure);
+    }
+
+    private void progress(BatchProgress.Stage stage, Path file, BatchFailure failure) {
+        synchronized (progressLock) {
+            if (stage != BatchProgress.Stage.STARTED) {
+                filesDone++;
+            }
+            if (stage == BatchProgress.Stage.FAILED) {
+                filesFailed++;
+            }
+            BatchProgress p = new BatchProgress(
+                    stage,
+                    file,
+                    filesDone,
+                    filesFailed,
+                    inputs.size(),
+                    Duration.ofNanos(System.nanoTime() - startNanos),
+                    failure);
+            try {
+                listener.onProgress(p);
+            } catch (RuntimeException ignored) {
+                // a faulty listener must not fail the file
+            }
+        }
+    }
+
+    /** The outputs of one file: temporary files, moved into place by {@link #commit()}. */
+    private final class Outputs implements BatchOutputs {
+        private final BatchInput input;
+        private final Map<Path, Path> pending = new LinkedHashMap<>();
+
+        Outputs(BatchInput input) {
+            this.input = input;
+        }
+
+        @Override
+        public String baseName() {
+            String base = input.outputBase();
+            return base.substring(base.lastIndexOf('/') + 1);
+        }
+
+        @Override
+        public Path write(String suffix, StreamWriter writer) throws IOException {
+            Objects.requireNonNull(writer, "writer");
+            if (suffix == null || suffix.isEmpty() || suffix.indexOf('/') >= 0 || suffix.indexOf('\\') >= 0) {
+                throw new IllegalArgumentException("suffix must be a non-empty file name end, got '" + suffix + "'");
+            }
+            checkNotCancelled();
+            Path target = outputDir.resolve(input.outputBase() + suffix);
+            if (pending.containsKey(target)) {
+                throw new IllegalArgumentException("output " + target + " written twice for " + input.file());
+            }
+            Path dir = target.getParent();
+            Files.createDirectories(dir);
+            Path temp = dir.resolve("." + target.getFileName() + "."
+                    + Long.toHexString(ThreadLocalRandom.current().nextLong()) + ".part");
+            pending.put(target, temp);
+            try (OutputStream out = new BufferedOutputStream(
+                    Files.newOutputStream(temp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE), 1 << 16)) {
+                writer.writeTo(out);
+            }
+            checkNotCancelled();
+            return target;
+        }
+
+        private void checkNotCancelled() {
+            if (cancelled.get()) {
+                throw new CancellationException("batch cancelled");
+            }
+        }
+
+        List<Path> commit() throws IOException {
+            List<Path> committed = new ArrayList<>();
+            try {
+                for (Map.Entry<Path, Path> e : pending.entrySet()) {
+                    move(e.getValue(), e.getKey());
+                    committed.add(e.getKey());
+                }
+            } catch (IOException | RuntimeException e) {
+                for (Path p : committed) {
+                    try {
+                        Files.deleteIfExists(p);
+                    } catch (IOException suppressed) {
+                        e.addSuppressed(suppressed);
+                    }
+                }
+                throw e;
+            }
+            pending.clear();
+            return committed;
+        }
+
+        void discard() {
+            for (Path temp : pending.values()) {
+                try {
+                    Files.deleteIfExists(temp);
+                } catch (IOException ignored) {
+                    // best effort; the name is hidden and ends with .part
+                }
+            }
+            pending.clear();
+        }
+
+        private void move(Path temp, Path target) throws IOException {
+            try {
+                Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+            }
+        }
+    }
+}
