@@ -25,11 +25,16 @@ public record BatchFailure(Path file, String message, String errorType) {
     /**
      * @param file the input
      * @param error the failure
-     * @return the failure with the error's message (its class name when it has none)
+     * @return the failure with the error's message (its class name when it has none; "no such file"
+     *     and "access denied" for those file-system errors, whose message is only the path)
      */
     static BatchFailure of(Path file, Throwable error) {
         String message = error.getMessage();
-        if (message == null || message.isBlank()) {
+        if (error instanceof java.nio.file.NoSuchFileException) {
+            message = "no such file";
+        } else if (error instanceof java.nio.file.AccessDeniedException) {
+            message = "access denied";
+        } else if (message == null || message.isBlank()) {
             message = error.getClass().getName();
         }
         return new BatchFailure(file, message, error.getClass().getSimpleName());

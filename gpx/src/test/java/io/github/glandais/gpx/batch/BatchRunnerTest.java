@@ -104,6 +104,7 @@ class BatchRunnerTest {
         assertEquals("StackOverflowError", f.get(2).errorType());
         assertEquals("disk full", f.get(3).message());
         assertEquals("NoSuchFileException", f.get(4).errorType());
+        assertEquals("no such file", f.get(4).message());
         // the half-written file left nothing behind: neither its first output nor a temporary file
         assertEquals(List.of(out.resolve("1-good.out")), allFiles(out));
     }

@@ -1,0 +1,179 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.batch.BatchFailure;
+import io.github.glandais.gpx.batch.BatchFileResult;
+import io.github.glandais.gpx.batch.BatchInput;
+import io.github.glandais.gpx.batch.BatchOperation;
+import io.github.glandais.gpx.batch.BatchProgress;
+import io.github.glandais.gpx.batch.BatchProgressListener;
+import io.github.glandais.gpx.batch.BatchRunner;
+import io.github.glandais.gpx.batch.BatchSummary;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * What every command taking files shares: folders expanded recursively (for {@code .gpx} and {@code
+ * .fit}), a progress bar on stderr when there is more than one file, per-file errors printed as
+ * {@code error: FILE: MESSAGE} without stopping, and the exit code (0 when every file succeeded, 1
+ * otherwise).
+ *
+ * <p>Two shapes: {@link #forEach} for commands that read files and print (info, climbs), in input
+ * order on the calling thread; {@link #convert} for commands that turn inputs into outputs (convert,
+ * simplify, fix-elevation, virtualize), on the {@link BatchRunner}'s thread pool with atomic outputs.
+ */
+final class CliFiles {
+
+    /** Exit code when every file succeeded. */
+    static final int OK = 0;
+    /** Exit code when at least one file failed. */
+    static final int FAILED = 1;
+
+    private CliFiles() {}
+
+    /** What a reading command does with one file. */
+    @FunctionalInterface
+    interface FileAction {
+        /**
+         * @param file the file
+         * @return the number of points read (for the summary)
+         * @throws IOException when the file is unreadable or malformed (reported, the loop goes on)
+         */
+        long apply(Path file) throws IOException;
+    }
+
+    /**
+     * @param inputs the paths given on the command line
+     * @return whether they are more than one file or include a folder (progress is shown then)
+     */
+    static boolean isMany(List<Path> inputs) {
+        return inputs.size() > 1 || inputs.stream().anyMatch(Files::isDirectory);
+    }
+
+    /**
+     * Files and folders to files (folders walked recursively for .gpx/.fit, sorted).
+     *
+     * @param inputs the paths given on the command line
+     * @return the files
+     * @throws IOException when a folder cannot be listed
+     */
+    static List<Path> expand(List<Path> inputs) throws IOException {
+        return BatchInput.expand(inputs, null).stream().map(BatchInput::file).toList();
+    }
+
+    /**
+     * Applies an action to each file in order, on the calling thread.
+     *
+     * @param inputs files and folders
+     * @param err the command's stderr
+     * @param action what to do with each file
+     * @return {@link #OK} or {@link #FAILED}
+     */
+    static int forEach(List<Path> inputs, PrintWriter err, FileAction action) {
+        List<Path> files;
+        try {
+            files = expand(inputs);
+        } catch (IOException e) {
+            err.println("error: " + e.getMessage());
+            err.flush();
+            return FAILED;
+        }
+        boolean many = isMany(inputs);
+        BatchProgressListener listener = many ? ProgressBar.forStderr(err) : BatchProgressListener.NONE;
+        long start = System.nanoTime();
+        int done = 0;
+        long points = 0;
+        List<BatchFileResult> ok = new ArrayList<>();
+        List<BatchFailure> failed = new ArrayList<>();
+        for (Path file : files) {
+            listener.onProgress(new BatchProgress(
+                    BatchProgress.Stage.STARTED, file, done, failed.size(), files.size(), since(start), null));
+            long t0 = System.nanoTime();
+            try {
+                long n = action.apply(file);
+                done++;
+                points += n;
+                ok.add(new BatchFileResult(file, List.of(), n, since(t0)));
+                listener.onProgress(new BatchProgress(
+                        BatchProgress.Stage.SUCCEEDED, file, done, failed.size(), files.size(), since(start), null));
+            } catch (IOException | RuntimeException e) {
+                done++;
+                String message = e.getMessage() == null ? e.getClass().getName() : e.getMessage();
+                BatchFailure failure = new BatchFailure(file, message, e.getClass().getSimpleName());
+                failed.add(failure);
+                if (many) {
+                    listener.onProgress(new BatchProgress(
+                            BatchProgress.Stage.FAILED, file, done, failed.size(), files.size(), since(start), failure));
+                } else {
+                    err.println("error: " + file + ": " + message);
+                }
+            }
+        }
+        if (many) {
+            ((ProgressBar) listener)
+                    .finish(new BatchSummary(
+                            files.size(), ok.size(), failed.size(), 0, points, since(start), false, ok, failed));
+        }
+        err.flush();
+        return failed.isEmpty() ? OK : FAILED;
+    }
+
+    /**
+     * Converts files into an output folder with the batch runner (one thread per core), outputs
+     * named after their inputs.
+     *
+     * @param inputs files and folders
+     * @param outputDir the output folder
+     * @param operation the conversion
+     * @param err the command's stderr
+     * @return {@link #OK} or {@link #FAILED}
+     */
+    static int convert(List<Path> inputs, Path outputDir, BatchOperation operation, PrintWriter err) {
+        return convert(inputs, outputDir, operation, Runtime.getRuntime().availableProcessors(), err);
+    }
+
+    /**
+     * As {@link #convert(List, Path, BatchOperation, PrintWriter)} with a number of threads.
+     *
+     * @param inputs files and folders
+     * @param outputDir the output folder
+     * @param operation the conversion
+     * @param threads the number of files converted at once
+     * @param err the command's stderr
+     * @return {@link #OK} or {@link #FAILED}
+     */
+    static int convert(List<Path> inputs, Path outputDir, BatchOperation operation, int threads, PrintWriter err) {
+        boolean many = isMany(inputs);
+        ProgressBar bar = ProgressBar.forStderr(err);
+        BatchProgressListener listener = many ? bar : p -> {
+            if (p.stage() == BatchProgress.Stage.FAILED) {
+                err.println("error: " + p.file() + ": " + p.failure().message());
+            }
+        };
+        try {
+            BatchSummary summary = new BatchRunner(threads, listener).run(inputs, outputDir, operation);
+            if (many) {
+                bar.finish(summary);
+            }
+            err.flush();
+            return summary.allOk() ? OK : FAILED;
+        } catch (IOException e) {
+            err.println("error: " + e.getMessage());
+            err.flush();
+            return FAILED;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            err.println("error: interrupted");
+            err.flush();
+            return FAILED;
+        }
+    }
+
+    private static Duration since(long startNanos) {
+        return Duration.ofNanos(System.nanoTime() - startNanos);
+    }
+}

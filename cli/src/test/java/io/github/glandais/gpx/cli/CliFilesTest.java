@@ -1,0 +1,101 @@
+package io.github.glandais.gpx.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.glandais.gpx.batch.BatchOperation;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class CliFilesTest {
+
+    @TempDir
+    Path dir;
+
+    private Path file(String relative, String content) throws IOException {
+        Path p = dir.resolve(relative);
+        Files.createDirectories(p.getParent());
+        Files.writeString(p, content);
+        return p;
+    }
+
+    @Test
+    void forEachWalksFoldersInOrderReportsErrorsAndGoesOn() throws IOException {
+        file("in/a.gpx", "ok");
+        Path bad = file("in/b/c.gpx", "bad");
+        file("in/d.fit", "ok");
+        file("in/readme.txt", "ignored");
+        StringWriter err = new StringWriter();
+        List<String> seen = new ArrayList<>();
+        int code = CliFiles.forEach(List.of(dir.resolve("in")), new PrintWriter(err), f -> {
+            seen.add(dir.resolve("in").relativize(f).toString());
+            if (Files.readString(f).equals("bad")) {
+                throw new IOException("line 1, column 1: not GPX");
+            }
+            return 5;
+        });
+        assertEquals(CliFiles.FAILED, code);
+        assertEquals(List.of("a.gpx", "b/c.gpx", "d.fit"), seen);
+        String e = err.toString();
+        assertTrue(e.contains("error: " + bad + ": line 1, column 1: not GPX"), e);
+        assertTrue(e.contains("[3/3] ok "), e);
+        assertTrue(e.contains("3 files: 2 ok, 1 failed, 10 points"), e);
+    }
+
+    @Test
+    void aSingleFileShowsNoProgressOnlyItsError() throws IOException {
+        Path a = file("a.gpx", "x");
+        StringWriter err = new StringWriter();
+        assertEquals(CliFiles.OK, CliFiles.forEach(List.of(a), new PrintWriter(err), f -> 1));
+        assertEquals("", err.toString());
+        int code = CliFiles.forEach(List.of(a), new PrintWriter(err), f -> {
+            throw new IllegalArgumentException("untimed");
+        });
+        assertEquals(CliFiles.FAILED, code);
+        assertEquals("error: " + a + ": untimed", err.toString().trim());
+    }
+
+    @Test
+    void convertWritesOutputsNamedAfterInputsWithProgress() throws IOException {
+        file("in/a.gpx", "one");
+        file("in/sub/b.gpx", "two");
+        file("in/sub/bad.gpx", "bad");
+        BatchOperation op = (input, outputs) -> {
+            String s = Files.readString(input);
+            if (s.equals("bad")) {
+                throw new IOException("broken");
+            }
+            outputs.write(".txt", out -> out.write(s.getBytes(java.nio.charset.StandardCharsets.UTF_8)));
+            return 1;
+        };
+        StringWriter err = new StringWriter();
+        Path out = dir.resolve("out");
+        int code = CliFiles.convert(List.of(dir.resolve("in")), out, op, 2, new PrintWriter(err));
+        assertEquals(CliFiles.FAILED, code);
+        assertEquals("one", Files.readString(out.resolve("a.txt")));
+        assertEquals("two", Files.readString(out.resolve("sub/b.txt")));
+        assertFalse(Files.exists(out.resolve("sub/bad.txt")));
+        assertTrue(err.toString().contains("error: " + dir.resolve("in/sub/bad.gpx") + ": broken"), err.toString());
+        assertTrue(err.toString().contains("3 files: 2 ok, 1 failed"), err.toString());
+    }
+
+    @Test
+    void missingInputIsReportedByName() {
+        StringWriter err = new StringWriter();
+        Path missing = dir.resolve("missing.gpx");
+        int code = CliFiles.convert(List.of(missing), dir.resolve("out"), (i, o) -> {
+            Files.readString(i);
+            return 0;
+        }, 1, new PrintWriter(err));
+        assertEquals(CliFiles.FAILED, code);
+        assertEquals("error: " + missing + ": no such file", err.toString().trim());
+    }
+}
