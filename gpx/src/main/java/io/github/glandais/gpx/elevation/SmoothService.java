@@ -1,0 +1,379 @@
+package io.github.glandais.gpx.elevation;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+
+/**
+ * Triangular-kernel smoothing of a path's properties, and its total elevation gain.
+ *
+ * <p><b>Kernel.</b> The smoothed value at a point is the weighted mean of the values within {@code
+ * W} of it, weight {@code 1 − |Δ|/W} where {@code Δ} is the difference of position (distance along
+ * the path for elevation, elapsed time for power, speed and heart rate). Near the ends of the path
+ * the half-width shrinks to the distance to the nearer end, so the kernel stays symmetric: the first
+ * and last values are kept, a constant slope is left unchanged, and the output always lies within
+ * the range of the input. O(n) time whatever {@code W} (sliding window sums, see {@link
+ * #smooth(double[], double[], double)}).
+ *
+ * <p><b>Missing values.</b> Points whose value is NaN are skipped: they keep NaN and do not
+ * contribute to their neighbours. For time smoothing, points without a time, or whose time goes
+ * backwards, are skipped the same way (their value is left unchanged).
+ *
+ * <p><b>Windows used by the pipeline.</b> {@link #smoothEle(GPXPath)}: 150 m; {@link
+ * #smoothPower(GPXPath)}: 5 s; {@link #smoothSpeed(GPXPath)}: 10 s; {@link #smoothHr(GPXPath)}: 10
+ * s (heart rate cannot follow changes faster than about ten seconds, so this removes the
+ * prediction noise of a simulated HR without delaying its response to an effort).
+ *
+ * <p><b>Total elevation.</b> {@link #getTotalElevation(GPXPath)} is the original library's figure:
+ * sum of the positive and of the negative deltas of the profile smoothed over 150 m. {@link
+ * #getElevationGain(GPXPath, GainPreset)} is a hysteresis gain: a rise counts once the profile has
+ * gone up by a threshold since the last low (see {@link GainPreset}).
+ *
+ * <p>Stateless and thread-safe.
+ *
+ * <pre>{@code
+ * SmoothService smooth = new SmoothService();
+ * smooth.smoothEle(path, 150.0);
+ * ElevationGain original = smooth.getTotalElevation(path);
+ * ElevationGain hysteresis = smooth.getElevationGain(path, GainPreset.GPS);
+ * }</pre>
+ */
+public final class SmoothService {
+
+    /** Elevation smoothing half-width of the pipeline, metres. */
+    public static final double ELE_HALF_WIDTH_M = 150.0;
+
+    /** Power smoothing half-width, seconds. */
+    public static final double POWER_HALF_WIDTH_S = 5.0;
+
+    /** Speed smoothing half-width, seconds. */
+    public static final double SPEED_HALF_WIDTH_S = 10.0;
+
+    /** Heart-rate smoothing half-width, seconds. */
+    public static final double HR_HALF_WIDTH_S = 10.0;
+
+    /** A stateless service. */
+    public SmoothService() {}
+
+    /**
+     * Smooths the elevation over distance with the pipeline's {@value #ELE_HALF_WIDTH_M} m half-width.
+     *
+     * @param path the path, modified in place (elevation, then the derived columns)
+     */
+    public void smoothEle(GPXPath path) {
+        smoothEle(path, ELE_HALF_WIDTH_M);
+    }
+
+    /**
+     * Smooths the elevation over distance, then recomputes the derived columns (grade).
+     *
+     * @param path the path, modified in place; missing elevations stay missing
+     * @param halfWidthM the kernel half-width, metres, finite and {@code >= 0} (0 leaves the values)
+     * @throws IllegalArgumentException if {@code halfWidthM} is negative, NaN or infinite
+     */
+    public void smoothEle(GPXPath path, double halfWidthM) {
+        smooth(path, PropertyKeys.ele, PropertyKeys.dist, halfWidthM);
+        path.computeArrays();
+    }
+
+    /**
+     * Smooths the power over time with a {@value #POWER_HALF_WIDTH_S} s half-width.
+     *
+     * @param path the path, modified in place; missing values stay missing
+     * @throws IllegalArgumentException if the path has power values but no time
+     */
+    public void smoothPower(GPXPath path) {
+        smooth(path, PropertyKeys.power, PropertyKeys.elapsed, POWER_HALF_WIDTH_S);
+    }
+
+    /**
+     * Smooths the speed over time with a {@value #SPEED_HALF_WIDTH_S} s half-width.
+     *
+     * @param path the path, modified in place; missing values stay missing
+     * @throws IllegalArgumentException if the path has speed values but no time
+     */
+    public void smoothSpeed(GPXPath path) {
+        smooth(path, PropertyKeys.speed, PropertyKeys.elapsed, SPEED_HALF_WIDTH_S);
+    }
+
+    /**
+     * Smooths the heart rate over time with a {@value #HR_HALF_WIDTH_S} s half-width.
+     *
+     * @param path the path, modified in place; missing values stay missing
+     * @throws IllegalArgumentException if the path has heart-rate values but no time
+     */
+    public void smoothHr(GPXPath path) {
+        smooth(path, PropertyKeys.heartRate, PropertyKeys.elapsed, HR_HALF_WIDTH_S);
+    }
+
+    /**
+     * Smooths one property of a path over another (normally {@link PropertyKeys#dist} or {@link
+     * PropertyKeys#elapsed}). Does not recompute the derived columns. A path without any value of
+     * {@code key} is left unchanged.
+     *
+     * @param path the path, modified in place; points where {@code key} or {@code position} is NaN,
+     *     or where {@code position} is smaller than at a previous point, keep their value and do not
+     *     contribute
+     * @param key the property to smooth
+     * @param position the property giving each point's position (metres or seconds)
+     * @param halfWidth the kernel half-width, in {@code position}'s unit, finite and {@code >= 0}
+     * @throws IllegalArgumentException if {@code halfWidth} is invalid, {@code key == position}, or
+     *     the path has values of {@code key} but no position at all (an untimed path for time
+     *     smoothing)
+     */
+    public void smooth(GPXPath path, PropertyKeys key, PropertyKeys position, double halfWidth) {
+        checkHalfWidth(halfWidth);
+        if (key == position) {
+            throw new IllegalArgumentException("cannot smooth " + key + " over itself");
+        }
+        int n = path.size();
+        double[] values = path.rawColumn(key);
+        if (n == 0 || values == null || !path.has(key)) {
+            return;
+        }
+        if ((position == PropertyKeys.dist || position == PropertyKeys.elapsed)
+                && path.rawColumn(position) == null) {
+            path.computeArrays();
+        }
+        double[] pos = path.rawColumn(position);
+        if (pos == null || !path.has(position)) {
+            throw new IllegalArgumentException("smoothing " + key + " over " + position + " needs "
+                    + (position == PropertyKeys.elapsed ? "a timed path" : position + " values") + "; path '"
+                    + path.getName() + "' has none");
+        }
+        int[] index = new int[n];
+        double[] x = new double[n];
+        double[] v = new double[n];
+        int m = 0;
+        double maxPos = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            double p = pos[i];
+            if (Double.isNaN(p) || p < maxPos) {
+                continue;
+            }
+            maxPos = p;
+            if (!Double.isNaN(values[i])) {
+                index[m] = i;
+                x[m] = p;
+                v[m] = values[i];
+                m++;
+            }
+        }
+        double[] out = new double[m];
+        TriangularKernel.smooth(x, v, m, halfWidth, out);
+        for (int k = 0; k < m; k++) {
+            values[index[k]] = out[k];
+        }
+        path.touch();
+    }
+
+    /**
+     * Smooths a profile given as arrays (the algorithm of every method of this class).
+     *
+     * @param positions non-decreasing positions, no NaN
+     * @param values the values at those positions, no NaN
+     * @param halfWidth the kernel half-width, in the positions' unit, finite and {@code >= 0}
+     * @return a new array of smoothed values
+     * @throws IllegalArgumentException if the arrays differ in length, contain NaN, the positions
+     *     decrease, or {@code halfWidth} is invalid
+     */
+    public static double[] smooth(double[] positions, double[] values, double halfWidth) {
+        checkHalfWidth(halfWidth);
+        int n = positions.length;
+        if (values.length != n) {
+            throw new IllegalArgumentException(
+                    "positions and values differ in length: " + n + " vs " + values.length);
+        }
+        for (int i = 0; i < n; i++) {
+            if (Double.isNaN(positions[i]) || Double.isNaN(values[i])) {
+                throw new IllegalArgumentException("NaN at index " + i);
+            }
+            if (i > 0 && positions[i] < positions[i - 1]) {
+                throw new IllegalArgumentException("positions decrease at index " + i + ": "
+                        + positions[i - 1] + " then " + positions[i]);
+            }
+        }
+        double[] out = new double[n];
+        TriangularKernel.smooth(positions, values, n, halfWidth, out);
+        return out;
+    }
+
+    /**
+     * The original library's total elevation: the path's elevation profile (not modified) smoothed
+     * over distance with a {@value #ELE_HALF_WIDTH_M} m half-width, then the sum of its positive
+     * deltas (ascent) and of its negative deltas (descent, as a positive number). Missing elevations
+     * are skipped. For a path already smoothed by {@link #smoothEle(GPXPath)} use {@link
+     * #getElevationGain(GPXPath, GainPreset)} with {@link GainPreset#RAW}.
+     *
+     * @param path the path (unchanged)
+     * @return ascent and descent, metres; zero for fewer than two elevations
+     */
+    public ElevationGain getTotalElevation(GPXPath path) {
+        return getElevationGain(path, new GainPreset("original", 0.0, ELE_HALF_WIDTH_M));
+    }
+
+    /**
+     * @param path the path (unchanged)
+     * @return the ascent of {@link #getTotalElevation(GPXPath)}, metres
+     */
+    public double getTotalAscentM(GPXPath path) {
+        return getTotalElevation(path).ascentM();
+    }
+
+    /**
+     * @param path the path (unchanged)
+     * @return the descent of {@link #getTotalElevation(GPXPath)}, metres, {@code >= 0}
+     */
+    public double getTotalDescentM(GPXPath path) {
+        return getTotalElevation(path).descentM();
+    }
+
+    /**
+     * The hysteresis elevation gain with a preset: the elevation profile (not modified) smoothed
+     * over distance with {@link GainPreset#smoothingM()}, then {@link #hysteresisGain(double[],
+     * double)} with {@link GainPreset#thresholdM()}. Missing elevations are skipped.
+     *
+     * @param path the path (unchanged)
+     * @param preset the threshold and smoothing, e.g. {@link GainPreset#DEFAULT}
+     * @return ascent and descent, metres; zero for fewer than two elevations
+     */
+    public ElevationGain getElevationGain(GPXPath path, GainPreset preset) {
+        int n = path.size();
+        double[] ele = path.rawColumn(PropertyKeys.ele);
+        if (n < 2 || ele == null) {
+            return ElevationGain.ZERO;
+        }
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        if (dist == null) {
+            path.computeArrays();
+            dist = path.rawColumn(PropertyKeys.dist);
+        }
+        double[] x = new double[n];
+        double[] v = new double[n];
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            if (!Double.isNaN(ele[i]) && !Double.isNaN(dist[i]) && (m == 0 || dist[i] >= x[m - 1])) {
+                x[m] = dist[i];
+                v[m] = ele[i];
+                m++;
+            }
+        }
+        if (m < 2) {
+            return ElevationGain.ZERO;
+        }
+        double[] profile = v;
+        if (preset.smoothingM() > 0) {
+            profile = new double[m];
+            TriangularKernel.smooth(x, v, m, preset.smoothingM(), profile);
+        }
+        return hysteresis(profile, m, preset.thresholdM());
+    }
+
+    /**
+     * Sum of the positive and of the negative deltas of a profile (no threshold). NaN values are
+     * skipped (the delta is taken between the neighbouring valid values).
+     *
+     * @param ele elevations, metres
+     * @return ascent and descent, metres
+     */
+    public static ElevationGain sumOfDeltas(double[] ele) {
+        return hysteresisGain(ele, 0.0);
+    }
+
+    /**
+     * Hysteresis gain of a profile: a rise counts (in full, from the last low) once the profile has
+     * gone up by at least {@code thresholdM} from that low; likewise for a drop. A final move smaller
+     * than the threshold is not counted. With a threshold of 0 this is the sum of the deltas. NaN
+     * values are skipped. A monotone profile whose rise is at least the threshold gains exactly its
+     * rise.
+     *
+     * @param ele elevations in order, metres
+     * @param thresholdM the threshold, metres, finite and {@code >= 0}
+     * @return ascent and descent, metres
+     * @throws IllegalArgumentException if the threshold is negative, NaN or infinite
+     */
+    public static ElevationGain hysteresisGain(double[] ele, double thresholdM) {
+        if (!(thresholdM >= 0) || Double.isInfinite(thresholdM)) {
+            throw new IllegalArgumentException("thresholdM must be finite and >= 0, got " + thresholdM);
+        }
+        double[] v = new double[ele.length];
+        int m = 0;
+        for (double e : ele) {
+            if (!Double.isNaN(e)) {
+                v[m++] = e;
+            }
+        }
+        return hysteresis(v, m, thresholdM);
+    }
+
+    private static ElevationGain hysteresis(double[] v, int n, double threshold) {
+        if (n < 2) {
+            return ElevationGain.ZERO;
+        }
+        if (threshold == 0) {
+            double up = 0;
+            double down = 0;
+            for (int i = 1; i < n; i++) {
+                double d = v[i] - v[i - 1];
+                if (d > 0) {
+                    up += d;
+                } else {
+                    down -= d;
+                }
+            }
+            return new ElevationGain(up, down);
+        }
+        double up = 0;
+        double down = 0;
+        int dir = 0; // 0 undecided, +1 rising, -1 falling
+        double low = v[0];
+        double high = v[0];
+        double anchor = v[0]; // last turning point
+        double extreme = v[0]; // running extreme since the anchor, in the current direction
+        for (int i = 1; i < n; i++) {
+            double e = v[i];
+            if (dir == 0) {
+                low = Math.min(low, e);
+                high = Math.max(high, e);
+                if (e - low >= threshold) {
+                    dir = 1;
+                    anchor = low;
+                    extreme = e;
+                } else if (high - e >= threshold) {
+                    dir = -1;
+                    anchor = high;
+                    extreme = e;
+                }
+            } else if (dir > 0) {
+                if (e > extreme) {
+                    extreme = e;
+                } else if (extreme - e >= threshold) {
+                    up += extreme - anchor;
+                    anchor = extreme;
+                    extreme = e;
+                    dir = -1;
+                }
+            } else {
+                if (e < extreme) {
+                    extreme = e;
+                } else if (e - extreme >= threshold) {
+                    down += anchor - extreme;
+                    anchor = extreme;
+                    extreme = e;
+                    dir = 1;
+                }
+            }
+        }
+        if (dir > 0) {
+            up += extreme - anchor;
+        } else if (dir < 0) {
+            down += anchor - extreme;
+        }
+        return new ElevationGain(up, down);
+    }
+
+    private static void checkHalfWidth(double halfWidth) {
+        if (!(halfWidth >= 0) || Double.isInfinite(halfWidth)) {
+            throw new IllegalArgumentException("half-width must be finite and >= 0, got " + halfWidth);
+        }
+    }
+}

@@ -1,0 +1,142 @@
+package io.github.glandais.gpx.filter;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.Geo;
+import io.github.glandais.gpx.data.PropertyKeys;
+
+/**
+ * Resamples a path by distance: consecutive points end up at most {@code stepM} apart.
+ *
+ * <p>Rule (DESIGN §3 "Resampling"): walking the points in order, a point is kept only if it is
+ * more than {@value #MIN_SPACING_M} m (great-circle) from the previous kept point; the first and the
+ * last points are always kept (when the last one is within {@value #MIN_SPACING_M} m of the
+ * previous kept point, it replaces that point). Then every gap between two kept points longer than
+ * {@code stepM} receives {@code ceil(gap / stepM) − 1} evenly spaced points, so the gap is split
+ * into equal pieces no longer than {@code stepM} (up to a relative 10⁻⁹ rounding slack, so a gap of
+ * exactly {@code k} steps gives {@code k} pieces). Original points are never moved.
+ *
+ * <p>Every property (time, elevation, heart rate, power, cadence, temperature, speed, …) of an
+ * inserted point is interpolated linearly between the two kept points at the fraction of the gap;
+ * latitude and longitude too (the short way round the antimeridian). A property missing (NaN) at
+ * either end of a gap is missing in the points inserted there. An inserted point belongs to the
+ * segment of the point before it, so a gap across two track segments is filled in the earlier one.
+ * The derived columns are recomputed ({@link GPXPath#computeArrays()}).
+ *
+ * <p>O(n + output) time, primitive arrays only. Stateless and thread-safe.
+ *
+ * <pre>{@code
+ * new GPXPerDistance().computeOnePointPerDistance(path, 10.0);
+ * }</pre>
+ */
+public final class GPXPerDistance {
+
+    /** Points closer than this to the previous kept point are dropped, metres. */
+    public static final double MIN_SPACING_M = 0.5;
+
+    private static final PropertyKeys[] KEYS = PropertyKeys.values();
+
+    /** A stateless resampler. */
+    public GPXPerDistance() {}
+
+    /**
+     * Resamples {@code path} in place so that consecutive points are at most {@code stepM} apart (see
+     * the class comment for the exact rule). A path of fewer than two points only gets its derived
+     * columns recomputed.
+     *
+     * @param path the path, modified in place
+     * @param stepM the maximum spacing, metres, finite and {@code > 0}
+     * @throws IllegalArgumentException if {@code stepM} is not a positive finite number, or the
+     *     output would exceed the maximum array size
+     */
+    public void computeOnePointPerDistance(GPXPath path, double stepM) {
+        if (!(stepM > 0) || Double.isInfinite(stepM)) {
+            throw new IllegalArgumentException("stepM must be a finite number > 0, got " + stepM);
+        }
+        int n = path.size();
+        if (n < 2) {
+            path.computeArrays();
+            return;
+        }
+        double[] lat = path.rawColumn(PropertyKeys.lat);
+        double[] lon = path.rawColumn(PropertyKeys.lon);
+
+        // pass 1: which original points stay
+        int[] kept = new int[n];
+        int m = 0;
+        kept[m++] = 0;
+        for (int i = 1; i < n; i++) {
+            int p = kept[m - 1];
+            if (Geo.distanceM(lat[p], lon[p], lat[i], lon[i]) > MIN_SPACING_M) {
+                kept[m++] = i;
+            }
+        }
+        if (kept[m - 1] != n - 1) {
+            if (m > 1) {
+                kept[m - 1] = n - 1;
+            } else {
+                kept[m++] = n - 1;
+            }
+        }
+
+        // pass 2: how many points each gap receives
+        int[] inserts = new int[m - 1];
+        long total = m;
+        for (int g = 0; g < m - 1; g++) {
+            int a = kept[g];
+            int b = kept[g + 1];
+            double gapM = Geo.distanceM(lat[a], lon[a], lat[b], lon[b]);
+            // a relative 1e-9 slack so that a gap of exactly k steps (up to rounding) makes k pieces
+            double pieces = Math.ceil(gapM / stepM * (1 - 1e-9));
+            if (pieces > 1) {
+                if (pieces > Integer.MAX_VALUE) {
+                    throw tooMany(stepM, Long.MAX_VALUE);
+                }
+                inserts[g] = (int) pieces - 1;
+                total += inserts[g];
+            }
+        }
+        if (total > Integer.MAX_VALUE - 16) {
+            throw tooMany(stepM, total);
+        }
+        int size = (int) total;
+
+        // pass 3: build every column
+        double[][] out = new double[KEYS.length][];
+        for (PropertyKeys key : KEYS) {
+            double[] c = path.rawColumn(key);
+            if (c == null) {
+                continue;
+            }
+            boolean isLon = key == PropertyKeys.lon;
+            double[] r = new double[size];
+            int o = 0;
+            for (int g = 0; g < m - 1; g++) {
+                double va = c[kept[g]];
+                double vb = c[kept[g + 1]];
+                r[o++] = va;
+                int k = inserts[g];
+                for (int s = 1; s <= k; s++) {
+                    double f = (double) s / (k + 1);
+                    r[o++] = isLon ? PathColumns.interpolateLon(va, vb, f) : va + (vb - va) * f;
+                }
+            }
+            r[o] = c[kept[m - 1]];
+            out[key.ordinal()] = r;
+        }
+        int[] segments = new int[size];
+        int o = 0;
+        for (int g = 0; g < m - 1; g++) {
+            int seg = path.getSegment(kept[g]);
+            for (int s = 0; s <= inserts[g]; s++) {
+                segments[o++] = seg;
+            }
+        }
+        segments[o] = path.getSegment(kept[m - 1]);
+        PathColumns.replace(path, size, out, segments);
+    }
+
+    private static IllegalArgumentException tooMany(double stepM, long total) {
+        return new IllegalArgumentException(
+                "computeOnePointPerDistance: step " + stepM + " m would create " + total + " points");
+    }
+}

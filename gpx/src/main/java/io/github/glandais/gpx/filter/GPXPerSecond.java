@@ -1,0 +1,134 @@
+package io.github.glandais.gpx.filter;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+
+/**
+ * Resamples a timed path to one point per second.
+ *
+ * <p>Rule (DESIGN §3 "Resampling"): the output has one point at every whole second of the epoch
+ * (UTC) between the first and the last time, plus the first and the last points themselves when
+ * their time is not a whole second (so a path never loses its start or its end). The time of a grid
+ * point is the whole second exactly; every other property (position, elevation, heart rate, power,
+ * cadence, temperature, speed, …) is interpolated linearly in time between the two surrounding
+ * input points; a property missing (NaN) at either of them is missing there, except when the grid
+ * second coincides with an input point, which is copied. A grid point belongs to the segment of the
+ * input point before it. The derived columns are recomputed ({@link GPXPath#computeArrays()}).
+ *
+ * <p>Untimed input points (time NaN) and points whose time goes backwards (earlier than a previous
+ * point's) are dropped. A path without any timed point is refused. O(n + output) time.
+ * Stateless and thread-safe.
+ *
+ * <pre>{@code
+ * new GPXPerSecond().computeOnePointPerSecond(path);
+ * }</pre>
+ */
+public final class GPXPerSecond {
+
+    private static final PropertyKeys[] KEYS = PropertyKeys.values();
+
+    /** A stateless resampler. */
+    public GPXPerSecond() {}
+
+    /**
+     * Resamples {@code path} in place to one point per whole second (see the class comment). An empty
+     * path is left unchanged.
+     *
+     * @param path the path, modified in place
+     * @throws IllegalArgumentException if the path has points but none with a time, or the output
+     *     would exceed the maximum array size
+     */
+    public void computeOnePointPerSecond(GPXPath path) {
+        int n = path.size();
+        if (n == 0) {
+            return;
+        }
+        double[] time = path.rawColumn(PropertyKeys.time);
+        int[] valid = new int[n];
+        int m = 0;
+        if (time != null) {
+            for (int i = 0; i < n; i++) {
+                double t = time[i];
+                if (!Double.isNaN(t) && (m == 0 || t >= time[valid[m - 1]])) {
+                    valid[m++] = i;
+                }
+            }
+        }
+        if (m == 0) {
+            throw new IllegalArgumentException("computeOnePointPerSecond: path '" + path.getName()
+                    + "' has " + n + " points and none has a time; one point per second needs timed points");
+        }
+        double t0 = time[valid[0]];
+        double tN = time[valid[m - 1]];
+        double first = Math.ceil(t0);
+        double last = Math.floor(tN);
+        long grid = last >= first ? (long) (last - first) + 1 : 0;
+        boolean addFirst = first != t0;
+        boolean addLast = last != tN && tN != t0;
+        long total = grid + (addFirst ? 1 : 0) + (addLast ? 1 : 0);
+        if (total > Integer.MAX_VALUE - 16) {
+            throw new IllegalArgumentException(
+                    "computeOnePointPerSecond: " + total + " seconds between first and last point is too many");
+        }
+        int size = (int) total;
+
+        // for every output point: the input index before it, and the fraction to the next one
+        int[] before = new int[size];
+        double[] frac = new double[size];
+        double[] times = new double[size];
+        int o = 0;
+        if (addFirst) {
+            before[o] = 0;
+            times[o++] = t0;
+        }
+        int a = 0; // index into valid
+        for (long s = 0; s < grid; s++) {
+            double t = first + s;
+            while (a < m - 1 && time[valid[a + 1]] <= t) {
+                a++;
+            }
+            before[o] = a;
+            if (a < m - 1) {
+                double ta = time[valid[a]];
+                double tb = time[valid[a + 1]];
+                frac[o] = tb > ta ? (t - ta) / (tb - ta) : 0.0;
+            }
+            times[o++] = t;
+        }
+        if (addLast) {
+            before[o] = m - 1;
+            times[o++] = tN;
+        }
+
+        double[][] out = new double[KEYS.length][];
+        for (PropertyKeys key : KEYS) {
+            double[] c = path.rawColumn(key);
+            if (c == null) {
+                continue;
+            }
+            double[] r = new double[size];
+            if (key == PropertyKeys.time) {
+                System.arraycopy(times, 0, r, 0, size);
+            } else {
+                boolean isLon = key == PropertyKeys.lon;
+                for (int k = 0; k < size; k++) {
+                    int ia = valid[before[k]];
+                    double f = frac[k];
+                    if (f == 0.0) {
+                        r[k] = c[ia];
+                    } else {
+                        double va = c[ia];
+                        double vb = c[valid[before[k] + 1]];
+                        r[k] = isLon ? PathColumns.interpolateLon(va, vb, f) : va + (vb - va) * f;
+                    }
+                }
+            }
+            out[key.ordinal()] = r;
+        }
+        int[] segments = new int[size];
+        for (int k = 0; k < size; k++) {
+            segments[k] = path.getSegment(valid[before[k]]);
+        }
+        PathColumns.replace(path, size, out, segments);
+    }
+}
