@@ -1,0 +1,69 @@
+package io.github.glandais.gpx.bench;
+
+import io.github.glandais.gpx.io.read.GPXFileReader;
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
+import java.util.concurrent.TimeUnit;
+import javax.xml.stream.XMLInputFactory;
+import javax.xml.stream.XMLStreamException;
+import javax.xml.stream.XMLStreamReader;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+
+/**
+ * Reading the 10.8 MB, 32 k-point BWR GPX from memory (no disk I/O timed), ours against jpx 3.2.1,
+ * and a bare StAX scan of the same bytes with the JDK's parser (every event pulled, nothing done
+ * with it) as the ceiling of any StAX reader. Throughput in files/s; the {@code bytes} counter gives
+ * bytes/s (MB/s = bytes/s ÷ 10⁶). One thread (JMH's default), so "on one core".
+ */
+@State(Scope.Benchmark)
+@BenchmarkMode(Mode.Throughput)
+@OutputTimeUnit(TimeUnit.SECONDS)
+@Warmup(iterations = 2, time = 2)
+@Measurement(iterations = 3, time = 2)
+@Fork(value = 1, jvmArgsAppend = "-Xmx2g")
+public class GpxReadBenchmark {
+
+    byte[] bwr;
+    private final GPXFileReader ours = new GPXFileReader();
+    private final XMLInputFactory stax = XMLInputFactory.newFactory();
+
+    @Setup
+    public void setup() {
+        bwr = BenchData.bytes(BenchData.bwr());
+        stax.setProperty(XMLInputFactory.SUPPORT_DTD, false);
+        stax.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, true);
+    }
+
+    @Benchmark
+    public Object ours(Counters.Bytes b) throws IOException {
+        b.bytes += bwr.length;
+        return ours.read(new ByteArrayInputStream(bwr), "bwr.gpx");
+    }
+
+    @Benchmark
+    public Object jpx(Counters.Bytes b) throws IOException {
+        b.bytes += bwr.length;
+        return io.jenetics.jpx.GPX.Reader.DEFAULT.read(new ByteArrayInputStream(bwr));
+    }
+
+    @Benchmark
+    public int staxScanJdk(Counters.Bytes b) throws XMLStreamException {
+        b.bytes += bwr.length;
+        XMLStreamReader r = stax.createXMLStreamReader(new ByteArrayInputStream(bwr));
+        int events = 0;
+        while (r.hasNext()) {
+            events += r.next();
+        }
+        r.close();
+        return events;
+    }
+}
