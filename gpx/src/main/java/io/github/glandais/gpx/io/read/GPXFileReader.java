@@ -1,0 +1,244 @@
+package io.github.glandais.gpx.io.read;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import java.io.BufferedInputStream;
+import java.io.ByteArrayInputStream;
+import java.io.CharConversionException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import javax.xml.XMLConstants;
+import javax.xml.stream.Location;
+import javax.xml.stream.XMLInputFactory;
+import javax.xml.stream.XMLStreamException;
+import javax.xml.stream.XMLStreamReader;
+
+/**
+ * Reads GPX 1.0 and 1.1 documents into a {@link GPX}, streaming with the JDK's StAX parser.
+ *
+ * <pre>{@code
+ * GPX gpx = new GPXFileReader().read(Path.of("ride.gpx"));
+ * GPXPath track = gpx.getPaths().get(0);
+ * double km = track.getTotalDistanceM() / 1000;
+ *
+ * GPXReadResult r = GPXFileReader.lenient().readDetailed(Path.of("broken.gpx"));
+ * System.out.println(r.skippedPoints() + " points skipped: " + r.warnings());
+ * }</pre>
+ *
+ * <p><b>What is read.</b> One {@link GPXPath} per {@code <trk>} ({@code TRACK}) and per {@code
+ * <rte>} ({@code ROUTE}), in file order, named from {@code <name>}, with {@code <type>} as {@link
+ * GPXPath#getActivityType()}; a track's {@code <trkseg>}s are concatenated and each point keeps the
+ * index of its segment (0-based, the segment's position in the track). Empty tracks and routes are
+ * kept as empty paths. Waypoints keep name, ele, time, desc and sym. The document name is {@code
+ * <metadata><name>} (GPX 1.1) or the root {@code <name>} (GPX 1.0); the {@code creator} attribute
+ * is kept. Per point: {@code lat}, {@code lon}, {@code ele}, {@code time} (ISO-8601, offsets
+ * normalised to UTC, fractional seconds kept, no zone = UTC), GPX 1.0 {@code <speed>}, and from
+ * {@code <extensions>} (or, GPX 1.0 style, foreign elements directly in the point) at any depth:
+ * heart rate {@code hr}/{@code heartrate}, cadence {@code cad}/{@code cadence}, temperature {@code
+ * atemp}/{@code temp}/{@code Temperature}, power {@code power}/{@code PowerInWatts}, {@code speed}
+ * (m/s). Extension elements are matched by local name whatever the prefix, when their namespace is
+ * the document's, none, a Garmin {@code http://www.garmin.com/xmlschemas/…} namespace (TrackPoint
+ * Extension v1/v2, GpxExtensions v3, PowerExtension v1, including the {@code …PowerExtensionv1.xsd}
+ * URI some apps bind by mistake) or ClueTrust {@code gpxdata}; everything else is ignored. A missing
+ * or empty {@code <ele>}/{@code <time>} stays {@code NaN} (never 0, never 1970). {@link
+ * GPXPath#computeArrays()} is called on every path.
+ *
+ * <p><b>Security.</b> A document with a {@code <!DOCTYPE>} is refused, so no DTD is loaded and no
+ * entity (external file or URL, or nested "billion laughs") is ever expanded. Element nesting is
+ * limited to {@value #MAX_ELEMENT_DEPTH} levels. Declared encodings (and byte-order marks) are
+ * honoured: the parser reads the bytes itself.
+ *
+ * <p><b>Strict mode</b> ({@code new GPXFileReader()}, the default) throws a {@link
+ * GPXParseException} with the source name, line and column for: malformed XML (including truncated
+ * input and unbound prefixes), a DOCTYPE, no root or a root other than {@code <gpx>}, a point
+ * without {@code lat} or {@code lon}, a coordinate out of range or not a number, an {@code <ele>},
+ * {@code <time>} or extension value that cannot be parsed, and an unknown element of the GPX
+ * namespace outside {@code <extensions>} (a schema violation such as {@code <gpx><foo>}). It does
+ * not require the {@code creator} or {@code version} attributes, which many real files omit.
+ *
+ * <p><b>Lenient mode</b> ({@link #lenient()}) never fails on a point: an unreadable {@code
+ * <trkpt>}, {@code <rtept>} or {@code <wpt>} is left out and counted ({@link
+ * GPXReadResult#skippedPoints()}), unknown GPX elements are skipped, and malformed XML after the
+ * root started ends the read with what was complete so far ({@link GPXReadResult#truncated()});
+ * a document whose only fault is an undeclared namespace prefix is re-read without namespace
+ * processing (elements then matched by local name only). Input with no {@code <gpx>} root at all
+ * (empty, binary, a DOCTYPE) still throws. Lenient reads buffer the whole input in memory.
+ *
+ * <p>Instances are immutable and thread-safe.
+ */
+public final class GPXFileReader {
+
+    /** The deepest element nesting accepted. */
+    public static final int MAX_ELEMENT_DEPTH = 1000;
+
+    private static final int BUFFER_SIZE = 1 << 16;
+
+    private final boolean lenient;
+
+    /** A strict reader. */
+    public GPXFileReader() {
+        this(false);
+    }
+
+    private GPXFileReader(boolean lenient) {
+        this.lenient = lenient;
+    }
+
+    /** @return a reader that skips unreadable points instead of failing (see the class comment) */
+    public static GPXFileReader lenient() {
+        return new GPXFileReader(true);
+    }
+
+    /** @return whether this reader is lenient */
+    public boolean isLenient() {
+        return lenient;
+    }
+
+    /**
+     * @param file a GPX file
+     * @return the document
+     * @throws GPXParseException if the file is not readable GPX (strict) or has no {@code <gpx>}
+     *     root (lenient)
+     * @throws IOException if the file cannot be read
+     */
+    public GPX read(Path file) throws IOException {
+        return readDetailed(file).gpx();
+    }
+
+    /**
+     * @param in GPX bytes, read to the end but not closed
+     * @param sourceName the name used in error messages (a file name), may be {@code null}
+     * @return the document
+     * @throws GPXParseException if the input is not readable GPX (strict) or has no {@code <gpx>}
+     *     root (lenient)
+     * @throws IOException if the stream fails
+     */
+    public GPX read(InputStream in, String sourceName) throws IOException {
+        return readDetailed(in, sourceName).gpx();
+    }
+
+    /**
+     * @param file a GPX file
+     * @return the document and what had to be left out
+     * @throws GPXParseException as {@link #read(Path)}
+     * @throws IOException if the file cannot be read
+     */
+    public GPXReadResult readDetailed(Path file) throws IOException {
+        Objects.requireNonNull(file, "file");
+        String name = file.toString();
+        if (lenient) {
+            return readLenient(Files.readAllBytes(file), name);
+        }
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(file), BUFFER_SIZE)) {
+            return readStrict(in, name);
+        }
+    }
+
+    /**
+     * @param in GPX bytes, read to the end but not closed
+     * @param sourceName the name used in error messages, may be {@code null}
+     * @return the document and what had to be left out
+     * @throws GPXParseException as {@link #read(InputStream, String)}
+     * @throws IOException if the stream fails
+     */
+    public GPXReadResult readDetailed(InputStream in, String sourceName) throws IOException {
+        Objects.requireNonNull(in, "in");
+        if (lenient) {
+            return readLenient(in.readAllBytes(), sourceName);
+        }
+        return readStrict(in, sourceName);
+    }
+
+    private GPXReadResult readStrict(InputStream in, String source) throws IOException {
+        GpxParser parser = parse(in, source, true);
+        try {
+            parser.parse();
+        } catch (XMLStreamException e) {
+            throw toParseException(e, source);
+        }
+        return finish(parser, false);
+    }
+
+    private GPXReadResult readLenient(byte[] bytes, String source) throws IOException {
+        GpxParser parser = parse(new ByteArrayInputStream(bytes), source, true);
+        XMLStreamException failure;
+        try {
+            parser.parse();
+            return finish(parser, false);
+        } catch (XMLStreamException e) {
+            failure = e;
+        }
+        IOException first = toParseException(failure, source);
+        if (!parser.rootStarted || !(first instanceof GPXParseException)) {
+            throw first;
+        }
+        // an undeclared prefix is fatal to a namespace-aware parser: try again without namespaces
+        GpxParser plain = parse(new ByteArrayInputStream(bytes), source, false);
+        try {
+            plain.parse();
+            plain.warn(first.getMessage() + " (document re-read without namespace processing)");
+            return finish(plain, false);
+        } catch (XMLStreamException | GPXParseException e) {
+            // the XML itself is broken: keep what the first pass completed
+        }
+        parser.warn(first.getMessage() + " (reading stopped here)");
+        return finish(parser, true);
+    }
+
+    private GpxParser parse(InputStream in, String source, boolean namespaceAware) throws IOException {
+        XMLInputFactory factory = factory(namespaceAware);
+        try {
+            XMLStreamReader r = factory.createXMLStreamReader(in);
+            return new GpxParser(r, source, lenient, namespaceAware);
+        } catch (XMLStreamException e) {
+            throw toParseException(e, source);
+        }
+    }
+
+    private static GPXReadResult finish(GpxParser parser, boolean truncated) {
+        List<String> warnings = new ArrayList<>(parser.warnings);
+        for (GPXPath path : parser.gpx.getPaths()) {
+            path.computeArrays();
+        }
+        return new GPXReadResult(parser.gpx, parser.skippedPoints, truncated, warnings);
+    }
+
+    private static XMLInputFactory factory(boolean namespaceAware) {
+        XMLInputFactory f = XMLInputFactory.newDefaultFactory();
+        f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, namespaceAware);
+        f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
+        f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+        f.setProperty(XMLInputFactory.IS_COALESCING, false);
+        f.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
+        f.setProperty("http://www.oracle.com/xml/jaxp/properties/maxElementDepth", MAX_ELEMENT_DEPTH);
+        f.setXMLResolver((publicId, systemId, baseUri, namespace) -> {
+            throw new XMLStreamException("external entity refused: " + systemId);
+        });
+        return f;
+    }
+
+    private static IOException toParseException(XMLStreamException e, String source) {
+        Throwable nested = e.getNestedException() != null ? e.getNestedException() : e.getCause();
+        if (nested instanceof IOException && !(nested instanceof CharConversionException)) {
+            // a failing stream, not bad content
+            return (IOException) nested;
+        }
+        Location loc = e.getLocation();
+        String message = e.getMessage() == null ? e.toString() : e.getMessage();
+        int marker = message.indexOf("Message: ");
+        if (marker >= 0) {
+            message = message.substring(marker + "Message: ".length());
+        }
+        return new GPXParseException(
+                source,
+                loc == null ? -1 : loc.getLineNumber(),
+                loc == null ? -1 : loc.getColumnNumber(),
+                "malformed XML: " + message.strip(),
+                e);
+    }
+}
