@@ -1,0 +1,358 @@
+package io.github.glandais.gpx.io.fit;
+
+import com.garmin.fit.CoursePointMesg;
+import com.garmin.fit.DateTime;
+import com.garmin.fit.Decode;
+import com.garmin.fit.Event;
+import com.garmin.fit.EventMesg;
+import com.garmin.fit.EventType;
+import com.garmin.fit.File;
+import com.garmin.fit.FileIdMesg;
+import com.garmin.fit.Mesg;
+import com.garmin.fit.MesgListener;
+import com.garmin.fit.MesgNum;
+import com.garmin.fit.RecordMesg;
+import com.garmin.fit.SessionMesg;
+import com.garmin.fit.Sport;
+import com.garmin.fit.TimestampCorrelationMesg;
+import com.garmin.fit.plugins.HrToRecordMesgBroadcastPlugin;
+import java.io.ByteArrayInputStream;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * One FIT file of the input (one part of a chain), decoded by the Garmin SDK into plain values:
+ * the file type, course name, sessions, course points and the {@link FitRecords}. HR-only {@code hr}
+ * messages (heart-rate monitors that store beats and upload them after the activity) are merged
+ * into the records by the SDK's own {@link HrToRecordMesgBroadcastPlugin}.
+ */
+final class FitDecodedFile implements MesgListener {
+
+    /** A session: where it starts and its sport. */
+    record Session(long startFitS, String sport) {}
+
+    /** A course point: a named place of a course. */
+    record CoursePoint(String name, int latSc, int lonSc, long fitTime) {}
+
+    private final FitRecords records = new FitRecords();
+    private final List<Session> sessions = new ArrayList<>();
+    private final List<CoursePoint> coursePoints = new ArrayList<>();
+    private final HrToRecordMesgBroadcastPlugin hrPlugin = new HrToRecordMesgBroadcastPlugin();
+    private File fileType;
+    private String courseName;
+    private String courseSport;
+    private int hrMessageCount;
+    private int messageCount;
+    private long systemTimeOffsetS = Long.MIN_VALUE;
+    private boolean timerStopped;
+    private boolean newSegmentPending;
+    private int segment;
+
+    private FitDecodedFile() {}
+
+    /**
+     * Decodes one part of the input.
+     *
+     * @param data the whole input
+     * @param part the part to decode, as checked by {@link FitContainer}
+     * @param source the source name, for messages
+     * @param lenient when true, a decoding error keeps what was decoded before it and adds a warning
+     * @param messageBase the number of messages of the previous parts (for the message index)
+     * @param recordBase the number of records of the previous parts
+     * @param warnings receives lenient-mode problems
+     * @return the decoded file
+     * @throws FitFormatException when the SDK cannot decode the part (strict mode)
+     */
+    static FitDecodedFile decode(
+            byte[] data,
+            FitContainer.Part part,
+            String source,
+            boolean lenient,
+            int messageBase,
+            int recordBase,
+            List<String> warnings)
+            throws FitFormatException {
+        FitDecodedFile file = new FitDecodedFile();
+        PositionStream in = new PositionStream(data, part.offset(), part.end() - part.offset());
+        Decode decode = new Decode();
+        try {
+            decode.read(in, file);
+        } catch (RuntimeException e) {
+            long at = in.position();
+            String detail = sdkMessage(e);
+            if (!lenient) {
+                throw new FitFormatException(
+                        source,
+                        "cannot decode FIT data: " + detail,
+                        at,
+                        messageBase + file.messageCount,
+                        recordBase + file.records.size(),
+                        e);
+            }
+            // the container already reported a bad CRC or a truncation at the end of this part
+            boolean alreadyReported = (!part.complete() || !part.crcOk()) && at >= part.end() - 2;
+            if (!alreadyReported) {
+                warnings.add(String.format(
+                        Locale.ROOT,
+                        "decoding stopped at byte %d, message %d (after %d records): %s",
+                        at,
+                        messageBase + file.messageCount,
+                        recordBase + file.records.size(),
+                        detail));
+            }
+        }
+        try {
+            file.mergeHeartRates();
+        } catch (RuntimeException e) {
+            throw new FitFormatException(
+                    source,
+                    "cannot merge the hr messages into the records: " + sdkMessage(e),
+                    part.offset(),
+                    -1,
+                    recordBase + file.records.size(),
+                    e);
+        }
+        return file;
+    }
+
+    private static String sdkMessage(RuntimeException e) {
+        String m = e.getMessage();
+        if (m == null) {
+            return e.getClass().getSimpleName();
+        }
+        String prefix = "FIT decode error: ";
+        return m.startsWith(prefix) ? m.substring(prefix.length()) : m;
+    }
+
+    @Override
+    public void onMesg(Mesg mesg) {
+        messageCount++;
+        switch (mesg.getNum()) {
+            case MesgNum.RECORD:
+                onRecord(mesg);
+                break;
+            case MesgNum.FILE_ID:
+                if (fileType == null) {
+                    fileType = new FileIdMesg(mesg).getType();
+                }
+                hrPlugin.onIncomingMesg(mesg);
+                break;
+            case MesgNum.HR:
+                hrMessageCount++;
+                hrPlugin.onIncomingMesg(mesg);
+                break;
+            case MesgNum.EVENT:
+                onEvent(new EventMesg(mesg));
+                break;
+            case MesgNum.SESSION:
+                onSession(new SessionMesg(mesg));
+                break;
+            case MesgNum.COURSE:
+                onCourse(mesg);
+                break;
+            case MesgNum.COURSE_POINT:
+                onCoursePoint(new CoursePointMesg(mesg));
+                break;
+            case MesgNum.TIMESTAMP_CORRELATION:
+                onTimestampCorrelation(new TimestampCorrelationMesg(mesg));
+                break;
+            default:
+                break;
+        }
+    }
+
+    private void onRecord(Mesg m) {
+        int i = records.add();
+        Long ts = m.getFieldLongValue(RecordMesg.TimestampFieldNum);
+        if (ts != null) {
+            records.fitTime[i] = ts;
+        }
+        Integer lat = m.getFieldIntegerValue(RecordMesg.PositionLatFieldNum);
+        Integer lon = m.getFieldIntegerValue(RecordMesg.PositionLongFieldNum);
+        if (lat != null && lon != null) {
+            records.latSc[i] = lat;
+            records.lonSc[i] = lon;
+        }
+        records.eleM[i] = first(
+                m.getFieldDoubleValue(RecordMesg.EnhancedAltitudeFieldNum),
+                m.getFieldDoubleValue(RecordMesg.AltitudeFieldNum));
+        records.speedMs[i] = first(
+                m.getFieldDoubleValue(RecordMesg.EnhancedSpeedFieldNum),
+                m.getFieldDoubleValue(RecordMesg.SpeedFieldNum));
+        records.distM[i] = first(m.getFieldDoubleValue(RecordMesg.DistanceFieldNum), null);
+        records.hrBpm[i] = first(m.getFieldDoubleValue(RecordMesg.HeartRateFieldNum), null);
+        records.cadenceRpm[i] = first(m.getFieldDoubleValue(RecordMesg.CadenceFieldNum), null);
+        records.powerW[i] = first(m.getFieldDoubleValue(RecordMesg.PowerFieldNum), null);
+        records.temperatureC[i] = first(m.getFieldDoubleValue(RecordMesg.TemperatureFieldNum), null);
+        if (newSegmentPending) {
+            newSegmentPending = false;
+            if (i > 0) {
+                segment++;
+            }
+        }
+        records.segment[i] = segment;
+    }
+
+    private static double first(Double a, Double b) {
+        if (a != null && !a.isNaN()) {
+            return a;
+        }
+        return b == null ? Double.NaN : b;
+    }
+
+    private void onEvent(EventMesg e) {
+        if (e.getEvent() != Event.TIMER || e.getEventType() == null) {
+            return;
+        }
+        EventType t = e.getEventType();
+        if (t == EventType.START) {
+            if (timerStopped) {
+                newSegmentPending = true;
+            }
+            timerStopped = false;
+        } else if (t == EventType.STOP
+                || t == EventType.STOP_ALL
+                || t == EventType.STOP_DISABLE
+                || t == EventType.STOP_DISABLE_ALL) {
+            timerStopped = true;
+        }
+    }
+
+    private void onSession(SessionMesg s) {
+        DateTime start = s.getStartTime();
+        if (start == null) {
+            start = s.getTimestamp();
+        }
+        if (start != null) {
+            sessions.add(new Session(start.getTimestamp(), sportName(s.getSport())));
+        }
+    }
+
+    private void onCourse(Mesg mesg) {
+        com.garmin.fit.CourseMesg c = new com.garmin.fit.CourseMesg(mesg);
+        if (c.getName() != null && courseName == null) {
+            courseName = c.getName();
+        }
+        if (c.getSport() != null && courseSport == null) {
+            courseSport = sportName(c.getSport());
+        }
+    }
+
+    private void onCoursePoint(CoursePointMesg p) {
+        Integer lat = p.getPositionLat();
+        Integer lon = p.getPositionLong();
+        if (lat == null || lon == null) {
+            return;
+        }
+        DateTime t = p.getTimestamp();
+        coursePoints.add(new CoursePoint(p.getName(), lat, lon, t == null ? FitRecords.NO_TIME : t.getTimestamp()));
+    }
+
+    private void onTimestampCorrelation(TimestampCorrelationMesg m) {
+        DateTime utc = m.getTimestamp();
+        DateTime system = m.getSystemTimestamp();
+        if (utc != null && system != null && systemTimeOffsetS == Long.MIN_VALUE) {
+            systemTimeOffsetS = utc.getTimestamp() - system.getTimestamp();
+        }
+    }
+
+    static String sportName(Sport sport) {
+        return sport == null || sport == Sport.INVALID ? null : sport.name().toLowerCase(Locale.ROOT);
+    }
+
+    /** Runs the SDK's HR merge on the timed records when the file has {@code hr} messages. */
+    private void mergeHeartRates() {
+        if (hrMessageCount == 0) {
+            return;
+        }
+        int n = records.size();
+        List<Mesg> timed = new ArrayList<>(n);
+        int[] index = new int[n];
+        for (int i = 0; i < n; i++) {
+            long t = records.fitTime[i];
+            if (t != FitRecords.NO_TIME) {
+                RecordMesg r = new RecordMesg();
+                r.setTimestamp(new DateTime(t));
+                index[timed.size()] = i;
+                timed.add(r);
+            }
+        }
+        hrPlugin.onBroadcast(timed);
+        for (int k = 0; k < timed.size(); k++) {
+            Short hr = new RecordMesg(timed.get(k)).getHeartRate();
+            if (hr != null) {
+                records.hrBpm[index[k]] = hr;
+            }
+        }
+    }
+
+    /**
+     * @param fitTime a raw record timestamp
+     * @return seconds since the Unix epoch, or {@code NaN} when missing or device-relative without
+     *     a timestamp correlation to convert it
+     */
+    double unixSeconds(long fitTime) {
+        if (fitTime == FitRecords.NO_TIME) {
+            return Double.NaN;
+        }
+        if (fitTime >= FitUnits.MIN_UTC_FIT_S) {
+            return FitUnits.fitToUnixSeconds(fitTime);
+        }
+        if (systemTimeOffsetS != Long.MIN_VALUE) {
+            return FitUnits.fitToUnixSeconds(fitTime + systemTimeOffsetS);
+        }
+        return Double.NaN;
+    }
+
+    /** @return the record columns */
+    FitRecords records() {
+        return records;
+    }
+
+    /** @return the sessions in file order (each with a start time) */
+    List<Session> sessions() {
+        return sessions;
+    }
+
+    /** @return the course points */
+    List<CoursePoint> coursePoints() {
+        return coursePoints;
+    }
+
+    /** @return the file_id type, {@code null} when absent */
+    File fileType() {
+        return fileType;
+    }
+
+    /** @return the course name, {@code null} when absent */
+    String courseName() {
+        return courseName;
+    }
+
+    /** @return the course sport in lower case, {@code null} when absent */
+    String courseSport() {
+        return courseSport;
+    }
+
+    /** @return how many {@code hr} messages the file has */
+    int hrMessageCount() {
+        return hrMessageCount;
+    }
+
+    /** @return how many messages were decoded */
+    int messageCount() {
+        return messageCount;
+    }
+
+    /** A byte array stream that tells how far the decoder has read. */
+    private static final class PositionStream extends ByteArrayInputStream {
+        PositionStream(byte[] buf, int offset, int length) {
+            super(buf, offset, length);
+        }
+
+        long position() {
+            return pos;
+        }
+    }
+}

@@ -1,0 +1,272 @@
+package io.github.glandais.gpx.io.fit;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.PathType;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * Reads FIT activity and course files (and any FIT file with {@code record} messages) into a {@link
+ * GPX}, with the Garmin FIT SDK.
+ *
+ * <p>What is read, per {@code record}: position (semicircles → degrees), altitude ({@code
+ * enhanced_altitude} preferred over {@code altitude}), time (UTC; whole seconds), speed ({@code
+ * enhanced_speed} preferred), heart rate, cadence, power and temperature. The file's distance is not
+ * kept: {@link GPXPath#computeArrays()} recomputes it from the positions. Missing values stay
+ * missing ({@code NaN}), never 0.
+ *
+ * <p>Decisions:
+ *
+ * <ul>
+ *   <li><b>Paths.</b> One {@link GPXPath} (type {@link PathType#TRACK}) per FIT file, and per
+ *       session when a file has several (multisport: records are assigned to the session whose
+ *       start time is the latest one not after theirs). Chained FIT files (several FIT files
+ *       concatenated in one input) are read one after the other; a file without records (settings,
+ *       monitoring, workout) gives no path. The path's activity type is the session's (or course's)
+ *       sport in lower case, e.g. {@code "cycling"}; its name is the course name for courses.
+ *   <li><b>Segments.</b> A timer start that follows a timer stop starts a new segment (as
+ *       GPSBabel does), so pauses survive a FIT → GPX conversion as {@code <trkseg>}s.
+ *   <li><b>Records without position</b>: see {@link PositionlessRecords}; skipped and counted by
+ *       default ({@link FitReadResult}).
+ *   <li><b>HR-only messages.</b> {@code hr} messages (heart rate stored by the strap and sent after
+ *       the activity) are merged into the records by timestamp with the SDK's own {@code
+ *       HrToRecordMesgBroadcastPlugin}: each record gets the rounded mean of the beats between the
+ *       previous record and itself, replacing the record's own value (as the SDK does).
+ *   <li><b>Device time.</b> Timestamps below 0x10000000 are device-relative; they are converted with
+ *       the file's {@code timestamp_correlation} message when there is one, and otherwise left
+ *       missing (never a 1990 date).
+ *   <li><b>Course points</b> become {@link GPXWaypoint}s.
+ * </ul>
+ *
+ * <p>Errors: an input that is empty, not FIT, has a bad header or header CRC, is truncated, has a
+ * bad file CRC, or that the SDK cannot decode raises a {@link FitFormatException} naming the source
+ * and the byte offset (and the message index once decoding has started). The {@linkplain #lenient()
+ * lenient} reader instead keeps everything decoded before the problem and reports it in {@link
+ * FitReadResult#warnings()} (like GPSBabel's {@code recoverymode}); an input whose first header is
+ * not FIT still fails.
+ *
+ * <p>Instances are immutable and thread-safe.
+ *
+ * <pre>{@code
+ * GPX gpx = new FitFileReader().read(Path.of("ride.fit"));
+ * FitReadResult r = FitFileReader.lenient().readWithReport(Path.of("broken.fit"));
+ * }</pre>
+ */
+public final class FitFileReader {
+
+    private final boolean lenient;
+    private final PositionlessRecords positionless;
+
+    /** A strict reader that skips records without position. */
+    public FitFileReader() {
+        this(false, PositionlessRecords.SKIP);
+    }
+
+    private FitFileReader(boolean lenient, PositionlessRecords positionless) {
+        this.lenient = lenient;
+        this.positionless = Objects.requireNonNull(positionless, "positionless");
+    }
+
+    /** @return a lenient reader: keeps what could be decoded before a truncation or corruption */
+    public static FitFileReader lenient() {
+        return new FitFileReader(true, PositionlessRecords.SKIP);
+    }
+
+    /**
+     * @param policy what to do with records that have no position
+     * @return a reader like this one with that policy
+     */
+    public FitFileReader withPositionlessRecords(PositionlessRecords policy) {
+        return new FitFileReader(lenient, policy);
+    }
+
+    /** @return whether this reader is lenient */
+    public boolean isLenient() {
+        return lenient;
+    }
+
+    /** @return the policy for records without position */
+    public PositionlessRecords getPositionlessRecords() {
+        return positionless;
+    }
+
+    /**
+     * @param file a FIT file
+     * @return its content
+     * @throws FitFormatException when the file is not a readable FIT file (strict mode)
+     * @throws IOException when it cannot be read
+     */
+    public GPX read(Path file) throws IOException {
+        return readWithReport(file).gpx();
+    }
+
+    /**
+     * @param in a FIT stream, read to its end (not closed)
+     * @param sourceName the name used in error messages
+     * @return its content
+     * @throws FitFormatException when the stream is not readable FIT (strict mode)
+     * @throws IOException when it cannot be read
+     */
+    public GPX read(InputStream in, String sourceName) throws IOException {
+        return readWithReport(in, sourceName).gpx();
+    }
+
+    /**
+     * @param file a FIT file
+     * @return its content with counts and warnings
+     * @throws FitFormatException when the file is not a readable FIT file (strict mode)
+     * @throws IOException when it cannot be read
+     */
+    public FitReadResult readWithReport(Path file) throws IOException {
+        return readWithReport(Files.readAllBytes(file), file.toString());
+    }
+
+    /**
+     * @param in a FIT stream, read to its end (not closed)
+     * @param sourceName the name used in error messages
+     * @return its content with counts and warnings
+     * @throws FitFormatException when the stream is not readable FIT (strict mode)
+     * @throws IOException when it cannot be read
+     */
+    public FitReadResult readWithReport(InputStream in, String sourceName) throws IOException {
+        return readWithReport(in.readAllBytes(), sourceName);
+    }
+
+    private FitReadResult readWithReport(byte[] data, String sourceName) throws FitFormatException {
+        List<String> warnings = new ArrayList<>();
+        List<FitDecodedFile> files = decode(data, sourceName, warnings);
+        GPX gpx = new GPX();
+        int recordCount = 0;
+        int[] counts = new int[2]; // without position, skipped
+        int hr = 0;
+        for (FitDecodedFile f : files) {
+            recordCount += f.records().size();
+            hr += f.hrMessageCount();
+            if (gpx.getName() == null && f.courseName() != null) {
+                gpx.setName(f.courseName());
+            }
+            toPaths(f, gpx.getPaths(), counts);
+            for (FitDecodedFile.CoursePoint cp : f.coursePoints()) {
+                double lat = FitUnits.semicirclesToDeg(cp.latSc());
+                double lon = FitUnits.semicirclesToDeg(cp.lonSc());
+                if (lat >= -90 && lat <= 90 && lon >= -180 && lon <= 180) {
+                    double t = f.unixSeconds(cp.fitTime());
+                    Instant time = Double.isNaN(t) ? null : GPXPath.toInstant(t);
+                    gpx.getWaypoints().add(new GPXWaypoint(cp.name(), lat, lon, Double.NaN, time, null, null));
+                }
+            }
+        }
+        return new FitReadResult(gpx, recordCount, counts[0], counts[1], hr, warnings);
+    }
+
+    /** Checks the container and decodes every chained file (package access for tests). */
+    List<FitDecodedFile> decode(byte[] data, String sourceName, List<String> warnings) throws FitFormatException {
+        List<FitContainer.Part> parts = FitContainer.split(data, sourceName, lenient, warnings);
+        List<FitDecodedFile> files = new ArrayList<>(parts.size());
+        int messages = 0;
+        int records = 0;
+        for (FitContainer.Part part : parts) {
+            FitDecodedFile f = FitDecodedFile.decode(data, part, sourceName, lenient, messages, records, warnings);
+            messages += f.messageCount();
+            records += f.records().size();
+            files.add(f);
+        }
+        return files;
+    }
+
+    private void toPaths(FitDecodedFile f, List<GPXPath> out, int[] counts) {
+        FitRecords r = f.records();
+        int n = r.size();
+        if (n == 0) {
+            return;
+        }
+        List<FitDecodedFile.Session> sessions = new ArrayList<>(f.sessions());
+        sessions.sort((a, b) -> Long.compare(a.startFitS(), b.startFitS()));
+        int[] sessionOf = new int[n];
+        if (sessions.size() > 1) {
+            int s = 0;
+            for (int i = 0; i < n; i++) {
+                long t = r.fitTime[i];
+                if (t != FitRecords.NO_TIME) {
+                    while (s + 1 < sessions.size() && t >= sessions.get(s + 1).startFitS()) {
+                        s++;
+                    }
+                }
+                sessionOf[i] = s;
+            }
+        }
+        int from = 0;
+        for (int i = 1; i <= n; i++) {
+            if (i == n || sessionOf[i] != sessionOf[from]) {
+                String sport = !sessions.isEmpty()
+                        ? sessions.get(Math.min(sessionOf[from], sessions.size() - 1)).sport()
+                        : f.courseSport();
+                GPXPath path = toPath(f, from, i, sport, counts);
+                if (path != null) {
+                    out.add(path);
+                }
+                from = i;
+            }
+        }
+    }
+
+    private GPXPath toPath(FitDecodedFile f, int from, int to, String sport, int[] counts) {
+        FitRecords r = f.records();
+        int firstFix = -1;
+        for (int i = from; i < to; i++) {
+            if (r.hasPosition(i)) {
+                firstFix = i;
+                break;
+            }
+        }
+        GPXPath path = new GPXPath(f.courseName(), PathType.TRACK);
+        path.setActivityType(sport);
+        int heldLat = firstFix < 0 ? 0 : r.latSc[firstFix];
+        int heldLon = firstFix < 0 ? 0 : r.lonSc[firstFix];
+        int segmentBase = -1;
+        for (int i = from; i < to; i++) {
+            boolean has = r.hasPosition(i);
+            if (!has) {
+                counts[0]++;
+                if (positionless == PositionlessRecords.SKIP || firstFix < 0) {
+                    counts[1]++;
+                    continue;
+                }
+            } else {
+                heldLat = r.latSc[i];
+                heldLon = r.lonSc[i];
+            }
+            int k = path.addPoint(FitUnits.semicirclesToDeg(heldLat), FitUnits.semicirclesToDeg(heldLon));
+            if (segmentBase < 0) {
+                segmentBase = r.segment[i];
+            }
+            path.setSegment(k, r.segment[i] - segmentBase);
+            path.set(PropertyKeys.time, k, f.unixSeconds(r.fitTime[i]));
+            path.set(PropertyKeys.ele, k, r.eleM[i]);
+            path.set(PropertyKeys.speed, k, r.speedMs[i]);
+            path.set(PropertyKeys.heartRate, k, r.hrBpm[i]);
+            path.set(PropertyKeys.cadence, k, r.cadenceRpm[i]);
+            path.set(PropertyKeys.power, k, r.powerW[i]);
+            path.set(PropertyKeys.temperature, k, r.temperatureC[i]);
+        }
+        if (path.isEmpty()) {
+            return null;
+        }
+        path.computeArrays();
+        return path;
+    }
+
+    @Override
+    public String toString() {
+        return "FitFileReader{lenient=" + lenient + ", positionless=" + positionless + '}';
+    }
+}

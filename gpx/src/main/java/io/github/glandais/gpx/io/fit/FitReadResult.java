@@ -1,0 +1,41 @@
+package io.github.glandais.gpx.io.fit;
+
+import io.github.glandais.gpx.data.GPX;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * What {@link FitFileReader#readWithReport} read, with the counts a caller may want to report.
+ *
+ * @param gpx the document (never {@code null}; no path when the input has no usable record)
+ * @param recordCount the number of {@code record} messages decoded, over every chained file
+ * @param recordsWithoutPosition how many of them had no valid position
+ * @param skippedRecords how many records did not become a point (positionless records under {@link
+ *     PositionlessRecords#SKIP}, and those of paths without any position)
+ * @param hrMessageCount the number of {@code hr} messages merged into the records
+ * @param warnings problems skipped in lenient mode (empty in strict mode), each with its byte offset
+ */
+public record FitReadResult(
+        GPX gpx,
+        int recordCount,
+        int recordsWithoutPosition,
+        int skippedRecords,
+        int hrMessageCount,
+        List<String> warnings) {
+
+    /** Validates the counts and copies the warnings. */
+    public FitReadResult {
+        Objects.requireNonNull(gpx, "gpx");
+        if (recordCount < 0 || recordsWithoutPosition < 0 || skippedRecords < 0 || hrMessageCount < 0) {
+            throw new IllegalArgumentException("counts must be >= 0, got records=" + recordCount
+                    + ", withoutPosition=" + recordsWithoutPosition + ", skipped=" + skippedRecords + ", hr="
+                    + hrMessageCount);
+        }
+        warnings = List.copyOf(warnings);
+    }
+
+    /** @return the number of points read, over all paths */
+    public long pointCount() {
+        return gpx.getPointCount();
+    }
+}
