@@ -1,0 +1,373 @@
+package io.github.glandais.gpx.io.fit;
+
+import static io.github.glandais.gpx.io.fit.FitTestSupport.START_S;
+import static io.github.glandais.gpx.io.fit.FitTestSupport.assertTimestampsAscending;
+import static io.github.glandais.gpx.io.fit.FitTestSupport.decodeChecked;
+import static io.github.glandais.gpx.io.fit.FitTestSupport.records;
+import static io.github.glandais.gpx.io.fit.FitTestSupport.ride;
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.garmin.fit.ActivityMesg;
+import com.garmin.fit.CourseMesg;
+import com.garmin.fit.DeviceInfoMesg;
+import com.garmin.fit.Event;
+import com.garmin.fit.EventMesg;
+import com.garmin.fit.EventType;
+import com.garmin.fit.File;
+import com.garmin.fit.FileIdMesg;
+import com.garmin.fit.LapMesg;
+import com.garmin.fit.Mesg;
+import com.garmin.fit.MesgNum;
+import com.garmin.fit.RecordMesg;
+import com.garmin.fit.SessionMesg;
+import com.garmin.fit.Sport;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PathType;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.io.ByteArrayOutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Clock;
+import java.time.Instant;
+import java.time.ZoneOffset;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class FitFileWriterTest {
+
+    private final FitFileWriter writer = new FitFileWriter();
+
+    @Test
+    void activityHasGarminsMessageOrderAndAscendingTimestamps() {
+        GPXPath path = ride(200);
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY));
+        List<String> order = new ArrayList<>();
+        for (Mesg x : m) {
+            String name = x.getName();
+            if (order.isEmpty() || !order.get(order.size() - 1).equals(name)) {
+                order.add(name);
+            }
+        }
+        // the pause between the two segments is a stop/start pair between the records
+        assertEquals(
+                List.of("file_id", "device_info", "event", "record", "event", "record", "event", "lap", "session", "activity"),
+                order);
+        assertEquals(File.ACTIVITY, new FileIdMesg(m.get(0)).getType());
+        assertTimestampsAscending(m);
+        assertEquals(200, records(m).size());
+        DeviceInfoMesg device = new DeviceInfoMesg(m.get(1));
+        assertEquals((short) 0, device.getDeviceIndex());
+        assertEquals(FitFileWriter.PRODUCT_NAME, device.getProductName());
+        List<EventMesg> events = new ArrayList<>();
+        for (Mesg x : m) {
+            if (x.getNum() == MesgNum.EVENT) {
+                events.add(new EventMesg(x));
+            }
+        }
+        assertEquals(4, events.size());
+        assertEquals(EventType.START, events.get(0).getEventType());
+        assertEquals(EventType.STOP_ALL, events.get(1).getEventType());
+        assertEquals(EventType.START, events.get(2).getEventType());
+        assertEquals(EventType.STOP_ALL, events.get(3).getEventType());
+        for (EventMesg e : events) {
+            assertEquals(Event.TIMER, e.getEvent());
+        }
+    }
+
+    @Test
+    void activitySummariesMatchThePath() {
+        GPXPath path = ride(200);
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY));
+        SessionMesg session = null;
+        LapMesg lap = null;
+        ActivityMesg activity = null;
+        for (Mesg x : m) {
+            if (x.getNum() == MesgNum.SESSION) {
+                session = new SessionMesg(x);
+            } else if (x.getNum() == MesgNum.LAP) {
+                lap = new LapMesg(x);
+            } else if (x.getNum() == MesgNum.ACTIVITY) {
+                activity = new ActivityMesg(x);
+            }
+        }
+        assertNotNull(session);
+        assertNotNull(lap);
+        assertNotNull(activity);
+        // 200 points: 0..99 at t0+i, 100..199 at t0+i+60 -> elapsed 259 s, timer 99 + 99 s
+        assertEquals(259f, session.getTotalElapsedTime(), 1e-3);
+        assertEquals(198f, session.getTotalTimerTime(), 1e-3);
+        assertEquals(198f, activity.getTotalTimerTime(), 1e-3);
+        assertEquals(1, activity.getNumSessions());
+        assertEquals(path.getTotalDistanceM(), session.getTotalDistance(), 0.01);
+        assertEquals(path.getTotalDistanceM() / 198, session.getEnhancedAvgSpeed(), 1e-3);
+        assertEquals(Sport.CYCLING, session.getSport());
+        assertEquals(0, session.getFirstLapIndex());
+        assertEquals(1, session.getNumLaps());
+        assertEquals((long) (START_S - FitUnits.FIT_EPOCH_UNIX_S), session.getStartTime().getTimestamp());
+        double hrSum = 0;
+        int hrN = 0;
+        double hrMax = 0;
+        double pSum = 0;
+        int pN = 0;
+        double up = 0;
+        double[] ele = path.values(PropertyKeys.ele);
+        for (int i = 0; i < path.size(); i++) {
+            double hr = path.get(PropertyKeys.heartRate, i);
+            if (!Double.isNaN(hr)) {
+                hrSum += hr;
+                hrN++;
+                hrMax = Math.max(hrMax, hr);
+            }
+            double p = path.get(PropertyKeys.power, i);
+            if (!Double.isNaN(p)) {
+                pSum += p;
+                pN++;
+            }
+            if (i > 0 && ele[i] > ele[i - 1]) {
+                up += ele[i] - ele[i - 1];
+            }
+        }
+        assertEquals(Math.round(hrSum / hrN), (long) session.getAvgHeartRate());
+        assertEquals((long) hrMax, (long) session.getMaxHeartRate());
+        assertEquals(Math.round(pSum / pN), (long) session.getAvgPower());
+        assertEquals(Math.round(up), (long) session.getTotalAscent());
+        assertEquals(session.getTotalTimerTime(), lap.getTotalTimerTime(), 1e-3);
+        assertEquals(session.getTotalDistance(), lap.getTotalDistance(), 1e-3);
+    }
+
+    @Test
+    void recordsCarryEveryValueAndMissingOnesAreAbsentNotZero() {
+        GPXPath path = ride(50);
+        List<RecordMesg> r = records(decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY)));
+        assertEquals(50, r.size());
+        for (int i = 0; i < 50; i++) {
+            RecordMesg rec = r.get(i);
+            assertEquals(
+                    Math.round(path.get(PropertyKeys.time, i)) - FitUnits.FIT_EPOCH_UNIX_S,
+                    rec.getTimestamp().getTimestamp());
+            assertEquals(path.get(PropertyKeys.lat, i), FitUnits.semicirclesToDeg(rec.getPositionLat()), 5e-8);
+            assertEquals(path.get(PropertyKeys.lon, i), FitUnits.semicirclesToDeg(rec.getPositionLong()), 5e-8);
+            assertEquals(path.get(PropertyKeys.ele, i), rec.getEnhancedAltitude(), 0.1 + 1e-4);
+            assertEquals(path.get(PropertyKeys.ele, i), rec.getAltitude(), 0.1 + 1e-4);
+            assertEquals(path.get(PropertyKeys.dist, i), rec.getDistance(), 0.005 + 1e-4);
+            assertEquals(path.get(PropertyKeys.speed, i), rec.getEnhancedSpeed(), 0.0005 + 1e-5);
+            assertEquals(path.get(PropertyKeys.cadence, i), (double) rec.getCadence());
+            assertEquals(path.get(PropertyKeys.temperature, i), (double) rec.getTemperature());
+            if (i % 10 == 3) {
+                assertNull(rec.getHeartRate(), "point " + i + " has no hr");
+            } else {
+                assertEquals(path.get(PropertyKeys.heartRate, i), (double) rec.getHeartRate());
+            }
+            if (i % 7 == 2) {
+                assertNull(rec.getPower(), "point " + i + " has no power");
+            } else {
+                assertEquals(path.get(PropertyKeys.power, i), (double) rec.getPower());
+            }
+        }
+    }
+
+    @Test
+    void columnsAbsentFromThePathAreAbsentFromTheRecords() {
+        GPXPath path = new GPXPath("bare", PathType.TRACK);
+        for (int i = 0; i < 5; i++) {
+            int k = path.addPoint(10 + i * 1e-4, 20);
+            path.set(PropertyKeys.time, k, START_S + i);
+        }
+        List<RecordMesg> r = records(decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY)));
+        for (RecordMesg rec : r) {
+            assertNull(rec.getHeartRate());
+            assertNull(rec.getCadence());
+            assertNull(rec.getPower());
+            assertNull(rec.getTemperature());
+            assertNull(rec.getEnhancedAltitude());
+            assertNull(rec.getAltitude());
+            assertNotNull(rec.getDistance(), "distance is computed when the path has none");
+        }
+        assertEquals(0.0, r.get(0).getDistance(), 1e-9);
+        assertTrue(r.get(4).getDistance() > 40);
+    }
+
+    @Test
+    void courseHasCourseMessagesInOrder() {
+        GPXPath path = ride(100);
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.COURSE));
+        List<String> order = new ArrayList<>();
+        for (Mesg x : m) {
+            String name = x.getName();
+            if (order.isEmpty() || !order.get(order.size() - 1).equals(name)) {
+                order.add(name);
+            }
+        }
+        assertEquals(List.of("file_id", "course", "lap", "event", "record", "event", "record", "event"), order);
+        assertEquals(File.COURSE, new FileIdMesg(m.get(0)).getType());
+        CourseMesg course = new CourseMesg(m.get(1));
+        assertEquals("Test ride", course.getName());
+        assertEquals(Sport.CYCLING, course.getSport());
+        LapMesg lap = new LapMesg(m.get(2));
+        assertEquals(path.getTotalDistanceM(), lap.getTotalDistance(), 0.01);
+        assertEquals(path.get(PropertyKeys.lat, 99), FitUnits.semicirclesToDeg(lap.getEndPositionLat()), 1e-7);
+        assertTimestampsAscending(m);
+        assertEquals(100, records(m).size());
+    }
+
+    @Test
+    void untimedCourseHasNoTimestampAndUsesTheClockForCreation() {
+        GPXPath path = new GPXPath(null, PathType.ROUTE);
+        for (int i = 0; i < 10; i++) {
+            int k = path.addPoint(45 + i * 1e-4, 6);
+            path.set(PropertyKeys.ele, k, 200 + i);
+        }
+        Instant now = Instant.parse("2025-01-02T03:04:05Z");
+        FitFileWriter w = new FitFileWriter(Clock.fixed(now, ZoneOffset.UTC));
+        List<Mesg> m = decodeChecked(w.toBytes(path, FitFileType.COURSE));
+        List<String> names = new ArrayList<>();
+        for (Mesg x : m) {
+            names.add(x.getName());
+            if (x.getNum() != MesgNum.FILE_ID) {
+                assertNull(x.getFieldLongValue(253), x.getName() + " must have no timestamp");
+            }
+        }
+        assertFalse(names.contains("event"), "no timer events without times");
+        assertEquals(10, records(m).size());
+        assertEquals(now, new FileIdMesg(m.get(0)).getTimeCreated().getInstant());
+        assertEquals("Course", new CourseMesg(m.get(1)).getName());
+    }
+
+    @Test
+    void activityWithoutTimeIsRefusedNamingThePoint() {
+        GPXPath path = ride(20);
+        path.set(PropertyKeys.time, 7, Double.NaN);
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.ACTIVITY));
+        assertTrue(e.getMessage().contains("point 7"), e.getMessage());
+        assertTrue(e.getMessage().contains("time"), e.getMessage());
+        // a course accepts it: that record simply has no timestamp
+        List<RecordMesg> r = records(decodeChecked(writer.toBytes(path, FitFileType.COURSE)));
+        assertNull(r.get(7).getTimestamp());
+        assertNotNull(r.get(8).getTimestamp());
+    }
+
+    @Test
+    void timesGoingBackwardsAreRefused() {
+        GPXPath path = ride(20);
+        path.set(PropertyKeys.time, 5, START_S - 100);
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.COURSE));
+        assertTrue(e.getMessage().contains("point 5") && e.getMessage().contains("ascending"), e.getMessage());
+    }
+
+    @Test
+    void subSecondPointsRoundToNonDecreasingSeconds() {
+        GPXPath path = new GPXPath("fast", PathType.TRACK);
+        for (int i = 0; i < 8; i++) {
+            int k = path.addPoint(45 + i * 1e-5, 6);
+            path.set(PropertyKeys.time, k, START_S + i * 0.25);
+        }
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY));
+        assertTimestampsAscending(m);
+        List<RecordMesg> r = records(m);
+        long t0 = (long) START_S - FitUnits.FIT_EPOCH_UNIX_S;
+        long[] expected = {t0, t0, t0 + 1, t0 + 1, t0 + 1, t0 + 1, t0 + 2, t0 + 2}; // nearest second, halves up
+        long[] actual = new long[8];
+        for (int i = 0; i < 8; i++) {
+            actual[i] = r.get(i).getTimestamp().getTimestamp();
+        }
+        assertArrayEquals(expected, actual);
+    }
+
+    @Test
+    void timesFitCannotRepresentAreRefused() {
+        GPXPath path = ride(3);
+        path.set(PropertyKeys.time, 0, -2_208_988_800.0); // 1900
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.ACTIVITY));
+        assertTrue(e.getMessage().contains("point 0") && e.getMessage().contains("1998"), e.getMessage());
+    }
+
+    @Test
+    void emptyPathIsRefused() {
+        GPXPath path = new GPXPath("empty", PathType.TRACK);
+        assertThrows(IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.COURSE));
+        assertThrows(IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.ACTIVITY));
+    }
+
+    @Test
+    void singlePointActivityIsValid() {
+        GPXPath path = ride(1);
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY));
+        assertEquals(1, records(m).size());
+        assertTimestampsAscending(m);
+    }
+
+    @Test
+    void outOfRangeValuesAreClampedToTheFitField() {
+        GPXPath path = ride(3);
+        path.set(PropertyKeys.power, 0, -20);
+        path.set(PropertyKeys.heartRate, 1, 400);
+        path.set(PropertyKeys.temperature, 2, -300);
+        List<RecordMesg> r = records(decodeChecked(writer.toBytes(path, FitFileType.ACTIVITY)));
+        assertEquals(0, r.get(0).getPower());
+        assertEquals((short) 254, r.get(1).getHeartRate());
+        assertEquals((byte) -127, r.get(2).getTemperature());
+    }
+
+    @Test
+    void longNamesAreTruncatedToWhatFitCanHold() {
+        GPXPath path = ride(3);
+        path.setName("é".repeat(300));
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.COURSE));
+        String name = new CourseMesg(m.get(1)).getName();
+        assertEquals("é".repeat(126), name);
+    }
+
+    @Test
+    void sportFollowsTheActivityType() {
+        assertEquals(Sport.RUNNING, FitFileWriter.sport("running"));
+        assertEquals(Sport.RUNNING, FitFileWriter.sport("Run"));
+        assertEquals(Sport.CYCLING, FitFileWriter.sport("Ride"));
+        assertEquals(Sport.CYCLING, FitFileWriter.sport("1"));
+        assertEquals(Sport.CYCLING, FitFileWriter.sport(null));
+        assertEquals(Sport.E_BIKING, FitFileWriter.sport("e-biking"));
+    }
+
+    @Test
+    void writesToFilesAtomicallyAndToStreams(@TempDir Path dir) throws Exception {
+        GPXPath path = ride(30);
+        Path file = dir.resolve("ride.fit");
+        Files.write(file, new byte[] {1, 2, 3});
+        writer.writeActivity(path, file);
+        byte[] onDisk = Files.readAllBytes(file);
+        assertArrayEquals(writer.toBytes(path, FitFileType.ACTIVITY), onDisk, "same bytes for the same path");
+        Path course = dir.resolve("course.fit");
+        writer.writeCourse(path, course);
+        assertEquals(30, records(decodeChecked(Files.readAllBytes(course))).size());
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        writer.write(path, out, FitFileType.COURSE);
+        assertArrayEquals(Files.readAllBytes(course), out.toByteArray());
+        try (Stream<Path> s = Files.list(dir)) {
+            assertEquals(2, s.count(), "no temporary file left");
+        }
+    }
+
+    @Test
+    void failedWriteLeavesTheTargetUntouched(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("ride.fit");
+        Files.write(file, new byte[] {1, 2, 3});
+        GPXPath untimed = new GPXPath("x", PathType.TRACK);
+        untimed.addPoint(1, 2);
+        assertThrows(IllegalArgumentException.class, () -> writer.writeActivity(untimed, file));
+        assertArrayEquals(new byte[] {1, 2, 3}, Files.readAllBytes(file));
+        try (Stream<Path> s = Files.list(dir)) {
+            assertEquals(1, s.count());
+        }
+    }
+}
