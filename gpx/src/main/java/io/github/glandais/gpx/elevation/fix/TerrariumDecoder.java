@@ -1,0 +1,177 @@
+package io.github.glandais.gpx.elevation.fix;
+
+import com.twelvemonkeys.imageio.plugins.webp.WebPImageReaderSpi;
+import java.awt.image.BufferedImage;
+import java.awt.image.ColorModel;
+import java.awt.image.ComponentColorModel;
+import java.awt.image.DataBuffer;
+import java.awt.image.DataBufferInt;
+import java.awt.image.DirectColorModel;
+import java.awt.image.IndexColorModel;
+import java.awt.image.Raster;
+import java.awt.image.SinglePixelPackedSampleModel;
+import java.io.IOException;
+import java.util.Iterator;
+import java.util.Locale;
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.spi.ImageReaderSpi;
+import javax.imageio.stream.ImageInputStream;
+
+/**
+ * Decodes a Terrarium tile (lossless WebP, or PNG) into elevations: {@code R·256 + G + B/256 −
+ * 32768} metres per pixel, row-major. The format is recognised from the bytes, not from the URL:
+ * WebP ({@code RIFF....WEBP}) goes to the TwelveMonkeys reader, PNG to the JDK's. Images are read
+ * in place from the byte array, so decoding never writes ImageIO cache files.
+ *
+ * <p>Every Terrarium value is a multiple of 1/256 m below 2<sup>15</sup> in magnitude, which a
+ * {@code float} (24-bit significand) holds exactly.
+ */
+final class TerrariumDecoder {
+
+    private static final ImageReaderSpi WEBP = new WebPImageReaderSpi();
+
+    private TerrariumDecoder() {}
+
+    /**
+     * @param bytes an encoded image
+     * @param tileSize the expected width and height, pixels
+     * @return {@code tileSize²} elevations in metres, row-major (index {@code row * tileSize + col})
+     * @throws IOException when the bytes are not a WebP or PNG image, cannot be decoded, have another
+     *     size, or a pixel format without 8-bit red, green and blue
+     */
+    static float[] decode(byte[] bytes, int tileSize) throws IOException {
+        BufferedImage image = read(bytes);
+        if (image.getWidth() != tileSize || image.getHeight() != tileSize) {
+            throw new IOException("tile is " + image.getWidth() + "×" + image.getHeight() + " px, expected "
+                    + tileSize + "×" + tileSize);
+        }
+        return elevations(image);
+    }
+
+    static BufferedImage read(byte[] bytes) throws IOException {
+        ImageReader reader;
+        if (isWebP(bytes)) {
+            reader = WEBP.createReaderInstance();
+        } else if (isPng(bytes)) {
+            Iterator<ImageReader> it = ImageIO.getImageReadersByFormatName("png");
+            if (!it.hasNext()) {
+                throw new IOException("no PNG reader available");
+            }
+            reader = it.next();
+        } else {
+            throw new IOException("not a WebP or PNG image (" + bytes.length + " bytes, starting with "
+                    + hexPrefix(bytes) + ")");
+        }
+        try (ImageInputStream in = new ByteArrayImageInputStream(bytes)) {
+            reader.setInput(in, true, true);
+            BufferedImage image = reader.read(0);
+            if (image == null) {
+                throw new IOException("image decoder returned no image");
+            }
+            return image;
+        } catch (IOException e) {
+            throw new IOException("undecodable image (" + bytes.length + " bytes): " + HttpTileFetcher.describe(e), e);
+        } catch (RuntimeException e) {
+            // decoders signal some corrupt streams with unchecked exceptions (IndexOutOfBounds, ...)
+            throw new IOException("undecodable image (" + bytes.length + " bytes): " + HttpTileFetcher.describe(e), e);
+        } finally {
+            reader.dispose();
+        }
+    }
+
+    static float[] elevations(BufferedImage image) throws IOException {
+        int w = image.getWidth();
+        int h = image.getHeight();
+        float[] out = new float[w * h];
+        Raster raster = image.getRaster();
+        ColorModel cm = image.getColorModel();
+        DataBuffer db = raster.getDataBuffer();
+        if (cm instanceof DirectColorModel
+                && db instanceof DataBufferInt
+                && raster.getSampleModel() instanceof SinglePixelPackedSampleModel
+                && ((DirectColorModel) cm).getRedMask() == 0xFF0000
+                && ((DirectColorModel) cm).getGreenMask() == 0xFF00
+                && ((DirectColorModel) cm).getBlueMask() == 0xFF
+                && raster.getSampleModelTranslateX() == 0
+                && raster.getSampleModelTranslateY() == 0) {
+            // TYPE_INT_RGB / TYPE_INT_ARGB: read the packed pixels directly
+            SinglePixelPackedSampleModel sm = (SinglePixelPackedSampleModel) raster.getSampleModel();
+            int[] data = ((DataBufferInt) db).getData();
+            int stride = sm.getScanlineStride();
+            int offset = db.getOffset();
+            for (int row = 0; row < h; row++) {
+                int src = offset + row * stride;
+                int dst = row * w;
+                for (int col = 0; col < w; col++) {
+                    out[dst + col] = terrarium(data[src + col]);
+                }
+            }
+            return out;
+        }
+        if (cm instanceof IndexColorModel) {
+            int[] rgb = new int[w];
+            for (int row = 0; row < h; row++) {
+                image.getRGB(0, row, w, 1, rgb, 0, w);
+                for (int col = 0; col < w; col++) {
+                    out[row * w + col] = terrarium(rgb[col]);
+                }
+            }
+            return out;
+        }
+        if ((cm instanceof ComponentColorModel || cm instanceof DirectColorModel)
+                && raster.getNumBands() >= 3
+                && cm.getComponentSize(0) == 8
+                && cm.getComponentSize(1) == 8
+                && cm.getComponentSize(2) == 8) {
+            // logical bands are R, G, B (, A) whatever the storage order; raw samples are used, any
+            // colour profile is ignored (Terrarium pixels are data, not colours)
+            int bands = raster.getNumBands();
+            int[] px = new int[w * bands];
+            for (int row = 0; row < h; row++) {
+                raster.getPixels(0, row, w, 1, px);
+                for (int col = 0; col < w; col++) {
+                    int k = col * bands;
+                    out[row * w + col] = terrarium(px[k], px[k + 1], px[k + 2]);
+                }
+            }
+            return out;
+        }
+        throw new IOException(String.format(
+                Locale.ROOT,
+                "unsupported pixel format for a Terrarium tile (%s, %d bands, %d bits per pixel): expected 8-bit RGB",
+                cm.getClass().getSimpleName(),
+                raster.getNumBands(),
+                cm.getPixelSize()));
+    }
+
+    /** @return the Terrarium elevation of a packed 0xAARRGGBB pixel, metres */
+    static float terrarium(int argb) {
+        return terrarium((argb >>> 16) & 0xFF, (argb >>> 8) & 0xFF, argb & 0xFF);
+    }
+
+    /** @return {@code r·256 + g + b/256 − 32768}, metres (exact in a float) */
+    static float terrarium(int r, int g, int b) {
+        return (float) (r * 256 + g - 32768 + b / 256.0);
+    }
+
+    static boolean isWebP(byte[] b) {
+        return b.length >= 12
+                && b[0] == 'R' && b[1] == 'I' && b[2] == 'F' && b[3] == 'F'
+                && b[8] == 'W' && b[9] == 'E' && b[10] == 'B' && b[11] == 'P';
+    }
+
+    static boolean isPng(byte[] b) {
+        return b.length >= 8
+                && (b[0] & 0xFF) == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G'
+                && b[4] == 0x0D && b[5] == 0x0A && b[6] == 0x1A && b[7] == 0x0A;
+    }
+
+    private static String hexPrefix(byte[] b) {
+        StringBuilder sb = new StringBuilder();
+        for (int i = 0; i < Math.min(8, b.length); i++) {
+            sb.append(String.format(Locale.ROOT, "%02x", b[i] & 0xFF));
+        }
+        return b.length == 0 ? "nothing" : sb.toString();
+    }
+}
