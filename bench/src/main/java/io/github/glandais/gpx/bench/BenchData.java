@@ -18,6 +18,9 @@ public final class BenchData {
     /** The 200 km, 32 k-point BWR ride of the shared corpus, relative to its root. */
     public static final String BWR = "gpx/big/derived_bwr_San_Diego_Waffle_Ride_from-fit.gpx";
 
+    /** The same ride as recorded (FIT, 1.5 MB), relative to the corpus root. */
+    public static final String BWR_FIT = "fit/hr_power/bwr_San_Diego_Waffle_Ride.fit";
+
     private BenchData() {}
 
     /**
@@ -45,23 +48,36 @@ public final class BenchData {
         return Optional.empty();
     }
 
-    /** @return whether the BWR file is available */
+    /** @return whether the BWR files (GPX and FIT) are available */
     public static boolean hasBwr() {
-        return corpus().map(c -> Files.isRegularFile(c.resolve(BWR))).orElse(false);
+        return corpus().map(c -> Files.isRegularFile(c.resolve(BWR)) && Files.isRegularFile(c.resolve(BWR_FIT)))
+                .orElse(false);
     }
 
     /**
-     * @return the BWR file
+     * @return the BWR GPX file
      * @throws IllegalStateException when the corpus is absent (the benchmark main skips these
      *     benchmarks then, with a message)
      */
     public static Path bwr() {
+        return corpusFile(BWR);
+    }
+
+    /**
+     * @return the BWR FIT file
+     * @throws IllegalStateException when the corpus is absent
+     */
+    public static Path bwrFit() {
+        return corpusFile(BWR_FIT);
+    }
+
+    private static Path corpusFile(String relative) {
         Optional<Path> c = corpus();
-        if (c.isEmpty() || !Files.isRegularFile(c.get().resolve(BWR))) {
-            throw new IllegalStateException("corpus file " + BWR + " not found (set -Dgpx2web.testdata=DIR):"
+        if (c.isEmpty() || !Files.isRegularFile(c.get().resolve(relative))) {
+            throw new IllegalStateException("corpus file " + relative + " not found (set -Dgpx2web.testdata=DIR):"
                     + " this benchmark needs the shared corpus");
         }
-        return c.get().resolve(BWR);
+        return c.get().resolve(relative);
     }
 
     /**
