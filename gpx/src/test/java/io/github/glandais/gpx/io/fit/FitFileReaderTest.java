@@ -179,4 +179,261 @@ class FitFileReaderTest {
         assertEquals(List.of(), warnings);
         return files.get(0);
     }
+
+    // ---- EXPECTED.md 3b error expectations (fitparse test.py) ----
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({
+        // file, expected text, expected byte offset
+        "fit/invalid/fitparse_activity-filecrc.fit, file CRC mismatch, 769",
+        "fit/invalid/fitparse_activity-activity-filecrc.fit, file CRC mismatch, 1540",
+        "fit/invalid/fitparse_activity-unexpected-eof.fit, truncated FIT file, 768",
+        "fit/invalid/fitparse_activity-settings-corruptheader.fit, chained FIT file: not a FIT file, 771",
+        "fit/invalid/fitparse_activity-settings-nodata.fit, truncated FIT file, 786",
+    })
+    void corruptFilesRaiseFitFormatExceptionWithTheirPosition(String fit, String text, long offset) throws Exception {
+        Path file = TestData.file(fit);
+        FitFormatException e = assertThrows(FitFormatException.class, () -> reader.read(file));
+        assertEquals(file.toString(), e.getSourceName());
+        assertTrue(e.getMessage().startsWith(file + ": " + text), e.getMessage());
+        assertEquals(offset, e.getByteOffset(), e.getMessage());
+        assertTrue(e.getMessage().contains("at byte " + offset), e.getMessage());
+        // leniently, the 14 records before the problem are kept and the problem is reported
+        FitReadResult r = FitFileReader.lenient().readWithReport(file);
+        assertFalse(r.warnings().isEmpty());
+        assertTrue(r.recordCount() >= 14, "records " + r.recordCount());
+        assertTrue(r.pointCount() >= 14);
+    }
+
+    @Test
+    void chainedFilesAreReadOneAfterTheOther() throws Exception {
+        Path file = TestData.file("fit/other/fitparse_activity-settings_chained.fit");
+        List<String> warnings = new ArrayList<>();
+        List<FitDecodedFile> files = reader.decode(Files.readAllBytes(file), file.toString(), warnings);
+        assertEquals(2, files.size());
+        assertEquals(com.garmin.fit.File.ACTIVITY, files.get(0).fileType());
+        assertEquals(com.garmin.fit.File.SETTINGS, files.get(1).fileType());
+        assertEquals(14, files.get(0).records().size());
+        assertEquals(0, files.get(1).records().size());
+        GPX gpx = reader.read(file);
+        assertEquals(1, gpx.getPaths().size(), "the settings file has no record: no path");
+        assertEquals(14, gpx.getPaths().get(0).size());
+        assertEquals(List.of(), warnings);
+    }
+
+    @Test
+    void elemntBoltWithoutApplicationIdDecodes() throws Exception {
+        FitReadResult r = reader.readWithReport(TestData.file("fit/invalid/fitparse_elemnt-bolt-no-application-id.fit"));
+        assertEquals(132, r.recordCount());
+        assertEquals(131, r.pointCount());
+        GPXPath p = r.gpx().getPaths().get(0);
+        assertEquals(114, p.count(PropertyKeys.power), "115 records have power, one of them no position");
+        assertEquals(0, p.count(PropertyKeys.heartRate));
+    }
+
+    // ---- EXPECTED.md 3c: HR merge ----
+
+    @Test
+    void hrMessagesAreMergedIntoEveryRecord() throws Exception {
+        Path file = TestData.file("fit/other/garminsdk_HrmPluginTestActivity.fit");
+        FitDecodedFile f = onlyFile(file);
+        FitRecords r = f.records();
+        assertEquals(310, r.size());
+        assertEquals(114, f.hrMessageCount());
+        for (int i = 0; i < r.size(); i++) {
+            assertFalse(Double.isNaN(r.hrBpm[i]), "record " + i + " has a merged heart rate");
+            assertTrue(r.hrBpm[i] >= 40 && r.hrBpm[i] <= 200, "record " + i + ": " + r.hrBpm[i]);
+        }
+        // without the merge only 84 records carry a heart rate (EXPECTED.md 3c)
+        int native_ = 0;
+        for (com.garmin.fit.RecordMesg m : FitTestSupport.records(FitTestSupport.decodeChecked(Files.readAllBytes(file)))) {
+            if (m.getHeartRate() != null) {
+                native_++;
+            }
+        }
+        assertEquals(84, native_);
+        // the walk has no GPS position: no point, every record counted as skipped
+        FitReadResult result = reader.readWithReport(file);
+        assertEquals(310, result.recordsWithoutPosition());
+        assertEquals(310, result.skippedRecords());
+        assertEquals(0, result.pointCount());
+        assertEquals(114, result.hrMessageCount());
+    }
+
+    // ---- EXPECTED.md 3d: BWR record counts ----
+
+    @Test
+    void bwrHas32412RecordsOf32408WithPosition() throws Exception {
+        FitReadResult r = reader.readWithReport(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
+        assertEquals(32412, r.recordCount());
+        assertEquals(4, r.recordsWithoutPosition());
+        assertEquals(4, r.skippedRecords());
+        assertEquals(1, r.gpx().getPaths().size());
+        GPXPath p = r.gpx().getPaths().get(0);
+        assertEquals(32408, p.size());
+        assertEquals("cycling", p.getActivityType());
+        assertEquals(PathType.TRACK, p.getType());
+        assertTrue(p.count(PropertyKeys.power) > 32000);
+        assertTrue(p.count(PropertyKeys.heartRate) > 32000);
+        assertEquals(32408, p.count(PropertyKeys.time));
+        assertEquals(10.17, (p.get(PropertyKeys.time, p.size() - 1) - p.get(PropertyKeys.time, 0)) / 3600, 0.01);
+        assertEquals(List.of(), r.warnings());
+
+        FitReadResult held = reader.withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
+                .readWithReport(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
+        assertEquals(32412, held.pointCount());
+        assertEquals(4, held.recordsWithoutPosition());
+        assertEquals(0, held.skippedRecords());
+    }
+
+    @Test
+    void holdLastPositionKeepsPositionlessRecordsAtTheLastFix() throws Exception {
+        Path file = TestData.file("fit/gps_only/gpsbabel_fit-sample.fit");
+        GPX skip = reader.read(file);
+        GPX held = reader.withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION).read(file);
+        assertEquals(533, skip.getPointCount());
+        assertEquals(540, held.getPointCount());
+        GPXPath h = held.getPaths().get(0);
+        assertEquals(skip.getPaths().get(0).getTotalDistanceM(), h.getTotalDistanceM(), 1e-6,
+                "held points add no distance");
+    }
+
+    // ---- multisport, non-activity ----
+
+    @Test
+    void multisportGivesOnePathPerSession() throws Exception {
+        FitReadResult r = reader.readWithReport(TestData.file("fit/multisport/fitparse_activity-large-fenix2-multisport.fit"));
+        assertEquals(24239, r.recordCount());
+        List<GPXPath> paths = r.gpx().getPaths();
+        assertTrue(paths.size() > 1 && paths.size() <= 7, "paths: " + paths.size());
+        List<String> sports = new ArrayList<>();
+        long points = 0;
+        double lastEnd = Double.NEGATIVE_INFINITY;
+        for (GPXPath p : paths) {
+            sports.add(p.getActivityType());
+            points += p.size();
+            assertTrue(p.get(PropertyKeys.time, 0) >= lastEnd, "sessions in time order");
+            lastEnd = p.get(PropertyKeys.time, p.size() - 1);
+        }
+        assertEquals(24235, points);
+        assertTrue(sports.contains("cycling") && sports.contains("running"), sports.toString());
+    }
+
+    @Test
+    void nonActivityFilesGiveNoPath() throws Exception {
+        for (String f : List.of(
+                "fit/non_activity/fitparse_MonitoringFile.fit",
+                "fit/non_activity/fitparse_Settings.fit",
+                "fit/non_activity/fitparse_WorkoutIndividualSteps.fit")) {
+            FitReadResult r = reader.readWithReport(TestData.file(f));
+            assertEquals(0, r.gpx().getPaths().size(), f);
+            assertEquals(0, r.recordCount(), f);
+        }
+    }
+
+    @Test
+    void deviceRelativeTimesWithoutCorrelationStayMissing() throws Exception {
+        FitDecodedFile f = onlyFile(TestData.file("fit/other/fitparse_compressed-speed-distance.fit"));
+        assertTrue(f.records().fitTime[1] < FitUnits.MIN_UTC_FIT_S);
+        assertTrue(Double.isNaN(f.unixSeconds(f.records().fitTime[1])), "never a 1990 date");
+        assertEquals(FitUnits.FIT_EPOCH_UNIX_S + FitUnits.MIN_UTC_FIT_S, f.unixSeconds(FitUnits.MIN_UTC_FIT_S), 0);
+    }
+
+    // ---- hostile input ----
+
+    @Test
+    void fitCutInHalfRaisesWithItsPosition() throws Exception {
+        byte[] full = Files.readAllBytes(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
+        byte[] half = Arrays.copyOf(full, full.length / 2);
+        FitFormatException e = assertThrows(
+                FitFormatException.class, () -> reader.read(new ByteArrayInputStream(half), "half.fit"));
+        assertEquals("half.fit", e.getSourceName());
+        assertEquals(half.length, e.getByteOffset());
+        assertTrue(e.getMessage().startsWith("half.fit: truncated FIT file"), e.getMessage());
+        assertTrue(e.getMessage().contains("at byte " + half.length), e.getMessage());
+
+        FitReadResult r = FitFileReader.lenient().readWithReport(new ByteArrayInputStream(half), "half.fit");
+        assertTrue(r.recordCount() > 10000 && r.recordCount() < 32412, "records " + r.recordCount());
+        assertTrue(r.warnings().get(0).contains("truncated"), r.warnings().toString());
+    }
+
+    @Test
+    void emptyGarbageAndHeaderOnlyInputsAreFitFormatExceptions() throws IOException {
+        assertFormatError(new byte[0], "empty input", 0, true);
+        assertFormatError("<?xml version=\"1.0\"?><gpx/>".getBytes(java.nio.charset.StandardCharsets.UTF_8),
+                "not a FIT file", 0, true);
+        assertFormatError(new byte[] {14, 16, 0, 0}, "not a FIT file", 0, true);
+        byte[] header = {14, 0x10, 0x43, 0x08, 100, 0, 0, 0, '.', 'F', 'I', 'T', 0, 0};
+        // a lenient reader reads what there is of a truncated file: here nothing
+        assertFormatError(header, "truncated FIT file", 14, false);
+        byte[] noData = header.clone();
+        noData[4] = 0;
+        assertFormatError(noData, "declares no data", 0, true);
+        byte[] badHeaderCrc = header.clone();
+        badHeaderCrc[12] = 1;
+        assertFormatError(badHeaderCrc, "header CRC mismatch", 0, true);
+    }
+
+    private void assertFormatError(byte[] data, String text, long offset, boolean lenientFails) throws IOException {
+        FitFormatException e = assertThrows(FitFormatException.class, () -> reader.read(new ByteArrayInputStream(data), "x.fit"));
+        assertTrue(e.getMessage().startsWith("x.fit: ") && e.getMessage().contains(text), e.getMessage());
+        assertEquals(offset, e.getByteOffset(), e.getMessage());
+        if (lenientFails) {
+            FitFormatException l = assertThrows(
+                    FitFormatException.class, () -> FitFileReader.lenient().read(new ByteArrayInputStream(data), "x.fit"),
+                    "a first header that is not FIT fails even leniently");
+            assertEquals(offset, l.getByteOffset());
+        } else {
+            FitReadResult r = FitFileReader.lenient().readWithReport(new ByteArrayInputStream(data), "x.fit");
+            assertEquals(0, r.recordCount());
+            assertFalse(r.warnings().isEmpty());
+        }
+    }
+
+    /**
+     * Random corruptions of a real file, with the CRC recomputed so that the SDK decodes the damaged
+     * data: every outcome is a result or a FitFormatException, never another exception.
+     */
+    @Test
+    void corruptedDataNeverLeaksAnotherException() throws Exception {
+        byte[] original = Files.readAllBytes(TestData.file("fit/hr/fitparse_garmin-edge-820-bike.fit"));
+        int headerSize = original[0];
+        Random random = new Random(42);
+        int failures = 0;
+        for (int round = 0; round < 300; round++) {
+            byte[] data = original.clone();
+            int flips = 1 + random.nextInt(8);
+            for (int k = 0; k < flips; k++) {
+                int at = headerSize + random.nextInt(data.length - headerSize - 2);
+                data[at] = (byte) random.nextInt(256);
+            }
+            int crc = FitContainer.crc(data, 0, data.length - 2);
+            data[data.length - 2] = (byte) crc;
+            data[data.length - 1] = (byte) (crc >> 8);
+            try {
+                FitFileReader.lenient().readWithReport(new ByteArrayInputStream(data), "fuzz.fit");
+                reader.read(new ByteArrayInputStream(data), "fuzz.fit");
+            } catch (FitFormatException e) {
+                failures++;
+                assertTrue(e.getByteOffset() >= 0 && e.getByteOffset() <= data.length, e.getMessage());
+            }
+        }
+        assertTrue(failures > 0, "some corruptions must be detected");
+    }
+
+    // ---- reading back what the writer wrote ----
+
+    @Test
+    void readsWrittenCourseWithItsNameAndSport() throws Exception {
+        GPXPath ride = FitTestSupport.ride(40);
+        ride.setName("Col du Test");
+        byte[] fit = new FitFileWriter().toBytes(ride, FitFileType.COURSE);
+        GPX gpx = reader.read(new ByteArrayInputStream(fit), "course.fit");
+        assertEquals("Col du Test", gpx.getName());
+        GPXPath p = gpx.getPaths().get(0);
+        assertEquals("Col du Test", p.getName());
+        assertEquals("cycling", p.getActivityType());
+        assertEquals(40, p.size());
+        assertEquals(2, p.getSegmentCount(), "the timer stop/start pair restores the segments");
+    }
 }
