@@ -1,0 +1,79 @@
+package io.github.glandais.gpx.climb;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+
+/**
+ * The reference: the rules of DESIGN §3 "Climbs" implemented the straightforward way, every start
+ * against every end (O(n²)). Only the construction of a {@link Climb} record from a chosen (start,
+ * end) pair is shared with {@link ClimbDetector}.
+ */
+final class BruteForceClimbDetector {
+
+    private BruteForceClimbDetector() {}
+
+    static List<Climb> getClimbs(double[] d, double[] e, ClimbParameters p) {
+        int n = d.length;
+        double[] pos = new double[n];
+        double[] up = new double[n];
+        for (int i = 1; i < n; i++) {
+            double delta = e[i] - e[i - 1];
+            pos[i] = pos[i - 1] + (delta > 0 ? delta : 0);
+            up[i] = up[i - 1] + (delta > 0 ? d[i] - d[i - 1] : 0);
+        }
+        double totalGain = n == 0 ? 0 : pos[n - 1];
+        double required = Math.max(p.minRequiredGainM(), Math.min(p.maxRequiredGainM(), totalGain * p.requiredGainFactor()));
+
+        record Candidate(int start, int end, double score) {}
+        List<Candidate> candidates = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            int bestJ = -1;
+            double best = -1;
+            for (int j = i + 1; j < n; j++) {
+                double dist = d[j] - d[i];
+                double gain = e[j] - e[i];
+                if (!(dist > 0) || gain < required) {
+                    continue;
+                }
+                double grade = gain / dist;
+                if (grade < p.minGrade()) {
+                    continue;
+                }
+                double climbingGrade = (pos[j] - pos[i]) / (up[j] - up[i]);
+                if (!(climbingGrade / grade <= p.maxClimbingGradeRatio())) {
+                    continue;
+                }
+                double score = dist * Math.pow(grade, p.scoreExponent());
+                if (score > best) {
+                    best = score;
+                    bestJ = j;
+                }
+            }
+            if (bestJ >= 0) {
+                candidates.add(new Candidate(i, bestJ, best));
+            }
+        }
+        candidates.sort(Comparator.comparingDouble(Candidate::score).reversed().thenComparingInt(Candidate::start));
+        List<Candidate> taken = new ArrayList<>();
+        for (Candidate c : candidates) {
+            boolean overlaps = false;
+            for (Candidate t : taken) {
+                if (c.start() < t.end() && t.start() < c.end()) {
+                    overlaps = true;
+                    break;
+                }
+            }
+            if (!overlaps) {
+                taken.add(c);
+            }
+        }
+        taken.sort(Comparator.comparingInt(Candidate::start));
+        ClimbDetector.Profile profile = ClimbDetector.Profile.of(d, e, p);
+        List<Climb> climbs = new ArrayList<>();
+        for (Candidate c : taken) {
+            climbs.add(profile.climb(c.start(), c.end()));
+        }
+        return climbs;
+    }
+}
