@@ -9,7 +9,7 @@ import picocli.CommandLine.Command;
         mixinStandardHelpOptions = true,
         version = "gpx2web 1.0.0-SNAPSHOT",
         description = "GPX cycling tools: inspect, convert, analyse and virtually ride GPX/FIT files.",
-        subcommands = {CommandLine.HelpCommand.class})
+        subcommands = {CommandLine.HelpCommand.class, InfoCommand.class})
 public final class Gpx2Web {
 
     /**
@@ -26,6 +26,16 @@ public final class Gpx2Web {
      * @return the exit code
      */
     public static int run(String... args) {
-        return new CommandLine(new Gpx2Web()).execute(args);
+        return commandLine().execute(args);
+    }
+
+    /** @return the configured command line (error handling included), not yet executed */
+    public static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new Gpx2Web());
+        cl.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
+            commandLine.getErr().println("gpx2web " + commandLine.getCommandName() + ": " + Cli.message(e));
+            return 2;
+        });
+        return cl;
     }
 }

@@ -1,0 +1,138 @@
+package io.github.glandais.gpx.cli;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.TrackFiles;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code info FILE… [--json]}: what a GPX or FIT file holds. */
+@Command(
+        name = "info",
+        mixinStandardHelpOptions = true,
+        description = "Prints, per file and per path, points, distance, ascent, elevation range, times and the"
+                + " recorded properties. Folders are read recursively.")
+final class InfoCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT files, or folders")
+    private List<Path> inputs;
+
+    @Option(names = "--json", description = "print one JSON document on stdout")
+    private boolean json;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        List<Map<String, Object>> files = new ArrayList<>();
+        int failures = 0;
+        for (Path file : TrackFiles.expand(inputs)) {
+            try {
+                GPX gpx = TrackFiles.read(file);
+                files.add(describe(file, gpx));
+            } catch (IOException | RuntimeException e) {
+                failures++;
+                err.println("gpx2web info: " + file + ": " + Cli.message(e));
+            }
+        }
+        if (json) {
+            ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+            out.println(mapper.writeValueAsString(files.size() == 1 && inputs.size() == 1 ? files.get(0) : files));
+        } else {
+            for (Map<String, Object> f : files) {
+                printText(out, f);
+            }
+        }
+        out.flush();
+        return failures == 0 ? 0 : 1;
+    }
+
+    static Map<String, Object> describe(Path file, GPX gpx) {
+        Map<String, Object> f = new LinkedHashMap<>();
+        f.put("file", file.toString());
+        f.put("name", gpx.getName());
+        f.put("waypoints", gpx.getWaypoints().size());
+        List<Map<String, Object>> paths = new ArrayList<>();
+        for (GPXPath path : gpx.getPaths()) {
+            paths.add(describe(path));
+        }
+        f.put("paths", paths);
+        return f;
+    }
+
+    static Map<String, Object> describe(GPXPath path) {
+        Map<String, Object> p = new LinkedHashMap<>();
+        p.put("name", path.getName());
+        p.put("type", path.getType().name());
+        p.put("points", path.size());
+        p.put("segments", path.getSegmentCount());
+        p.put("distanceM", round1(path.getTotalDistanceM()));
+        Elevations.describe(path, p);
+        Instant start = path.getStartTime().orElse(null);
+        Instant end = path.getEndTime().orElse(null);
+        p.put("start", start == null ? null : start.toString());
+        p.put("end", end == null ? null : end.toString());
+        p.put("durationS", start == null ? null : round1(Duration.between(start, end).toMillis() / 1000.0));
+        Map<String, Object> has = new LinkedHashMap<>();
+        has.put("hr", path.has(PropertyKeys.heartRate));
+        has.put("cadence", path.has(PropertyKeys.cadence));
+        has.put("power", path.has(PropertyKeys.power));
+        has.put("temperature", path.has(PropertyKeys.temperature));
+        has.put("time", path.has(PropertyKeys.time));
+        has.put("ele", path.has(PropertyKeys.ele));
+        p.put("has", has);
+        return p;
+    }
+
+    static Double round1(double v) {
+        return Double.isNaN(v) ? null : Math.round(v * 10) / 10.0;
+    }
+
+    @SuppressWarnings("unchecked")
+    private static void printText(PrintWriter out, Map<String, Object> f) {
+        out.printf(Locale.ROOT, "%s%n", f.get("file"));
+        if (f.get("name") != null) {
+            out.printf(Locale.ROOT, "  name: %s%n", f.get("name"));
+        }
+        out.printf(Locale.ROOT, "  waypoints: %s%n", f.get("waypoints"));
+        for (Map<String, Object> p : (List<Map<String, Object>>) f.get("paths")) {
+            out.printf(Locale.ROOT, "  %s \"%s\"%n", p.get("type").toString().toLowerCase(Locale.ROOT), p.get("name"));
+            for (Map.Entry<String, Object> e : p.entrySet()) {
+                if (e.getKey().equals("name") || e.getKey().equals("type")) {
+                    continue;
+                }
+                Object v = e.getValue();
+                if (v instanceof Map) {
+                    List<String> present = new ArrayList<>();
+                    ((Map<String, Object>) v).forEach((k, b) -> {
+                        if (Boolean.TRUE.equals(b)) {
+                            present.add(k);
+                        }
+                    });
+                    v = present.isEmpty() ? "-" : String.join(", ", present);
+                }
+                out.printf(Locale.ROOT, "    %-20s %s%n", e.getKey() + ":", v == null ? "-" : v);
+            }
+        }
+    }
+}

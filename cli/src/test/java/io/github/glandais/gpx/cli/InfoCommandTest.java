@@ -1,0 +1,73 @@
+package io.github.glandais.gpx.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import io.github.glandais.gpx.testsupport.TestData;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class InfoCommandTest {
+
+    static final Path SAMPLE = Path.of("../samples/col-de-l-exemple.gpx");
+
+    @Test
+    void jsonDescribesTheBundledSample() throws IOException {
+        CliRun run = CliRun.of("info", "--json", SAMPLE.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        JsonNode file = new ObjectMapper().readTree(run.out());
+        assertEquals("Col de l'Exemple", file.get("name").asText());
+        assertEquals(2, file.get("waypoints").asInt());
+        JsonNode path = file.get("paths").get(0);
+        assertEquals("TRACK", path.get("type").asText());
+        assertEquals(2163, path.get("points").asInt());
+        assertEquals(42_000, path.get("distanceM").asDouble(), 100);
+        assertEquals(310.0, path.get("minEleM").asDouble(), 0.01);
+        assertEquals(939.4, path.get("maxEleM").asDouble(), 0.01);
+        // the generator climbs 8 × 1050 m at 6.8 % plus the approach: ≈ 630 m, whatever the method
+        assertEquals(629, path.get("ascentM").asDouble(), 5);
+        assertEquals(629, path.get("ascentHysteresisM").asDouble(), 5);
+        assertTrue(path.get("has").get("ele").asBoolean());
+        assertTrue(path.get("start").isNull(), "an untimed route has no start time, not 1970");
+    }
+
+    @Test
+    void textOutputAndFolders(@TempDir Path dir) throws IOException {
+        Files.copy(SAMPLE, dir.resolve("a.gpx"));
+        Files.createDirectories(dir.resolve("sub"));
+        Files.copy(SAMPLE, dir.resolve("sub/b.gpx"));
+        CliRun run = CliRun.of("info", dir.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().contains("a.gpx") && run.out().contains("b.gpx"), run.out());
+        assertTrue(run.out().contains("distanceM:"), run.out());
+    }
+
+    @Test
+    void badFileIsReportedWithItsNameAndLocation(@TempDir Path dir) throws IOException {
+        Path bad = dir.resolve("bad.gpx");
+        Files.writeString(bad, "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"95\" lon=\"1\"/></trkseg></trk></gpx>",
+                StandardCharsets.UTF_8);
+        CliRun run = CliRun.of("info", bad.toString(), SAMPLE.toString());
+        assertEquals(1, run.exitCode());
+        assertTrue(run.err().contains("bad.gpx"), run.err());
+        assertTrue(run.err().contains("line 1"), run.err());
+        assertTrue(!run.err().contains("\tat "), "no stack trace: " + run.err());
+        assertTrue(run.out().contains("col-de-l-exemple.gpx"), "the good file is still described");
+    }
+
+    @Test
+    void everyCorpusFileIsDescribed() throws IOException {
+        Path corpus = TestData.corpus();
+        CliRun run = CliRun.of("info", "--json", corpus.resolve("gpx/climbs").toString(),
+                corpus.resolve("fit/hr_power").toString());
+        assertEquals(0, run.exitCode(), run.err());
+        JsonNode files = new ObjectMapper().readTree(run.out());
+        assertTrue(files.size() >= 20, "files described: " + files.size());
+    }
+}

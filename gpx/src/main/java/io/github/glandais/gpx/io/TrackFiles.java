@@ -1,0 +1,108 @@
+package io.github.glandais.gpx.io;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.read.GPXFileReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Stream;
+
+/**
+ * Reads a track file whatever its format (GPX or FIT, recognised by content, not by name) and lists
+ * the track files of folders.
+ */
+public final class TrackFiles {
+
+    private TrackFiles() {}
+
+    /**
+     * Reads a GPX or FIT file; FIT is recognised by the {@code .FIT} signature of its header.
+     *
+     * @param file the file
+     * @return the document
+     * @throws IOException when the file cannot be read or is malformed (the message names the file and
+     *     the place)
+     */
+    public static GPX read(Path file) throws IOException {
+        return read(file, new GPXFileReader());
+    }
+
+    /**
+     * Reads a GPX (with the given reader) or FIT file.
+     *
+     * @param file the file
+     * @param gpxReader the reader used when the file is GPX (strict or lenient)
+     * @return the document
+     * @throws IOException when the file cannot be read or is malformed
+     */
+    public static GPX read(Path file, GPXFileReader gpxReader) throws IOException {
+        if (!Files.isRegularFile(file)) {
+            throw new NoSuchFileException(file.toString(), null, "not a readable file");
+        }
+        if (isFit(file)) {
+            return new FitFileReader().read(file);
+        }
+        return gpxReader.read(file);
+    }
+
+    /**
+     * @param file a file
+     * @return whether its header carries the FIT signature
+     * @throws IOException when it cannot be read
+     */
+    public static boolean isFit(Path file) throws IOException {
+        byte[] header = new byte[12];
+        int n;
+        try (InputStream in = Files.newInputStream(file)) {
+            n = in.readNBytes(header, 0, header.length);
+        }
+        return n == 12 && header[8] == '.' && header[9] == 'F' && header[10] == 'I' && header[11] == 'T';
+    }
+
+    /**
+     * @param file a file name
+     * @return whether its extension is {@code .gpx} or {@code .fit} (case-insensitive)
+     */
+    public static boolean isTrackFileName(Path file) {
+        String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".gpx") || name.endsWith(".fit");
+    }
+
+    /**
+     * Expands inputs: files are kept as given, folders are walked recursively for {@code .gpx} and
+     * {@code .fit} files (sorted by path).
+     *
+     * @param inputs files and folders
+     * @return the files, in order
+     * @throws IOException when a folder cannot be listed
+     */
+    public static List<Path> expand(List<Path> inputs) throws IOException {
+        List<Path> files = new ArrayList<>();
+        for (Path input : inputs) {
+            if (Files.isDirectory(input)) {
+                try (Stream<Path> s = Files.walk(input)) {
+                    s.filter(Files::isRegularFile).filter(TrackFiles::isTrackFileName).sorted().forEach(files::add);
+                }
+            } else {
+                files.add(input);
+            }
+        }
+        return files;
+    }
+
+    /**
+     * @param file a file name
+     * @return the name without its extension
+     */
+    public static String baseName(Path file) {
+        String name = file.getFileName().toString();
+        int dot = name.lastIndexOf('.');
+        return dot > 0 ? name.substring(0, dot) : name;
+    }
+}
