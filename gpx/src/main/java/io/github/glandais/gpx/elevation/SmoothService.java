@@ -72,7 +72,43 @@ public final class SmoothService {
      */
     public void smoothEle(GPXPath path, double halfWidthM) {
         smooth(path, PropertyKeys.ele, PropertyKeys.dist, halfWidthM);
-        path.computeArrays();
+        updateGrades(path);
+    }
+
+    /**
+     * Recomputes only the grade column after an elevation change, with the rule of {@link
+     * GPXPath#computeArrays()} (grade towards the next point with a larger distance; the last points
+     * copy the previous value); the distances, unchanged, are not recomputed.
+     */
+    private static void updateGrades(GPXPath path) {
+        int n = path.size();
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        double[] grade = path.rawColumn(PropertyKeys.grade);
+        double[] ele = path.rawColumn(PropertyKeys.ele);
+        if (dist == null || grade == null || ele == null) {
+            path.computeArrays();
+            return;
+        }
+        int next = -1;
+        for (int i = n - 2; i >= 0; i--) {
+            if (dist[i + 1] > dist[i]) {
+                next = i + 1;
+            }
+            if (next >= 0) {
+                grade[i] = (ele[next] - ele[i]) / (dist[next] - dist[i]);
+            }
+        }
+        int lastComputed = -1;
+        for (int i = 0; i < n; i++) {
+            if (i < n - 1 && dist[n - 1] > dist[i]) {
+                lastComputed = i;
+            } else if (lastComputed >= 0) {
+                grade[i] = grade[lastComputed];
+            } else {
+                grade[i] = 0.0;
+            }
+        }
+        path.touch();
     }
 
     /**

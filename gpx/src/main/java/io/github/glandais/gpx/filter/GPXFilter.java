@@ -61,7 +61,19 @@ public final class GPXFilter {
      * @throws IllegalArgumentException if the tolerance is negative, NaN or infinite
      */
     public static void filterPointsDouglasPeucker(GPXPath path, double toleranceM) {
-        boolean[] keep = douglasPeucker(path, toleranceM);
+        filterPointsDouglasPeucker(path, toleranceM, ELEVATION_FACTOR);
+    }
+
+    /**
+     * Simplifies a path in place with another weight of the elevation (0 = horizontal only).
+     *
+     * @param path the path, modified in place
+     * @param toleranceM the tolerance, metres, finite and {@code >= 0}
+     * @param elevationFactor the multiplier of the elevation, finite and {@code >= 0}
+     * @throws IllegalArgumentException if the tolerance or the factor is negative, NaN or infinite
+     */
+    public static void filterPointsDouglasPeucker(GPXPath path, double toleranceM, double elevationFactor) {
+        boolean[] keep = douglasPeucker(path, toleranceM, elevationFactor);
         if (keep.length > 0) {
             path.retain(keep);
         }
@@ -77,13 +89,30 @@ public final class GPXFilter {
      * @throws IllegalArgumentException if the tolerance is negative, NaN or infinite
      */
     public static boolean[] douglasPeucker(GPXPath path, double toleranceM) {
+        return douglasPeucker(path, toleranceM, ELEVATION_FACTOR);
+    }
+
+    /**
+     * Which points {@link #filterPointsDouglasPeucker(GPXPath, double, double)} would keep, without
+     * changing the path.
+     *
+     * @param path the path (unchanged)
+     * @param toleranceM the tolerance, metres, finite and {@code >= 0}
+     * @param elevationFactor the multiplier of the elevation, finite and {@code >= 0}
+     * @return one flag per point
+     * @throws IllegalArgumentException if the tolerance or the factor is negative, NaN or infinite
+     */
+    public static boolean[] douglasPeucker(GPXPath path, double toleranceM, double elevationFactor) {
         DouglasPeucker.checkTolerance(toleranceM);
+        if (!(elevationFactor >= 0) || Double.isInfinite(elevationFactor)) {
+            throw new IllegalArgumentException("elevationFactor must be finite and >= 0, got " + elevationFactor);
+        }
         int n = path.size();
         boolean[] keep = new boolean[n];
         if (n == 0) {
             return keep;
         }
-        double[][] ecef = ecef(path);
+        double[][] ecef = ecef(path, elevationFactor);
         int[] stack = new int[2 * n];
         int start = 0;
         for (int i = 1; i <= n; i++) {
@@ -103,6 +132,15 @@ public final class GPXFilter {
      * @return {@code {x[], y[], z[]}}, metres
      */
     public static double[][] ecef(GPXPath path) {
+        return ecef(path, ELEVATION_FACTOR);
+    }
+
+    /**
+     * @param path the path
+     * @param elevationFactor the multiplier of the elevation
+     * @return {@code {x[], y[], z[]}}, metres
+     */
+    public static double[][] ecef(GPXPath path, double elevationFactor) {
         int n = path.size();
         double[] lat = path.rawColumn(PropertyKeys.lat);
         double[] lon = path.rawColumn(PropertyKeys.lon);
@@ -123,7 +161,7 @@ public final class GPXFilter {
             if (ele != null && !Double.isNaN(ele[i])) {
                 known = ele[i];
             }
-            double h = known * ELEVATION_FACTOR;
+            double h = known * elevationFactor;
             double phi = Math.toRadians(lat[i]);
             double lambda = Math.toRadians(lon[i]);
             double sinPhi = Math.sin(phi);

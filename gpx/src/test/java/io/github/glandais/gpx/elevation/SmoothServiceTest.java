@@ -272,4 +272,19 @@ class SmoothServiceTest {
         assertThrows(IllegalArgumentException.class, () -> new GainPreset("x", -1, 0));
         assertThrows(IllegalArgumentException.class, () -> new ElevationGain(Double.NaN, 0));
     }
+
+    @Test
+    void smoothEleLeavesTheDerivedColumnsAsComputeArraysWould() {
+        Random random = new Random(9);
+        double[] d = new double[300];
+        for (int i = 1; i < d.length; i++) {
+            d[i] = d[i - 1] + (random.nextInt(5) == 0 ? 0 : random.nextDouble() * 20);
+        }
+        GPXPath path = SyntheticPaths.alongMeridian(d, x -> 300 + 40 * Math.sin(x / 300) + random.nextGaussian());
+        smooth.smoothEle(path, 150);
+        GPXPath recomputed = path.copy();
+        recomputed.computeArrays();
+        assertArrayEquals(recomputed.values(PropertyKeys.grade), path.values(PropertyKeys.grade), 0.0);
+        assertArrayEquals(recomputed.values(PropertyKeys.dist), path.values(PropertyKeys.dist), 0.0);
+    }
 }
