@@ -7,6 +7,12 @@ import javax.imageio.stream.ImageInputStreamImpl;
  * An {@link javax.imageio.stream.ImageInputStream} reading a byte array in place. The JDK's {@code
  * MemoryCacheImageInputStream} copies its input into a cache block by block, which costs about a
  * third of the decoding time of a lossless WebP tile (the decoder reads a few bytes at a time).
+ *
+ * <p>{@link #length()} reports an unknown length (-1), on purpose: TwelveMonkeys rejects inputs
+ * whose decoded size exceeds 2048 times their length (a decompression-bomb guard), and real tiles of
+ * sea or flat land, like the analytic test planes, compress far better than that. {@link
+ * TerrariumDecoder} checks the dimensions in the image header against the tile size before decoding
+ * any pixel instead, which bounds the allocation.
  */
 final class ByteArrayImageInputStream extends ImageInputStreamImpl {
 
@@ -53,11 +59,6 @@ final class ByteArrayImageInputStream extends ImageInputStreamImpl {
         System.arraycopy(data, (int) streamPos, b, off, n);
         streamPos += n;
         return n;
-    }
-
-    @Override
-    public long length() {
-        return data.length;
     }
 
     @Override

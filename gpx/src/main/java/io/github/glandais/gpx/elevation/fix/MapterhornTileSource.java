@@ -1,6 +1,6 @@
 package io.github.glandais.gpx.elevation.fix;
 
-import com.github.benmanes.caffeine.cache.AsyncCache;
+import com.github.benmanes.caffeine.cache.Cache;
 import com.github.benmanes.caffeine.cache.Caffeine;
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.util.Objects;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.atomic.AtomicLong;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -40,7 +41,8 @@ public final class MapterhornTileSource {
     private final MapterhornConfig config;
     private final TileFetcher fetcher;
     private final TileDiskCache disk;
-    private final AsyncCache<Long, float[]> memory;
+    private final Cache<Long, float[]> memory;
+    private final ConcurrentHashMap<Long, CompletableFuture<float[]>> loading = new ConcurrentHashMap<>();
     private final AtomicLong fetchCount = new AtomicLong();
     private final Shared shared;
 
@@ -63,7 +65,11 @@ public final class MapterhornTileSource {
         this.config = Objects.requireNonNull(config, "config");
         this.fetcher = Objects.requireNonNull(fetcher, "fetcher");
         this.disk = config.cacheRoot() == null ? null : new TileDiskCache(config.cacheRoot());
-        this.memory = Caffeine.newBuilder().maximumSize(config.memoryCacheTiles()).buildAsync();
+        // maintenance (eviction) on the calling thread: deterministic, no common-pool task per tile
+        this.memory = Caffeine.newBuilder()
+                .maximumSize(config.memoryCacheTiles())
+                .executor(Runnable::run)
+                .build();
         this.shared = new Shared(this);
     }
 
@@ -144,25 +150,42 @@ public final class MapterhornTileSource {
         }
     }
 
-    /** The shared decoded tile, loaded at most once at a time per tile. Callers must not modify it. */
+    /**
+     * The shared decoded tile. Decoded tiles live in the Caffeine cache; a tile being loaded has an
+     * entry in {@code loading}, which the first thread to ask creates and every other thread asking
+     * meanwhile waits on, so each tile is read and fetched once however many threads want it. A failed
+     * load is removed from {@code loading} and never enters the cache. Callers must not modify the
+     * array.
+     */
     float[] tileData(int z, int x, int y) {
         Long key = ((long) z << 50) | ((long) x << 25) | y;
-        CompletableFuture<float[]> future = memory.getIfPresent(key);
-        if (future == null) {
-            CompletableFuture<float[]> mine = new CompletableFuture<>();
-            future = memory.asMap().putIfAbsent(key, mine);
-            if (future == null) {
-                try {
-                    float[] data = load(z, x, y);
-                    mine.complete(data);
-                    return data;
-                } catch (RuntimeException | Error e) {
-                    memory.asMap().remove(key, mine);
-                    mine.completeExceptionally(e);
-                    throw e;
-                }
-            }
+        float[] data = memory.getIfPresent(key);
+        if (data != null) {
+            return data;
         }
+        CompletableFuture<float[]> mine = new CompletableFuture<>();
+        CompletableFuture<float[]> other = loading.putIfAbsent(key, mine);
+        if (other != null) {
+            return await(other);
+        }
+        try {
+            // another thread may have completed this tile between the two look-ups
+            data = memory.getIfPresent(key);
+            if (data == null) {
+                data = load(z, x, y);
+                memory.put(key, data);
+            }
+            mine.complete(data);
+            return data;
+        } catch (RuntimeException | Error e) {
+            mine.completeExceptionally(e);
+            throw e;
+        } finally {
+            loading.remove(key, mine);
+        }
+    }
+
+    private static float[] await(CompletableFuture<float[]> future) {
         try {
             return future.join();
         } catch (CompletionException e) {

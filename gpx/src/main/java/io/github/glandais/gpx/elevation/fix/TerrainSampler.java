@@ -105,10 +105,11 @@ abstract class TerrainSampler {
 
     /** The four pixel centres span several tiles, wrap around the antimeridian or pass a pole. */
     private double acrossTiles(long i0, long j0, double wx, double wy) {
-        long i1 = i0 + 1 == worldPx ? 0 : i0 + 1;
+        // a neighbour with weight 0 is not read (a point on a pixel centre needs no other tile)
+        long i1 = wx == 0 ? i0 : (i0 + 1 == worldPx ? 0 : i0 + 1);
         long last = worldPx - 1;
         long ja = j0 < 0 ? 0 : (j0 > last ? last : j0);
-        long jb = j0 + 1 < 0 ? 0 : (j0 + 1 > last ? last : j0 + 1);
+        long jb = wy == 0 ? ja : (j0 + 1 < 0 ? 0 : (j0 + 1 > last ? last : j0 + 1));
         double v00 = pixel(i0, ja);
         double v10 = pixel(i1, ja);
         double v01 = pixel(i0, jb);

@@ -41,15 +41,16 @@ final class TerrariumDecoder {
      *     size, or a pixel format without 8-bit red, green and blue
      */
     static float[] decode(byte[] bytes, int tileSize) throws IOException {
-        BufferedImage image = read(bytes);
-        if (image.getWidth() != tileSize || image.getHeight() != tileSize) {
-            throw new IOException("tile is " + image.getWidth() + "×" + image.getHeight() + " px, expected "
-                    + tileSize + "×" + tileSize);
-        }
-        return elevations(image);
+        return elevations(read(bytes, tileSize));
     }
 
-    static BufferedImage read(byte[] bytes) throws IOException {
+    /**
+     * @param bytes an encoded WebP or PNG image
+     * @param size the required width and height, checked from the header before any pixel is decoded
+     * @return the image
+     * @throws IOException when the bytes are not such an image or it has another size
+     */
+    static BufferedImage read(byte[] bytes, int size) throws IOException {
         ImageReader reader;
         if (isWebP(bytes)) {
             reader = WEBP.createReaderInstance();
@@ -65,18 +66,38 @@ final class TerrariumDecoder {
         }
         try (ImageInputStream in = new ByteArrayImageInputStream(bytes)) {
             reader.setInput(in, true, true);
-            BufferedImage image = reader.read(0);
-            if (image == null) {
-                throw new IOException("image decoder returned no image");
+            int w;
+            int h;
+            BufferedImage image;
+            try {
+                w = reader.getWidth(0);
+                h = reader.getHeight(0);
+                if (w != size || h != size) {
+                    throw new WrongSize(w, h, size);
+                }
+                image = reader.read(0);
+            } catch (WrongSize e) {
+                throw e;
+            } catch (IOException | RuntimeException e) {
+                // decoders signal some corrupt streams with unchecked exceptions (IndexOutOfBounds, ...)
+                throw new IOException(
+                        "undecodable image (" + bytes.length + " bytes): " + HttpTileFetcher.describe(e), e);
+            }
+            if (image == null || image.getWidth() != size || image.getHeight() != size) {
+                throw new IOException("undecodable image (" + bytes.length + " bytes): no " + size + "×" + size + " image");
             }
             return image;
-        } catch (IOException e) {
-            throw new IOException("undecodable image (" + bytes.length + " bytes): " + HttpTileFetcher.describe(e), e);
-        } catch (RuntimeException e) {
-            // decoders signal some corrupt streams with unchecked exceptions (IndexOutOfBounds, ...)
-            throw new IOException("undecodable image (" + bytes.length + " bytes): " + HttpTileFetcher.describe(e), e);
         } finally {
             reader.dispose();
+        }
+    }
+
+    /** The header announces another size than the tile size. */
+    private static final class WrongSize extends IOException {
+        private static final long serialVersionUID = 1L;
+
+        WrongSize(int w, int h, int size) {
+            super("tile is " + w + "×" + h + " px, expected " + size + "×" + size);
         }
     }
 

@@ -31,6 +31,9 @@ final class TileDiskCache {
      */
     byte[] read(int z, int x, int y) throws IOException {
         Path f = file(z, x, y);
+        if (!Files.isRegularFile(f)) {
+            return null;
+        }
         try {
             return Files.readAllBytes(f);
         } catch (NoSuchFileException e) {
