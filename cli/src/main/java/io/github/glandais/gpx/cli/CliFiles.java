@@ -18,13 +18,14 @@ import java.util.List;
 
 /**
  * What every command taking files shares: folders expanded recursively (for {@code .gpx} and {@code
- * .fit}), a progress bar on stderr when there is more than one file, per-file errors printed as
- * {@code error: FILE: MESSAGE} without stopping, and the exit code (0 when every file succeeded, 1
- * otherwise).
+ * .fit}), a progress bar on stderr ({@link ProgressBar}) when there is more than one file, per-file
+ * errors printed as {@code gpx2web COMMAND: FILE: MESSAGE} without stopping, and the exit code (0
+ * when every file succeeded, 1 otherwise).
  *
  * <p>Two shapes: {@link #forEach} for commands that read files and print (info, climbs), in input
- * order on the calling thread; {@link #convert} for commands that turn inputs into outputs (convert,
- * simplify, fix-elevation, virtualize), on the {@link BatchRunner}'s thread pool with atomic outputs.
+ * order on the calling thread; {@link #convert} for commands that turn inputs into outputs under a
+ * folder (convert, simplify, fix-elevation, virtualize), on the {@link BatchRunner}'s thread pool
+ * with atomic outputs named after the inputs.
  */
 final class CliFiles {
 
@@ -40,7 +41,7 @@ final class CliFiles {
     interface FileAction {
         /**
          * @param file the file
-         * @return the number of points read (for the summary)
+         * @return the number of points read (for the summary line)
          * @throws IOException when the file is unreadable or malformed (reported, the loop goes on)
          */
         long apply(Path file) throws IOException;
@@ -70,20 +71,22 @@ final class CliFiles {
      *
      * @param inputs files and folders
      * @param err the command's stderr
+     * @param command the start of error lines, e.g. {@code "gpx2web info"}
      * @param action what to do with each file
      * @return {@link #OK} or {@link #FAILED}
      */
-    static int forEach(List<Path> inputs, PrintWriter err, FileAction action) {
+    static int forEach(List<Path> inputs, PrintWriter err, String command, FileAction action) {
         List<Path> files;
         try {
             files = expand(inputs);
         } catch (IOException e) {
-            err.println("error: " + e.getMessage());
+            err.println(command + ": " + Cli.message(e));
             err.flush();
             return FAILED;
         }
         boolean many = isMany(inputs);
-        BatchProgressListener listener = many ? ProgressBar.forStderr(err) : BatchProgressListener.NONE;
+        ProgressBar bar = ProgressBar.forStderr(err, command);
+        BatchProgressListener listener = many ? bar : BatchProgressListener.NONE;
         long start = System.nanoTime();
         int done = 0;
         long points = 0;
@@ -102,21 +105,18 @@ final class CliFiles {
                         BatchProgress.Stage.SUCCEEDED, file, done, failed.size(), files.size(), since(start), null));
             } catch (IOException | RuntimeException e) {
                 done++;
-                String message = e.getMessage() == null ? e.getClass().getName() : e.getMessage();
-                BatchFailure failure = new BatchFailure(file, message, e.getClass().getSimpleName());
+                BatchFailure failure = new BatchFailure(file, Cli.message(e), e.getClass().getSimpleName());
                 failed.add(failure);
                 if (many) {
                     listener.onProgress(new BatchProgress(
                             BatchProgress.Stage.FAILED, file, done, failed.size(), files.size(), since(start), failure));
                 } else {
-                    err.println("error: " + file + ": " + message);
+                    err.println(command + ": " + file + ": " + failure.message());
                 }
             }
         }
         if (many) {
-            ((ProgressBar) listener)
-                    .finish(new BatchSummary(
-                            files.size(), ok.size(), failed.size(), 0, points, since(start), false, ok, failed));
+            bar.finish(new BatchSummary(files.size(), ok.size(), failed.size(), 0, points, since(start), false, ok, failed));
         }
         err.flush();
         return failed.isEmpty() ? OK : FAILED;
@@ -124,34 +124,37 @@ final class CliFiles {
 
     /**
      * Converts files into an output folder with the batch runner (one thread per core), outputs
-     * named after their inputs.
+     * named after their inputs (sub-folders of an input folder kept).
      *
      * @param inputs files and folders
      * @param outputDir the output folder
      * @param operation the conversion
      * @param err the command's stderr
+     * @param command the start of error lines, e.g. {@code "gpx2web convert"}
      * @return {@link #OK} or {@link #FAILED}
      */
-    static int convert(List<Path> inputs, Path outputDir, BatchOperation operation, PrintWriter err) {
-        return convert(inputs, outputDir, operation, Runtime.getRuntime().availableProcessors(), err);
+    static int convert(List<Path> inputs, Path outputDir, BatchOperation operation, PrintWriter err, String command) {
+        return convert(inputs, outputDir, operation, Runtime.getRuntime().availableProcessors(), err, command);
     }
 
     /**
-     * As {@link #convert(List, Path, BatchOperation, PrintWriter)} with a number of threads.
+     * As {@link #convert(List, Path, BatchOperation, PrintWriter, String)} with a number of threads.
      *
      * @param inputs files and folders
      * @param outputDir the output folder
      * @param operation the conversion
-     * @param threads the number of files converted at once
+     * @param threads the number of files converted at once, {@code >= 1}
      * @param err the command's stderr
+     * @param command the start of error lines
      * @return {@link #OK} or {@link #FAILED}
      */
-    static int convert(List<Path> inputs, Path outputDir, BatchOperation operation, int threads, PrintWriter err) {
+    static int convert(
+            List<Path> inputs, Path outputDir, BatchOperation operation, int threads, PrintWriter err, String command) {
         boolean many = isMany(inputs);
-        ProgressBar bar = ProgressBar.forStderr(err);
+        ProgressBar bar = ProgressBar.forStderr(err, command);
         BatchProgressListener listener = many ? bar : p -> {
             if (p.stage() == BatchProgress.Stage.FAILED) {
-                err.println("error: " + p.file() + ": " + p.failure().message());
+                err.println(command + ": " + p.file() + ": " + p.failure().message());
             }
         };
         try {
@@ -162,12 +165,12 @@ final class CliFiles {
             err.flush();
             return summary.allOk() ? OK : FAILED;
         } catch (IOException e) {
-            err.println("error: " + e.getMessage());
+            err.println(command + ": " + Cli.message(e));
             err.flush();
             return FAILED;
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-            err.println("error: interrupted");
+            err.println(command + ": interrupted");
             err.flush();
             return FAILED;
         }

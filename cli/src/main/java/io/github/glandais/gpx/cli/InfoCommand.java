@@ -45,16 +45,12 @@ final class InfoCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         List<Map<String, Object>> files = new ArrayList<>();
-        int failures = 0;
-        for (Path file : TrackFiles.expand(inputs)) {
-            try {
-                GPX gpx = TrackFiles.read(file);
-                files.add(describe(file, gpx));
-            } catch (IOException | RuntimeException e) {
-                failures++;
-                err.println("gpx2web info: " + file + ": " + Cli.message(e));
-            }
-        }
+        // folders recursively, a progress bar on stderr for several files, errors per file
+        int code = CliFiles.forEach(inputs, err, "gpx2web info", file -> {
+            GPX gpx = TrackFiles.read(file);
+            files.add(describe(file, gpx));
+            return gpx.getPointCount();
+        });
         if (json) {
             ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
             out.println(mapper.writeValueAsString(files.size() == 1 && inputs.size() == 1 ? files.get(0) : files));
@@ -64,7 +60,7 @@ final class InfoCommand implements Callable<Integer> {
             }
         }
         out.flush();
-        return failures == 0 ? 0 : 1;
+        return code;
     }
 
     static Map<String, Object> describe(Path file, GPX gpx) {

@@ -11,7 +11,8 @@ import java.util.Locale;
  * The progress of a multi-file command on stderr. On a terminal, one line redrawn in place:
  * {@code [########            ] 12/40  30%  ETA 0:42  rides/ride.gpx}; otherwise (redirected to a
  * file or a pipe) one plain line per finished file: {@code [12/40] ok rides/ride.gpx (ETA 0:42)}.
- * Failures are always printed on their own line, {@code error: FILE: MESSAGE}.
+ * Failures are always printed on their own line, {@code gpx2web COMMAND: FILE: MESSAGE}, as every
+ * command reports its errors.
  */
 final class ProgressBar implements BatchProgressListener {
 
@@ -20,25 +21,29 @@ final class ProgressBar implements BatchProgressListener {
     private final PrintWriter err;
     private final boolean terminal;
     private final int width;
+    private final String prefix;
     private int drawn;
 
     /**
      * @param err where to print
      * @param terminal whether to redraw one line in place (a terminal) or print plain lines
      * @param width the terminal width in characters (lines are cut to it)
+     * @param prefix the start of error lines, e.g. {@code "gpx2web convert"}
      */
-    ProgressBar(PrintWriter err, boolean terminal, int width) {
+    ProgressBar(PrintWriter err, boolean terminal, int width, String prefix) {
         this.err = err;
         this.terminal = terminal;
         this.width = Math.max(40, width);
+        this.prefix = prefix;
     }
 
     /**
      * @param err the command's stderr
+     * @param prefix the start of error lines, e.g. {@code "gpx2web convert"}
      * @return a bar drawn in place when the JVM has a console (stderr is then a terminal), plain lines
      *     otherwise
      */
-    static ProgressBar forStderr(PrintWriter err) {
+    static ProgressBar forStderr(PrintWriter err, String prefix) {
         int columns = 100;
         String env = System.getenv("COLUMNS");
         if (env != null) {
@@ -48,18 +53,14 @@ final class ProgressBar implements BatchProgressListener {
                 // keep the default width
             }
         }
-        return new ProgressBar(err, System.console() != null, columns - 1);
+        return new ProgressBar(err, System.console() != null, columns - 1, prefix);
     }
 
     @Override
     public void onProgress(BatchProgress p) {
         if (p.stage() == BatchProgress.Stage.FAILED) {
             clear();
-            if (terminal) {
-                err.println("error: " + p.file() + ": " + p.failure().message());
-            } else {
-                err.println(counter(p) + " error: " + p.file() + ": " + p.failure().message());
-            }
+            err.println(prefix + ": " + p.file() + ": " + p.failure().message());
         }
         if (terminal) {
             draw(p);

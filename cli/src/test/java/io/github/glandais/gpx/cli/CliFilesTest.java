@@ -35,7 +35,7 @@ class CliFilesTest {
         file("in/readme.txt", "ignored");
         StringWriter err = new StringWriter();
         List<String> seen = new ArrayList<>();
-        int code = CliFiles.forEach(List.of(dir.resolve("in")), new PrintWriter(err), f -> {
+        int code = CliFiles.forEach(List.of(dir.resolve("in")), new PrintWriter(err), "gpx2web t", f -> {
             seen.add(dir.resolve("in").relativize(f).toString());
             if (Files.readString(f).equals("bad")) {
                 throw new IOException("line 1, column 1: not GPX");
@@ -45,7 +45,7 @@ class CliFilesTest {
         assertEquals(CliFiles.FAILED, code);
         assertEquals(List.of("a.gpx", "b/c.gpx", "d.fit"), seen);
         String e = err.toString();
-        assertTrue(e.contains("error: " + bad + ": line 1, column 1: not GPX"), e);
+        assertTrue(e.contains("gpx2web t: " + bad + ": line 1, column 1: not GPX"), e);
         assertTrue(e.contains("[3/3] ok "), e);
         assertTrue(e.contains("3 files: 2 ok, 1 failed, 10 points"), e);
     }
@@ -54,13 +54,13 @@ class CliFilesTest {
     void aSingleFileShowsNoProgressOnlyItsError() throws IOException {
         Path a = file("a.gpx", "x");
         StringWriter err = new StringWriter();
-        assertEquals(CliFiles.OK, CliFiles.forEach(List.of(a), new PrintWriter(err), f -> 1));
+        assertEquals(CliFiles.OK, CliFiles.forEach(List.of(a), new PrintWriter(err), "gpx2web t", f -> 1));
         assertEquals("", err.toString());
-        int code = CliFiles.forEach(List.of(a), new PrintWriter(err), f -> {
+        int code = CliFiles.forEach(List.of(a), new PrintWriter(err), "gpx2web t", f -> {
             throw new IllegalArgumentException("untimed");
         });
         assertEquals(CliFiles.FAILED, code);
-        assertEquals("error: " + a + ": untimed", err.toString().trim());
+        assertEquals("gpx2web t: " + a + ": untimed", err.toString().trim());
     }
 
     @Test
@@ -78,12 +78,12 @@ class CliFilesTest {
         };
         StringWriter err = new StringWriter();
         Path out = dir.resolve("out");
-        int code = CliFiles.convert(List.of(dir.resolve("in")), out, op, 2, new PrintWriter(err));
+        int code = CliFiles.convert(List.of(dir.resolve("in")), out, op, 2, new PrintWriter(err), "gpx2web t");
         assertEquals(CliFiles.FAILED, code);
         assertEquals("one", Files.readString(out.resolve("a.txt")));
         assertEquals("two", Files.readString(out.resolve("sub/b.txt")));
         assertFalse(Files.exists(out.resolve("sub/bad.txt")));
-        assertTrue(err.toString().contains("error: " + dir.resolve("in/sub/bad.gpx") + ": broken"), err.toString());
+        assertTrue(err.toString().contains("gpx2web t: " + dir.resolve("in/sub/bad.gpx") + ": broken"), err.toString());
         assertTrue(err.toString().contains("3 files: 2 ok, 1 failed"), err.toString());
     }
 
@@ -94,8 +94,8 @@ class CliFilesTest {
         int code = CliFiles.convert(List.of(missing), dir.resolve("out"), (i, o) -> {
             Files.readString(i);
             return 0;
-        }, 1, new PrintWriter(err));
+        }, 1, new PrintWriter(err), "gpx2web t");
         assertEquals(CliFiles.FAILED, code);
-        assertEquals("error: " + missing + ": no such file", err.toString().trim());
+        assertEquals("gpx2web t: " + missing + ": no such file", err.toString().trim());
     }
 }

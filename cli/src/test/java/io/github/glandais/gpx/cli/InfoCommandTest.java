@@ -46,6 +46,9 @@ class InfoCommandTest {
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.out().contains("a.gpx") && run.out().contains("b.gpx"), run.out());
         assertTrue(run.out().contains("distanceM:"), run.out());
+        // a folder: one progress line per file on stderr (not a terminal here), then the summary
+        assertTrue(run.err().contains("[1/2] ok ") && run.err().contains("[2/2] ok "), run.err());
+        assertTrue(run.err().contains("2 files: 2 ok, 0 failed"), run.err());
     }
 
     @Test

@@ -35,14 +35,14 @@ class ProgressBarTest {
     @Test
     void plainModePrintsOneLinePerFinishedFileWithEta() {
         StringWriter sw = new StringWriter();
-        ProgressBar bar = new ProgressBar(new PrintWriter(sw), false, 80);
+        ProgressBar bar = new ProgressBar(new PrintWriter(sw), false, 80, "gpx2web test");
         bar.onProgress(started("a.gpx", 0, 4, 0));
         bar.onProgress(ok("a.gpx", 1, 4, 10));
         bar.onProgress(failed("b.gpx", 2, 4, 20));
         bar.onProgress(ok("c.gpx", 4, 4, 40));
         String[] lines = sw.toString().split("\n");
         assertEquals("[1/4] ok a.gpx (ETA 0:30)", lines[0]);
-        assertEquals("[2/4] error: b.gpx: line 2, column 3: bad", lines[1]);
+        assertEquals("gpx2web test: b.gpx: line 2, column 3: bad", lines[1]);
         assertEquals("[4/4] ok c.gpx", lines[2]);
         assertFalse(sw.toString().contains("\r"));
     }
@@ -50,14 +50,14 @@ class ProgressBarTest {
     @Test
     void terminalModeRedrawsOneLineAndKeepsErrorsOnTheirOwnLine() {
         StringWriter sw = new StringWriter();
-        ProgressBar bar = new ProgressBar(new PrintWriter(sw), true, 120);
+        ProgressBar bar = new ProgressBar(new PrintWriter(sw), true, 120, "gpx2web test");
         bar.onProgress(started("rides/a.gpx", 0, 4, 0));
         bar.onProgress(ok("rides/a.gpx", 1, 4, 65));
         String s = sw.toString();
         assertTrue(s.startsWith("\r[                    ] 0/4   0%  ETA --:--  rides/a.gpx"), s);
         assertTrue(s.contains("\r[#####               ] 1/4  25%  ETA 3:15  rides/a.gpx"), s);
         bar.onProgress(failed("rides/b.gpx", 2, 4, 70));
-        assertTrue(sw.toString().contains("\rerror: rides/b.gpx: line 2, column 3: bad\n"), sw.toString());
+        assertTrue(sw.toString().contains("\rgpx2web test: rides/b.gpx: line 2, column 3: bad\n"), sw.toString());
         BatchFailure f = failed("rides/b.gpx", 2, 4, 70).failure();
         bar.finish(new BatchSummary(4, 0, 1, 3, 10, Duration.ofMillis(1500), true, List.of(), List.of(f)));
         assertTrue(sw.toString().endsWith("\r4 files: 0 ok, 1 failed, 3 not run, 10 points, 1.500 s\n"), sw.toString());
@@ -66,7 +66,7 @@ class ProgressBarTest {
     @Test
     void longLinesAreCutToTheWidth() {
         StringWriter sw = new StringWriter();
-        ProgressBar bar = new ProgressBar(new PrintWriter(sw), true, 40);
+        ProgressBar bar = new ProgressBar(new PrintWriter(sw), true, 40, "gpx2web test");
         bar.onProgress(started("a/very/long/path/to/a/file/with/a/long/name.gpx", 0, 4, 0));
         assertEquals(41, sw.toString().length());
     }

@@ -23,21 +23,34 @@ public record BatchFailure(Path file, String message, String errorType) {
     }
 
     /**
+     * The failure of a file, with a one-line message: the error's message for an {@link
+     * java.io.IOException} or an {@link IllegalArgumentException} (malformed input, with its
+     * location), "no such file" and "permission denied" for those file-system errors (whose message
+     * is only the path), the class name followed by the message for any other exception. An {@link
+     * java.io.UncheckedIOException} is reported as its cause.
+     *
      * @param file the input
      * @param error the failure
-     * @return the failure with the error's message (its class name when it has none; "no such file"
-     *     and "access denied" for those file-system errors, whose message is only the path)
+     * @return the failure
      */
     static BatchFailure of(Path file, Throwable error) {
-        String message = error.getMessage();
-        if (error instanceof java.nio.file.NoSuchFileException) {
+        Throwable t = error instanceof java.io.UncheckedIOException && error.getCause() != null
+                ? error.getCause()
+                : error;
+        String message;
+        if (t instanceof java.nio.file.NoSuchFileException) {
             message = "no such file";
-        } else if (error instanceof java.nio.file.AccessDeniedException) {
-            message = "access denied";
-        } else if (message == null || message.isBlank()) {
-            message = error.getClass().getName();
+        } else if (t instanceof java.nio.file.AccessDeniedException) {
+            message = "permission denied";
+        } else {
+            message = t.getMessage();
+            if (message == null || message.isBlank()) {
+                message = t.getClass().getSimpleName();
+            } else if (!(t instanceof java.io.IOException) && !(t instanceof IllegalArgumentException)) {
+                message = t.getClass().getSimpleName() + ": " + message;
+            }
         }
-        return new BatchFailure(file, message, error.getClass().getSimpleName());
+        return new BatchFailure(file, message, t.getClass().getSimpleName());
     }
 
     @Override

@@ -100,7 +100,7 @@ class BatchRunnerTest {
         assertEquals(List.of(io, npe, deep, half, missing), f.stream().map(BatchFailure::file).toList());
         assertEquals("line 3, column 7: broken", f.get(0).message());
         assertEquals("IOException", f.get(0).errorType());
-        assertEquals("java.lang.NullPointerException", f.get(1).message());
+        assertEquals("NullPointerException", f.get(1).message());
         assertEquals("StackOverflowError", f.get(2).errorType());
         assertEquals("disk full", f.get(3).message());
         assertEquals("NoSuchFileException", f.get(4).errorType());
