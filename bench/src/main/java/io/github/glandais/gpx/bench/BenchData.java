@@ -151,7 +151,7 @@ public final class BenchData {
 
     /**
      * The elevation profile of {@link #syntheticRide}: a 12 km, 900 m climb every 60 km, rolling
-     * hills of 40 m, and 2 m noise, never below 50 m.
+     * hills of 40 m, and 0.5 m noise, never below 50 m.
      *
      * @param dM distance along the path, metres
      * @return the elevation, metres
@@ -167,7 +167,7 @@ public final class BenchData {
             climb = 0;
         }
         double hills = 40 * Math.sin(dM / 1_500.0) + 15 * Math.sin(dM / 410.0);
-        double noise = 2 * Math.sin(dM * 0.37) * Math.cos(dM * 0.071);
+        double noise = 0.5 * Math.sin(dM * 0.37) * Math.cos(dM * 0.071);
         return Math.max(50, 300 + climb + hills + noise);
     }
 
