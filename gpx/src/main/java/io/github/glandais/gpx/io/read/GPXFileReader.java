@@ -234,11 +234,29 @@ public final class GPXFileReader {
         if (marker >= 0) {
             message = message.substring(marker + "Message: ".length());
         }
+        message = explainNamespaceError(message.strip());
         return new GPXParseException(
                 source,
                 loc == null ? -1 : loc.getLineNumber(),
                 loc == null ? -1 : loc.getColumnNumber(),
-                "malformed XML: " + message.strip(),
+                "malformed XML: " + message,
                 e);
+    }
+
+    /** The JDK reports namespace errors as bare message keys ("…#ElementPrefixUnbound?p&p:e"). */
+    private static String explainNamespaceError(String message) {
+        String marker = "REC-xml-names-19990114#";
+        int k = message.indexOf(marker);
+        if (k < 0) {
+            return message;
+        }
+        String rest = message.substring(k + marker.length());
+        int q = rest.indexOf('?');
+        String key = q < 0 ? rest : rest.substring(0, q);
+        String[] args = q < 0 ? new String[0] : rest.substring(q + 1).split("&");
+        if ("ElementPrefixUnbound".equals(key) && args.length == 2) {
+            return "the prefix \"" + args[0] + "\" of element <" + args[1] + "> is not bound to a namespace";
+        }
+        return "namespace error " + key + (args.length == 0 ? "" : " " + String.join(", ", args));
     }
 }

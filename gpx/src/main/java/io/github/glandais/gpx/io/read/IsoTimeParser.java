@@ -10,7 +10,7 @@ import java.time.format.DateTimeFormatter;
  * Parses ISO-8601 / XML Schema {@code dateTime} values into UTC epoch seconds and nanoseconds.
  *
  * <p>The common form {@code YYYY-MM-DDTHH:MM:SS[.f…](Z|±HH:MM)} is decoded by hand (no allocation);
- * anything else (signed or 5-digit years, {@code 24:00:00}, other shapes) falls back to {@code
+ * {@code 24:00:00} is the end of the day; anything else (signed or 5-digit years, other shapes) falls back to {@code
  * java.time}. A value without a zone designator is taken as UTC, which is what GPX prescribes.
  * Fractional seconds are kept to the nanosecond. One instance per parse (not thread-safe).
  */
@@ -64,7 +64,11 @@ final class IsoTimeParser {
         if (year < 0 || month < 1 || month > 12 || day < 1 || day > monthLength(year, month)) {
             return false;
         }
-        if (hour < 0 || hour > 23 || minute < 0 || minute > 59 || second < 0 || second > 59) {
+        if (hour < 0 || hour > 24 || minute < 0 || minute > 59 || second < 0 || second > 59) {
+            return false;
+        }
+        boolean endOfDay = hour == 24;
+        if (endOfDay && (minute != 0 || second != 0)) {
             return false;
         }
         int i = s + 19;
@@ -81,7 +85,7 @@ final class IsoTimeParser {
                 digits++;
                 i++;
             }
-            if (digits == 0) {
+            if (digits == 0 || (endOfDay && nano != 0)) {
                 return false;
             }
         }
@@ -107,6 +111,11 @@ final class IsoTimeParser {
     }
 
     private boolean slow(String s) {
+        for (int i = 0; i < s.length(); i++) {
+            if (s.charAt(i) == '.' && (i + 1 == s.length() || s.charAt(i + 1) < '0' || s.charAt(i + 1) > '9')) {
+                return false;
+            }
+        }
         try {
             OffsetDateTime odt = OffsetDateTime.parse(s, DateTimeFormatter.ISO_OFFSET_DATE_TIME);
             epochSecond = odt.toEpochSecond();
