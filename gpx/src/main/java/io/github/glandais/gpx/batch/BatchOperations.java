@@ -1,6 +1,11 @@
 package io.github.glandais.gpx.batch;
 
 import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
+import io.github.glandais.gpx.filter.GPXFilter;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.read.GPXFileReader;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Objects;
@@ -9,10 +14,88 @@ import java.util.Objects;
  * Batch operations built from three steps: read a file into a {@link GPX}, transform it in place,
  * write it as one or more outputs. The operation reports the points of the document after the
  * transformation (the points written).
+ *
+ * <pre>{@code
+ * BatchOperation toFit = BatchOperations.convert(OutputFormat.FIT_ACTIVITY);
+ * BatchOperation simplify = BatchOperations.simplify(GPXFilter.DEFAULT_TOLERANCE_M);
+ * BatchOperation fix = BatchOperations.fixElevation(new GPXElevationFixer(MapterhornConfig.defaults()));
+ * BatchOperation custom = BatchOperations.of(BatchOperations.STRICT,
+ *         gpx -> gpx.getPaths().forEach(p -> new GPXPerDistance().computeOnePointPerDistance(p, 10)),
+ *         OutputFormat.GPX);
+ * }</pre>
+ *
+ * <p>Every operation here is thread-safe (its services are).
  */
 public final class BatchOperations {
 
+    /** Reads GPX (strict: a malformed file fails) or FIT, recognised by content ({@link TrackFiles#read}). */
+    public static final Reader STRICT = TrackFiles::read;
+
+    /**
+     * Reads GPX leniently (unreadable points are skipped, see {@link GPXFileReader#lenient()}) or FIT.
+     */
+    public static final Reader LENIENT = new Reader() {
+        private final GPXFileReader lenient = GPXFileReader.lenient();
+
+        @Override
+        public GPX read(Path file) throws IOException {
+            return TrackFiles.read(file, lenient);
+        }
+    };
+
     private BatchOperations() {}
+
+    /**
+     * Converts every file as read ({@link #STRICT}) to a format.
+     *
+     * @param format the output format
+     * @return the operation
+     */
+    public static BatchOperation convert(OutputFormat format) {
+        return convert(STRICT, format);
+    }
+
+    /**
+     * Converts every file as read to a format.
+     *
+     * @param reader how to read the inputs ({@link #STRICT} or {@link #LENIENT})
+     * @param format the output format
+     * @return the operation
+     */
+    public static BatchOperation convert(Reader reader, OutputFormat format) {
+        return of(reader, Transform.NONE, format);
+    }
+
+    /**
+     * Simplifies every path with {@link GPXFilter#filterPointsDouglasPeucker(GPXPath, double)}
+     * (location and elevation), written as GPX.
+     *
+     * @param toleranceM the tolerance, metres, {@code > 0}
+     * @return the operation
+     * @throws IllegalArgumentException when the tolerance is not a positive number
+     */
+    public static BatchOperation simplify(double toleranceM) {
+        if (!(toleranceM > 0) || Double.isInfinite(toleranceM)) {
+            throw new IllegalArgumentException("toleranceM must be a finite number > 0, got " + toleranceM);
+        }
+        return of(STRICT, gpx -> {
+            for (GPXPath path : gpx.getPaths()) {
+                GPXFilter.filterPointsDouglasPeucker(path, toleranceM);
+            }
+        }, OutputFormat.GPX);
+    }
+
+    /**
+     * Replaces every elevation by the terrain's ({@link GPXElevationFixer#fixElevation(GPX)}),
+     * written as GPX. A tile that cannot be had fails the file (its message names the tile and URL).
+     *
+     * @param fixer the fixer, shared by all the files (and so its tile caches)
+     * @return the operation
+     */
+    public static BatchOperation fixElevation(GPXElevationFixer fixer) {
+        Objects.requireNonNull(fixer, "fixer");
+        return of(STRICT, fixer::fixElevation, OutputFormat.GPX);
+    }
 
     /** Reads one input file. Must be thread-safe. */
     @FunctionalInterface

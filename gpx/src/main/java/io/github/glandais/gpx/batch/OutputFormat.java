@@ -1,0 +1,110 @@
+package io.github.glandais.gpx.batch;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.io.fit.FitFileType;
+import io.github.glandais.gpx.io.fit.FitFileWriter;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
+import io.github.glandais.gpx.io.write.PathCsvWriter;
+import io.github.glandais.gpx.io.write.PathJsonWriter;
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * The formats a batch can write, each a {@link BatchOperations.Writer}. GPX, JSON and CSV write the
+ * whole document as {@code <name>.gpx}, {@code .json}, {@code .csv}. FIT holds a single path: a
+ * document with one non-empty path gives {@code <name>.fit}, with several {@code <name>-1.fit},
+ * {@code <name>-2.fit}, … numbered in document order over its non-empty paths; a document without any
+ * point fails.
+ */
+public enum OutputFormat implements BatchOperations.Writer {
+    /** GPX 1.1 with Garmin extensions ({@link GPXFileWriter}, power as PowerInWatts). */
+    GPX(".gpx"),
+    /** FIT course ({@link FitFileWriter#writeCourse}), to follow on a device. */
+    FIT_COURSE(".fit"),
+    /** FIT activity ({@link FitFileWriter#writeActivity}), for Garmin Connect or Strava; needs times. */
+    FIT_ACTIVITY(".fit"),
+    /** JSON export of the paths ({@link PathJsonWriter}). */
+    JSON(".json"),
+    /** CSV export of the paths ({@link PathCsvWriter}, comma-separated). */
+    CSV(".csv");
+
+    private static final GPXFileWriter GPX_WRITER = new GPXFileWriter();
+    private static final FitFileWriter FIT_WRITER = new FitFileWriter();
+    private static final PathJsonWriter JSON_WRITER = new PathJsonWriter();
+    private static final PathCsvWriter CSV_WRITER = new PathCsvWriter();
+
+    private final String extension;
+
+    OutputFormat(String extension) {
+        this.extension = extension;
+    }
+
+    /** @return the file extension, with its dot: {@code ".gpx"} */
+    public String extension() {
+        return extension;
+    }
+
+    /**
+     * @param name a format name, case-insensitive: {@code gpx}, {@code fit} (= course), {@code
+     *     fit-course}, {@code fit-activity}, {@code json}, {@code csv}
+     * @return the format
+     * @throws IllegalArgumentException for another name
+     */
+    public static OutputFormat byName(String name) {
+        switch (name.toLowerCase(Locale.ROOT).replace('_', '-')) {
+            case "gpx":
+                return GPX;
+            case "fit":
+            case "fit-course":
+                return FIT_COURSE;
+            case "fit-activity":
+                return FIT_ACTIVITY;
+            case "json":
+                return JSON;
+            case "csv":
+                return CSV;
+            default:
+                throw new IllegalArgumentException(
+                        "unknown output format '" + name + "': gpx, fit, fit-course, fit-activity, json or csv");
+        }
+    }
+
+    @Override
+    public void write(GPX gpx, BatchOutputs outputs) throws IOException {
+        switch (this) {
+            case GPX:
+                outputs.write(extension, out -> GPX_WRITER.write(gpx, out));
+                break;
+            case JSON:
+                outputs.write(extension, out -> JSON_WRITER.write(gpx, out));
+                break;
+            case CSV:
+                outputs.write(extension, out -> CSV_WRITER.write(gpx, out));
+                break;
+            default:
+                writeFit(gpx, outputs, this == FIT_COURSE ? FitFileType.COURSE : FitFileType.ACTIVITY);
+        }
+    }
+
+    private static void writeFit(GPX gpx, BatchOutputs outputs, FitFileType type) throws IOException {
+        List<GPXPath> paths = new ArrayList<>();
+        for (GPXPath p : gpx.getPaths()) {
+            if (!p.isEmpty()) {
+                paths.add(p);
+            }
+        }
+        if (paths.isEmpty()) {
+            throw new IllegalArgumentException("no point to write as FIT (a FIT file holds one non-empty path)");
+        }
+        for (int i = 0; i < paths.size(); i++) {
+            GPXPath path = paths.get(i);
+            // encode first, so that a path FIT cannot hold fails before any output is opened
+            byte[] bytes = FIT_WRITER.toBytes(path, type);
+            String suffix = paths.size() == 1 ? ".fit" : "-" + (i + 1) + ".fit";
+            outputs.write(suffix, out -> out.write(bytes));
+        }
+    }
+}
