@@ -1,0 +1,140 @@
+package io.github.glandais.gpx.cli;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import io.github.glandais.gpx.climb.Climb;
+import io.github.glandais.gpx.climb.ClimbDetector;
+import io.github.glandais.gpx.climb.ClimbPart;
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.elevation.SmoothService;
+import io.github.glandais.gpx.filter.GPXPerDistance;
+import io.github.glandais.gpx.io.TrackFiles;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code climbs FILE [--json]}: every path resampled at 10 m, its elevation smoothed over 150 m, then
+ * {@link ClimbDetector} with the default rules.
+ */
+@Command(
+        name = "climbs",
+        mixinStandardHelpOptions = true,
+        description = "Detects the climbs of every track and route of a GPX or FIT file (resampled at 10 m,"
+                + " elevation smoothed over 150 m) and prints them with their parts, category and FIETS index.")
+final class ClimbsCommand implements Callable<Integer> {
+
+    /** Resampling step before detection, metres. */
+    static final double STEP_M = 10.0;
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "FILE", description = "a GPX or FIT file")
+    private Path input;
+
+    @Option(names = "--json", description = "print one JSON document on stdout")
+    private boolean json;
+
+    private final GPXPerDistance perDistance = new GPXPerDistance();
+    private final SmoothService smooth = new SmoothService();
+    private final ClimbDetector detector = new ClimbDetector();
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        GPX gpx;
+        try {
+            gpx = TrackFiles.read(input);
+        } catch (IOException | RuntimeException e) {
+            err.println("gpx2web climbs: " + input + ": " + Cli.message(e));
+            return 1;
+        }
+        List<Map<String, Object>> paths = new ArrayList<>();
+        for (GPXPath original : gpx.getPaths()) {
+            Map<String, Object> p = new LinkedHashMap<>();
+            p.put("name", original.getName());
+            p.put("type", original.getType().name());
+            boolean hasEle = original.count(PropertyKeys.ele) >= 2;
+            p.put("hasElevation", hasEle);
+            GPXPath path = original.copy();
+            List<Climb> climbs = hasEle ? detector.getClimbs(prepare(path)) : List.of();
+            p.put("distanceM", InfoCommand.round1(path.getTotalDistanceM()));
+            p.put("climbs", climbs);
+            paths.add(p);
+        }
+        if (json) {
+            Map<String, Object> doc = new LinkedHashMap<>();
+            doc.put("file", input.toString());
+            doc.put("paths", paths);
+            ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+            out.println(mapper.writeValueAsString(doc));
+        } else {
+            printText(out, paths);
+        }
+        out.flush();
+        return 0;
+    }
+
+    /**
+     * Prepares a path for detection, in place: resampling at {@value #STEP_M} m, then the elevation
+     * step. Extension point for {@code --fix-elevation}: the elevation fixer replaces the file's
+     * elevations from Mapterhorn and smooths them over 150 m itself, so with that option this method
+     * should call {@code GPXElevationFixer.fixElevation(path)} instead of {@link #elevationStep}.
+     *
+     * @param path a copy of a path of the file
+     * @return the same path
+     */
+    GPXPath prepare(GPXPath path) {
+        perDistance.computeOnePointPerDistance(path, STEP_M);
+        elevationStep(path);
+        return path;
+    }
+
+    /** The elevation step without elevation fix: the file's elevations smoothed over 150 m. */
+    void elevationStep(GPXPath path) {
+        smooth.smoothEle(path, SmoothService.ELE_HALF_WIDTH_M);
+    }
+
+    @SuppressWarnings("unchecked")
+    private void printText(PrintWriter out, List<Map<String, Object>> paths) {
+        out.printf(Locale.ROOT, "%s%n", input);
+        for (Map<String, Object> p : paths) {
+            List<Climb> climbs = (List<Climb>) p.get("climbs");
+            String type = p.get("type").toString().toLowerCase(Locale.ROOT);
+            if (!Boolean.TRUE.equals(p.get("hasElevation"))) {
+                out.printf(Locale.ROOT, "  %s \"%s\": no elevation, no climb detected%n", type, p.get("name"));
+                continue;
+            }
+            out.printf(Locale.ROOT, "  %s \"%s\": %d climb%s%n", type, p.get("name"), climbs.size(),
+                    climbs.size() == 1 ? "" : "s");
+            int k = 1;
+            for (Climb c : climbs) {
+                out.printf(Locale.ROOT,
+                        "    %d. km %.2f -> %.2f: %.2f km, %.0f m -> %.0f m, +%.0f m at %.1f %% (climbing grade %.1f %%),"
+                                + " category %s, FIETS %.2f%n",
+                        k++, c.startDistM() / 1000, c.endDistM() / 1000, c.lengthM() / 1000, c.startEleM(), c.endEleM(),
+                        c.netGainM(), c.gradePct(), c.climbingGradePct(), c.category().label(), c.fietsIndex());
+                for (ClimbPart part : c.parts()) {
+                    out.printf(Locale.ROOT, "         part km %.2f -> %.2f: %.2f km at %.1f %% (%+.0f m)%n",
+                            part.startDistM() / 1000, part.endDistM() / 1000, part.lengthM() / 1000, part.gradePct(),
+                            part.gainM());
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,76 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.filter.GPXFilter;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code simplify IN OUT [--tolerance M]}: Douglas-Peucker on location and elevation. */
+@Command(
+        name = "simplify",
+        mixinStandardHelpOptions = true,
+        description = "Simplifies every track and route (Douglas-Peucker on location and elevation, elevation"
+                + " weighted ×3, each segment kept) and writes a GPX file. Waypoints are copied.")
+final class SimplifyCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    private Path input;
+
+    @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write")
+    private Path output;
+
+    @Option(names = "--tolerance", paramLabel = "M", description = "tolerance in metres (default: ${DEFAULT-VALUE})")
+    private double toleranceM = GPXFilter.DEFAULT_TOLERANCE_M;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (!(toleranceM >= 0) || Double.isInfinite(toleranceM)) {
+            err.println("gpx2web simplify: --tolerance must be a finite number of metres >= 0, got " + toleranceM);
+            return 2;
+        }
+        if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
+            err.println("gpx2web simplify: " + output + ": the output must be a .gpx file (use convert for other formats)");
+            return 2;
+        }
+        GPX gpx;
+        try {
+            gpx = TrackFiles.read(input);
+        } catch (IOException | RuntimeException e) {
+            err.println("gpx2web simplify: " + input + ": " + Cli.message(e));
+            return 1;
+        }
+        long before = 0;
+        long after = 0;
+        for (GPXPath path : gpx.getPaths()) {
+            before += path.size();
+            GPXFilter.filterPointsDouglasPeucker(path, toleranceM);
+            after += path.size();
+        }
+        try {
+            new GPXFileWriter().write(gpx, output);
+        } catch (IOException | RuntimeException e) {
+            err.println("gpx2web simplify: " + output + ": " + Cli.message(e));
+            return 1;
+        }
+        out.printf(Locale.ROOT, "%s: %d -> %d points (tolerance %s m) -> %s%n", input, before, after,
+                Double.toString(toleranceM), output);
+        out.flush();
+        return 0;
+    }
+}
