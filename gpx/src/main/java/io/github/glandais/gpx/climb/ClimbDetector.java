@@ -42,7 +42,8 @@ import java.util.TreeMap;
  *
  * <p>In practice a start needs O(log n) node visits: on a steady climb the bound of every node far
  * below the top is beaten by the top's score, and on descents and flats the tree's maxima rule out
- * whole ranges. About 10 ms for a 20 000-point Alpine stage here.
+ * whole ranges. About 30 ms for a 20 000-point synthetic Alpine stage here, 15 ms for the 36 600
+ * points of the 217 km BWR ride resampled at 10 m.
  *
  * <p>Missing elevations (NaN) are skipped: the profile is made of the points that have one.
  * Stateless and thread-safe.

@@ -19,7 +19,8 @@ import io.github.glandais.gpx.data.PropertyKeys;
  * elevation at all, which makes the simplification purely horizontal). The kept points are left
  * untouched; the derived columns are recomputed.
  *
- * <p>Iterative (no stack overflow whatever the size); about 150 ms for a million points here.
+ * <p>Iterative (no stack overflow whatever the size); about 220 ms for a million noisy points here,
+ * ECEF conversion included.
  * Stateless and thread-safe.
  *
  * <pre>{@code

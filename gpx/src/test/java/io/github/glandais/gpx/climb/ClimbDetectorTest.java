@@ -10,7 +10,7 @@ import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.filter.GPXPerDistance;
-import io.github.glandais.gpx.testsupport.SimpleGpx;
+import io.github.glandais.gpx.io.read.GPXFileReader;
 import io.github.glandais.gpx.testsupport.SyntheticPaths;
 import io.github.glandais.gpx.testsupport.TestData;
 import java.nio.file.Path;
@@ -19,6 +19,14 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 class ClimbDetectorTest {
+
+    static List<GPXPath> read(Path file) {
+        try {
+            return new GPXFileReader().read(file).getPaths();
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
 
     private final ClimbDetector detector = new ClimbDetector();
 
@@ -41,7 +49,7 @@ class ClimbDetectorTest {
         // 1.5 %, grade within 0.15 points, four parts whose boundaries are within 150 m and grades within
         // 0.4 points. Measured: 478.8 -> 21 099.4 m, +1 571.9 m, 7.62 %, parts 4.16 / 9.54 / 6.51 / 8.49 %.
         Path file = TestData.file("gpx/climbs/gpx2web_ventoux.gpx");
-        GPXPath path = prepared(SimpleGpx.read(file).get(0));
+        GPXPath path = prepared(read(file).get(0));
         List<Climb> climbs = detector.getClimbs(path);
         assertEquals(1, climbs.size(), climbs.toString());
         Climb c = climbs.get(0);
@@ -245,7 +253,7 @@ class ClimbDetectorTest {
         org.junit.jupiter.api.Assumptions.assumeFalse(files.isEmpty(), "corpus gpx/climbs absent");
         int paths = 0;
         for (Path file : files) {
-            for (GPXPath path : SimpleGpx.read(file)) {
+            for (GPXPath path : read(file)) {
                 if (path.count(PropertyKeys.ele) < 2) {
                     continue;
                 }

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
-import io.github.glandais.gpx.testsupport.SimpleGpx;
+import io.github.glandais.gpx.io.read.GPXFileReader;
 import io.github.glandais.gpx.testsupport.SyntheticPaths;
 import io.github.glandais.gpx.testsupport.TestData;
 import java.util.List;
@@ -15,6 +15,14 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 class GPXFilterTest {
+
+    static List<GPXPath> read(java.nio.file.Path file) {
+        try {
+            return new GPXFileReader().read(file).getPaths();
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
 
     private static int count(boolean[] keep) {
         int c = 0;
@@ -131,14 +139,14 @@ class GPXFilterTest {
         // library's default elevation weight (×3) the elevation noise keeps 472. GPSBabel's "length" mode
         // (error = change of path length, 20.34 m -> 333 points) bounds another quantity and has no
         // Douglas-Peucker counterpart; our 20.34 m cross-track run keeps ~106 points.
-        GPXPath path = SimpleGpx.read(TestData.file("gpx/cycling/gpsbabel_garmin-edge-800-output.gpx")).get(0);
+        GPXPath path = read(TestData.file("gpx/cycling/gpsbabel_garmin-edge-800-output.gpx")).get(0);
         assertEquals(1286, path.size());
         assertEquals(8, path.getSegmentCount());
         int horizontal = count(GPXFilter.douglasPeucker(path, 2.0, 0.0));
         assertTrue(horizontal >= 365 && horizontal <= 365 * 1.10, "horizontal DP at 2 m kept " + horizontal);
         int withEle = count(GPXFilter.douglasPeucker(path, 2.0));
         assertTrue(withEle > horizontal, "elevation adds points: " + withEle);
-        List<GPXPath> expected = SimpleGpx.read(TestData.file("expected/gpsbabel-simplify/simplify_error_crosstrack.gpx"));
+        List<GPXPath> expected = read(TestData.file("expected/gpsbabel-simplify/simplify_error_crosstrack.gpx"));
         assertEquals(365, expected.get(0).size());
         assertEquals(8, expected.get(0).getSegmentCount());
         GPXPath simplified = path.copy();
