@@ -27,7 +27,7 @@ final class Formats {
     private Formats() {}
 
     /**
-     * Writes {@code v} rounded half-up to {@code decimals} decimals.
+     * Writes {@code v} rounded half away from zero to {@code decimals} decimals.
      *
      * @param out the buffer, with at least {@link #MAX_FAST_LENGTH} bytes free from {@code pos}
      * @param pos where to write
@@ -42,10 +42,10 @@ final class Formats {
         if (!(Math.abs(scaled) < FAST_LIMIT)) {
             return -1;
         }
-        long m = Math.round(scaled);
-        if (m < 0) {
+        // half away from zero, like BigDecimal's HALF_UP in the slow path
+        long m = Math.round(Math.abs(scaled));
+        if (m != 0 && scaled < 0) {
             out[pos++] = '-';
-            m = -m;
         }
         long unit = POW10[decimals];
         long ip = m / unit;
@@ -99,6 +99,22 @@ final class Formats {
         byte[] b = new byte[MAX_FAST_LENGTH];
         int n = decimal(b, 0, v, decimals, stripZeros);
         return n < 0 ? slowDecimal(v, decimals, stripZeros) : new String(b, 0, n, StandardCharsets.ISO_8859_1);
+    }
+
+    /**
+     * @param v a finite value
+     * @return the shortest plain decimal text that reads back as exactly {@code v} (whole numbers
+     *     without a point)
+     */
+    static String shortest(double v) {
+        if (v == Math.rint(v) && Math.abs(v) < 1e15) {
+            return Long.toString((long) v);
+        }
+        String s = Double.toString(v);
+        if (s.indexOf('E') >= 0) {
+            s = new BigDecimal(s).toPlainString();
+        }
+        return s;
     }
 
     /** Writes a non-negative long. */

@@ -28,10 +28,11 @@ import java.util.Objects;
  * empty path is written without segment. The {@code creator} attribute is the document's, or
  * {@value #DEFAULT_CREATOR}.
  *
- * <p><b>Per point.</b> {@code lat}/{@code lon} with 7 decimals, {@code <ele>} with 1 decimal,
+ * <p><b>Per point.</b> {@code lat}/{@code lon} with 7 decimals (longitude 180 written as -180, the
+ * schema's range being [-180, 180)), {@code <ele>} with 1 decimal,
  * {@code <time>} in UTC ({@code 2024-05-18T07:50:00Z}, {@code .SSS} added when the milliseconds are
  * not zero); then in {@code <extensions>}: {@code <gpxtpx:TrackPointExtension>} with, in schema
- * order, {@code atemp} (°C, up to 2 decimals), {@code hr} (whole bpm, written only in the schema's
+ * order, {@code atemp} (°C, exactly as held: the shortest decimal that reads back the same), {@code hr} (whole bpm, written only in the schema's
  * 1–255), {@code cad} (whole rpm, 0–254) and {@code speed} (m/s, up to 3 decimals); and the power
  * as chosen by {@link PowerEncoding} (whole watts, 0–65535). Numbers use {@code Locale.ROOT} rules
  * and never an exponent; missing ({@code NaN}) or non-finite values are left out. Text is real
@@ -246,6 +247,10 @@ public final class GPXFileWriter {
     }
 
     private static void writeLatLon(XmlOutput x, double lat, double lon) throws IOException {
+        if (lon >= 180 - 5e-8) {
+            // the schema's longitude is in [-180, 180): the same meridian
+            lon -= 360;
+        }
         x.raw(LAT);
         x.decimal(lat, 7, false);
         x.raw(LON);
@@ -322,7 +327,7 @@ public final class GPXFileWriter {
                     x.raw(TPX_OPEN);
                     if (hasT) {
                         x.raw(ATEMP_OPEN);
-                        x.decimal(t, 2, true);
+                        x.shortest(t);
                         x.raw(ATEMP_CLOSE);
                     }
                     if (h >= 0) {

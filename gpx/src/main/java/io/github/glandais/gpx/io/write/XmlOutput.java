@@ -166,6 +166,18 @@ final class XmlOutput {
         }
     }
 
+    /** Writes the shortest plain decimal that reads back as exactly {@code v} (finite). */
+    void shortest(double v) throws IOException {
+        if (v == Math.rint(v) && Math.abs(v) < 1e15) {
+            if (v < 0) {
+                raw('-');
+            }
+            integer((long) Math.abs(v));
+        } else {
+            raw(Formats.shortest(v));
+        }
+    }
+
     /** Writes a non-negative whole number. */
     void integer(long v) throws IOException {
         ensure(Formats.MAX_FAST_LENGTH);
