@@ -20,6 +20,8 @@ import java.io.ByteArrayInputStream;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 /**
  * One FIT file of the input (one part of a chain), decoded by the Garmin SDK into plain values:
@@ -79,8 +81,17 @@ final class FitDecodedFile implements MesgListener {
         try {
             decode.read(in, file);
         } catch (RuntimeException e) {
-            long at = in.position();
             String detail = sdkMessage(e);
+            // the SDK reads ahead: its own "at byte: N" (from the start of this part) is exact
+            long at = in.position();
+            Matcher m = SDK_BYTE.matcher(detail);
+            if (m.find()) {
+                at = part.offset() + Long.parseLong(m.group(1));
+                detail = (detail.substring(0, m.start()) + detail.substring(m.end())).trim();
+                if (detail.endsWith(".")) {
+                    detail = detail.substring(0, detail.length() - 1);
+                }
+            }
             if (!lenient) {
                 throw new FitFormatException(
                         source,
@@ -115,6 +126,8 @@ final class FitDecodedFile implements MesgListener {
         }
         return file;
     }
+
+    private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
 
     private static String sdkMessage(RuntimeException e) {
         String m = e.getMessage();

@@ -70,9 +70,13 @@ import java.util.Objects;
  * (arithmetic means over the points that carry them). The sport is the path's activity type when it
  * names a FIT sport ({@code "running"}, {@code "hiking"}, …), cycling otherwise.
  *
- * <p>Misuse raises {@link IllegalArgumentException}: an empty path, a NaN position, times that go
- * backwards (FIT needs ascending timestamps), a time outside FIT's UTC range (1998-07 to 2126), an
- * untimed point in an ACTIVITY. Stateless and thread-safe.
+ * <p>Clock glitches: FIT needs ascending timestamps, real recordings sometimes step back a second
+ * or jump years ahead for one point. A point earlier than the previous one is written at the
+ * previous timestamp, and a lone point later than its successor (while the successor is in order)
+ * at its predecessor's; see {@link #makeAscending(long[])}. Nothing else about the point changes.
+ *
+ * <p>Misuse raises {@link IllegalArgumentException}: an empty path, a NaN position, a time outside
+ * FIT's UTC range (1998-07 to 2126), an untimed point in an ACTIVITY. Stateless and thread-safe.
  *
  * <pre>{@code
  * FitFileWriter writer = new FitFileWriter();
@@ -214,7 +218,6 @@ public final class FitFileWriter {
             fitTime = new long[n];
             segment = new int[n];
             boolean anyTime = false;
-            int lastTimed = -1;
             for (int i = 0; i < n; i++) {
                 if (!(lat[i] >= -90 && lat[i] <= 90 && lon[i] >= -180 && lon[i] <= 180)) {
                     throw new IllegalArgumentException(String.format(
@@ -236,16 +239,11 @@ public final class FitFileWriter {
                     throw new IllegalArgumentException("point " + i + ": time " + GPXPath.toInstant(time[i])
                             + " cannot be written to FIT (UTC timestamps from 1998-07-01 to 2126-02-06 only)");
                 }
-                if (lastTimed >= 0 && t < fitTime[lastTimed]) {
-                    throw new IllegalArgumentException("point " + i + ": time " + GPXPath.toInstant(time[i])
-                            + " is before the time of point " + lastTimed + " ("
-                            + GPXPath.toInstant(time[lastTimed]) + "); FIT needs ascending timestamps");
-                }
                 fitTime[i] = t;
-                lastTimed = i;
                 anyTime = true;
             }
             timed = anyTime;
+            makeAscending(fitTime);
             dist = distances(path, lat, lon);
             ele = path.values(PropertyKeys.ele);
             speed = path.values(PropertyKeys.speed);
@@ -543,6 +541,45 @@ public final class FitFileWriter {
             }
             return name.substring(0, end);
         }
+    }
+
+    /**
+     * Makes whole-second timestamps non-decreasing, in place, for FIT (which needs ascending
+     * timestamps) while real recordings have clock glitches: a timestamp earlier than the last one
+     * kept becomes that one (a step back), and a single timestamp later than its successor while the
+     * successor is in order (a spike ahead, such as a point two years in the future) becomes its
+     * predecessor's. Missing times ({@link FitRecords#NO_TIME}) are ignored.
+     *
+     * @param fitTime timestamps, {@link FitRecords#NO_TIME} where missing
+     * @return how many timestamps were changed
+     */
+    static int makeAscending(long[] fitTime) {
+        int changed = 0;
+        long last = FitRecords.NO_TIME;
+        for (int i = 0; i < fitTime.length; i++) {
+            long t = fitTime[i];
+            if (t == FitRecords.NO_TIME) {
+                continue;
+            }
+            if (last != FitRecords.NO_TIME) {
+                long next = FitRecords.NO_TIME;
+                for (int j = i + 1; j < fitTime.length; j++) {
+                    if (fitTime[j] != FitRecords.NO_TIME) {
+                        next = fitTime[j];
+                        break;
+                    }
+                }
+                boolean stepBack = t < last;
+                boolean spike = next != FitRecords.NO_TIME && next < t && next >= last;
+                if (stepBack || spike) {
+                    fitTime[i] = last;
+                    changed++;
+                    continue;
+                }
+            }
+            last = t;
+        }
+        return changed;
     }
 
     /**

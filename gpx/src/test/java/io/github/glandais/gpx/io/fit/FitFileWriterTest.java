@@ -257,12 +257,34 @@ class FitFileWriterTest {
     }
 
     @Test
-    void timesGoingBackwardsAreRefused() {
+    void clockGlitchesAreWrittenInAscendingOrder() {
         GPXPath path = ride(20);
-        path.set(PropertyKeys.time, 5, START_S - 100);
-        IllegalArgumentException e =
-                assertThrows(IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.COURSE));
-        assertTrue(e.getMessage().contains("point 5") && e.getMessage().contains("ascending"), e.getMessage());
+        path.set(PropertyKeys.time, 5, START_S - 100); // a step back
+        path.set(PropertyKeys.time, 12, START_S + 86400 * 700); // a spike two years ahead
+        List<Mesg> m = decodeChecked(writer.toBytes(path, FitFileType.COURSE));
+        assertTimestampsAscending(m);
+        List<RecordMesg> r = records(m);
+        assertEquals(fitSeconds(path, 4), r.get(5).getTimestamp().getTimestamp(), "step back: the previous time");
+        assertEquals(fitSeconds(path, 6), r.get(6).getTimestamp().getTimestamp(), "later points keep their time");
+        assertEquals(fitSeconds(path, 11), r.get(12).getTimestamp().getTimestamp(), "spike: the previous time");
+        assertEquals(fitSeconds(path, 13), r.get(13).getTimestamp().getTimestamp());
+    }
+
+    private static long fitSeconds(GPXPath path, int i) {
+        return Math.round(path.get(PropertyKeys.time, i)) - FitUnits.FIT_EPOCH_UNIX_S;
+    }
+
+    @Test
+    void makeAscendingRepairsStepsAndSpikesOnly() {
+        long n = FitRecords.NO_TIME;
+        long[] t = {10, 11, 9, 12, n, 900, 13, 14, 14, 15};
+        assertEquals(2, FitFileWriter.makeAscending(t));
+        assertArrayEquals(new long[] {10, 11, 11, 12, n, 12, 13, 14, 14, 15}, t);
+        long[] jumpForEver = {10, 11, 900, 901, 902};
+        assertEquals(0, FitFileWriter.makeAscending(jumpForEver), "a lasting jump ahead is real time");
+        long[] resetBack = {10, 11, 5, 6};
+        assertEquals(2, FitFileWriter.makeAscending(resetBack));
+        assertArrayEquals(new long[] {10, 11, 11, 11}, resetBack);
     }
 
     @Test
