@@ -4,6 +4,10 @@ import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Instant;
+import java.time.LocalDateTime;
+import java.time.OffsetDateTime;
+import java.time.ZoneOffset;
+import java.time.format.DateTimeParseException;
 import java.util.ArrayList;
 import java.util.List;
 import javax.xml.stream.XMLInputFactory;
@@ -19,6 +23,15 @@ final class ExpectedGpx {
     record Pt(double lat, double lon, double ele, Instant time, int segment) {}
 
     private ExpectedGpx() {}
+
+    /** ISO-8601 with an offset, or without one (then UTC, as GPSBabel writes some). */
+    static Instant parseTime(String text) {
+        try {
+            return OffsetDateTime.parse(text).toInstant();
+        } catch (DateTimeParseException e) {
+            return LocalDateTime.parse(text).toInstant(ZoneOffset.UTC);
+        }
+    }
 
     static List<Pt> trackPoints(Path file) throws Exception {
         List<Pt> pts = new ArrayList<>();
@@ -47,7 +60,7 @@ final class ExpectedGpx {
                     } else if (inPt && name.equals("ele")) {
                         ele = Double.parseDouble(r.getElementText().trim());
                     } else if (inPt && name.equals("time")) {
-                        time = Instant.parse(r.getElementText().trim());
+                        time = parseTime(r.getElementText().trim());
                     }
                 } else if (ev == XMLStreamConstants.END_ELEMENT && r.getLocalName().equals("trkpt")) {
                     pts.add(new Pt(lat, lon, ele, time, segment));

@@ -84,6 +84,47 @@ class FitFileReaderTest {
         assertGpsbabelPoints(r.gpx().getPaths().get(0), TestData.file("gpx/cycling/gpsbabel_lezyne_super_gps.gpx"), 804);
     }
 
+    /**
+     * EXPECTED.md 3a, FIT writing: GPSBabel's course of fitwrite-track.gpx and ours both read back
+     * as its 64 points, 12 with elevation (GPSBabel fills in the 12 missing times, we leave them out).
+     */
+    @Test
+    void gpsbabelFitwriteCourseAndOursReadAsTheSame64Points() throws Exception {
+        List<ExpectedGpx.Pt> pts = ExpectedGpx.trackPoints(TestData.file("expected/gpsbabel-fitwrite/fitwrite-track.gpx"));
+        assertEquals(64, pts.size());
+        GPX theirs = reader.read(TestData.file("expected/gpsbabel-fitwrite/fitwrite-track.fit"));
+        assertEquals("meridian", theirs.getName());
+        assertEquals(12, theirs.getWaypoints().size(), "course points as waypoints");
+        GPXPath t = theirs.getPaths().get(0);
+        assertEquals(64, t.size());
+        assertEquals(12, t.count(PropertyKeys.ele));
+        assertEquals(64, t.count(PropertyKeys.time));
+
+        GPXPath input = new GPXPath("meridian", PathType.TRACK);
+        for (ExpectedGpx.Pt p : pts) {
+            int k = input.addPoint(p.lat(), p.lon());
+            input.set(PropertyKeys.ele, k, p.ele());
+            input.set(PropertyKeys.time, k, p.time() == null ? Double.NaN : GPXPath.toEpochSeconds(p.time()));
+        }
+        byte[] ours = new FitFileWriter().toBytes(input, FitFileType.COURSE);
+        GPXPath o = reader.read(new ByteArrayInputStream(ours), "ours.fit").getPaths().get(0);
+        assertEquals(64, o.size());
+        assertEquals(12, o.count(PropertyKeys.ele));
+        assertEquals(52, o.count(PropertyKeys.time));
+        for (int i = 0; i < 64; i++) {
+            assertEquals(t.get(PropertyKeys.lat, i), o.get(PropertyKeys.lat, i), 1e-7, "lat " + i);
+            assertEquals(t.get(PropertyKeys.lon, i), o.get(PropertyKeys.lon, i), 1e-7, "lon " + i);
+            double e = t.get(PropertyKeys.ele, i);
+            if (!Double.isNaN(e)) {
+                assertEquals(e, o.get(PropertyKeys.ele, i), 0.2, "ele " + i);
+            }
+            double time = o.get(PropertyKeys.time, i);
+            if (!Double.isNaN(time)) {
+                assertEquals(t.get(PropertyKeys.time, i), time, 1.0, "time " + i + " (sub-second input)");
+            }
+        }
+    }
+
     // ---- EXPECTED.md 3b: fitparse record CSVs ----
 
     private static final DateTimeFormatter JAVA_DATE =
