@@ -53,6 +53,7 @@ final class TerrariumDecoder {
     static BufferedImage read(byte[] bytes, int size) throws IOException {
         ImageReader reader;
         if (isWebP(bytes)) {
+            checkRiffLength(bytes);
             reader = WEBP.createReaderInstance();
         } else if (isPng(bytes)) {
             Iterator<ImageReader> it = ImageIO.getImageReadersByFormatName("png");
@@ -174,6 +175,25 @@ final class TerrariumDecoder {
     /** @return {@code r·256 + g + b/256 − 32768}, metres (exact in a float) */
     static float terrarium(int r, int g, int b) {
         return (float) (r * 256 + g - 32768 + b / 256.0);
+    }
+
+    /**
+     * The WebP decoder reads zeros past the end of a truncated stream instead of failing, so the RIFF
+     * header's length (file size − 8, little-endian) is checked against the bytes actually received.
+     */
+    static void checkRiffLength(byte[] b) throws IOException {
+        long riff = (b[4] & 0xFFL) | (b[5] & 0xFFL) << 8 | (b[6] & 0xFFL) << 16 | (b[7] & 0xFFL) << 24;
+        if (riff + 8 > b.length) {
+            throw new IOException("undecodable image: truncated WebP, its header announces " + (riff + 8)
+                    + " bytes, got " + b.length);
+        }
+        if (b.length >= 20) {
+            long chunk = (b[16] & 0xFFL) | (b[17] & 0xFFL) << 8 | (b[18] & 0xFFL) << 16 | (b[19] & 0xFFL) << 24;
+            if (chunk + 20 > b.length) {
+                throw new IOException("undecodable image: truncated WebP, its first chunk announces " + chunk
+                        + " bytes, got " + (b.length - 20));
+            }
+        }
     }
 
     static boolean isWebP(byte[] b) {
