@@ -9,10 +9,13 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.SmoothService;
+import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
+import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.io.TrackFiles;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -21,14 +24,17 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code climbs FILE [--json]}: every path resampled at 10 m, its elevation smoothed over 150 m, then
- * {@link ClimbDetector} with the default rules.
+ * {@code climbs FILE [--json] [--fix-elevation [--tiles URL] [--cache DIR] [--offline]]}: every path
+ * resampled at 10 m, its elevation smoothed over 150 m (or, with {@code --fix-elevation}, replaced by
+ * the Mapterhorn terrain elevation and smoothed over 150 m), then {@link ClimbDetector} with the
+ * default rules.
  */
 @Command(
         name = "climbs",
@@ -49,6 +55,17 @@ final class ClimbsCommand implements Callable<Integer> {
     @Option(names = "--json", description = "print one JSON document on stdout")
     private boolean json;
 
+    @Option(
+            names = "--fix-elevation",
+            description = "replace the file's elevations by the terrain's from Mapterhorn tiles (then smoothed"
+                    + " over 150 m) before detecting; elevation data (c) Mapterhorn and its sources, mostly CC BY 4.0")
+    private boolean fixElevation;
+
+    @Mixin
+    private MapterhornOptions tiles;
+
+    private GPXElevationFixer fixer;
+
     private final GPXPerDistance perDistance = new GPXPerDistance();
     private final SmoothService smooth = new SmoothService();
     private final ClimbDetector detector = new ClimbDetector();
@@ -57,6 +74,17 @@ final class ClimbsCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        if (fixElevation) {
+            try {
+                fixer = new GPXElevationFixer(tiles.config(), ElevationFixOptions.defaults());
+            } catch (IllegalArgumentException e) {
+                err.println("gpx2web climbs: " + e.getMessage());
+                return 2;
+            }
+        } else if (tiles.tiles != null || tiles.cache != null || tiles.offline) {
+            err.println("gpx2web climbs: --tiles, --cache and --offline need --fix-elevation");
+            return 2;
+        }
         GPX gpx;
         try {
             gpx = TrackFiles.read(input);
@@ -69,10 +97,16 @@ final class ClimbsCommand implements Callable<Integer> {
             Map<String, Object> p = new LinkedHashMap<>();
             p.put("name", original.getName());
             p.put("type", original.getType().name());
-            boolean hasEle = original.count(PropertyKeys.ele) >= 2;
+            boolean hasEle = fixElevation ? original.size() >= 2 : original.count(PropertyKeys.ele) >= 2;
             p.put("hasElevation", hasEle);
             GPXPath path = original.copy();
-            List<Climb> climbs = hasEle ? detector.getClimbs(prepare(path)) : List.of();
+            List<Climb> climbs;
+            try {
+                climbs = hasEle ? detector.getClimbs(prepare(path)) : List.of();
+            } catch (UncheckedIOException e) {
+                err.println("gpx2web climbs: " + input + ": " + e.getMessage());
+                return 1;
+            }
             p.put("distanceM", InfoCommand.round1(path.getTotalDistanceM()));
             p.put("climbs", climbs);
             paths.add(p);
@@ -92,16 +126,19 @@ final class ClimbsCommand implements Callable<Integer> {
 
     /**
      * Prepares a path for detection, in place: resampling at {@value #STEP_M} m, then the elevation
-     * step. Extension point for {@code --fix-elevation}: the elevation fixer replaces the file's
-     * elevations from Mapterhorn and smooths them over 150 m itself, so with that option this method
-     * should call {@code GPXElevationFixer.fixElevation(path)} instead of {@link #elevationStep}.
+     * step: with {@code --fix-elevation} {@link GPXElevationFixer#fixElevation(GPXPath)} (terrain
+     * elevations, smoothed over 150 m by the fixer), otherwise {@link #elevationStep}.
      *
      * @param path a copy of a path of the file
      * @return the same path
      */
     GPXPath prepare(GPXPath path) {
         perDistance.computeOnePointPerDistance(path, STEP_M);
-        elevationStep(path);
+        if (fixer != null) {
+            fixer.fixElevation(path);
+        } else {
+            elevationStep(path);
+        }
         return path;
     }
 

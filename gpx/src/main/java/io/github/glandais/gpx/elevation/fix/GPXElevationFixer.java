@@ -2,6 +2,7 @@ package io.github.glandais.gpx.elevation.fix;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.Point;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.SmoothService;
@@ -115,13 +116,26 @@ public final class GPXElevationFixer {
 
     /**
      * Fixes every path of a document, in parallel (one thread per path up to the number of
-     * processors); waypoints are not changed.
+     * processors), and sets each waypoint's elevation to the terrain's at its position (not smoothed:
+     * a waypoint has no neighbours).
      *
-     * @param gpx the document, its paths modified in place
+     * @param gpx the document, its paths and waypoints modified in place
      * @throws UncheckedIOException when a tile cannot be obtained; the other paths may or may not have
      *     been fixed
      */
     public void fixElevation(GPX gpx) {
+        List<GPXWaypoint> waypoints = gpx.getWaypoints();
+        if (!waypoints.isEmpty()) {
+            TerrainSampler sampler = source.newSampler();
+            List<GPXWaypoint> fixed = new ArrayList<>(waypoints.size());
+            for (GPXWaypoint w : waypoints) {
+                double eleM = sampler.elevationM(w.latDeg(), w.lonDeg());
+                fixed.add(new GPXWaypoint(w.name(), w.latDeg(), w.lonDeg(), eleM, w.time(), w.description(), w.symbol()));
+            }
+            for (int k = 0; k < fixed.size(); k++) {
+                waypoints.set(k, fixed.get(k));
+            }
+        }
         List<GPXPath> paths = new ArrayList<>(gpx.getPaths());
         if (paths.size() <= 1) {
             paths.forEach(this::fixElevation);

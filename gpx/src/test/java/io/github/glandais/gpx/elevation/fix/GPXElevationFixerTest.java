@@ -223,7 +223,9 @@ class GPXElevationFixerTest {
     @Test
     void fixesEveryPathOfADocumentInParallel() {
         List<GPXPath> paths = List.of(walk(10, 800), walk(11, 900), walk(12, 700), walk(13, 10));
-        GPX gpx = new GPX("doc", new ArrayList<>(), List.of(new GPXWaypoint("wpt", 45.8, 4.6)));
+        double wpx = I0 + 300.5;
+        double wpy = J0 + 700.5;
+        GPX gpx = new GPX("doc", new ArrayList<>(), List.of(new GPXWaypoint("wpt", lat(wpy), lon(wpx))));
         List<GPXPath> expected = new ArrayList<>();
         for (GPXPath p : paths) {
             gpx.getPaths().add(p.copy());
@@ -236,6 +238,9 @@ class GPXElevationFixerTest {
             assertArrayEquals(expected.get(k).values(PropertyKeys.ele), gpx.getPaths().get(k).values(PropertyKeys.ele), 0);
         }
         assertEquals(1, gpx.getWaypoints().size());
+        GPXWaypoint w = gpx.getWaypoints().get(0);
+        assertEquals("wpt", w.name());
+        assertEquals(TestTiles.bilinear(Surface.PARABOLOID, wpx, wpy), w.eleM(), 1e-6, "waypoints get the terrain, unsmoothed");
     }
 
     @Test

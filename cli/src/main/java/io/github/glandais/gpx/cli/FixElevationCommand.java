@@ -1,0 +1,133 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.elevation.SmoothService;
+import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
+import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
+import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code fix-elevation IN OUT [--tiles URL] [--cache DIR] [--offline] [--no-smooth] [--densify M]}:
+ * every point's elevation from Mapterhorn terrain tiles, smoothed over 150 m.
+ */
+@Command(
+        name = "fix-elevation",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Replaces the elevation of every point (and waypoint) of a GPX or FIT file by the terrain elevation"
+                    + " from Mapterhorn tiles (zoom 12, bilinear), smooths it over 150 m, and writes a GPX file.",
+            "Elevation data (c) Mapterhorn and its upstream sources, mostly CC BY 4.0: credit them when you publish."
+        })
+final class FixElevationCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    private Path input;
+
+    @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write")
+    private Path output;
+
+    @Mixin
+    private MapterhornOptions tiles;
+
+    @Option(names = "--no-smooth", description = "keep the raw terrain elevations (no 150 m smoothing)")
+    private boolean noSmooth;
+
+    @Option(
+            names = "--densify",
+            paramLabel = "M",
+            description = "first add points so that none is more than M metres from the previous one"
+                    + " (default: 0, the points are kept as they are)")
+    private double densifyM;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        String cmd = "gpx2web fix-elevation: ";
+        if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
+            err.println(cmd + output + ": the output must be a .gpx file");
+            return 2;
+        }
+        MapterhornConfig config;
+        ElevationFixOptions options;
+        try {
+            config = tiles.config();
+            options = ElevationFixOptions.defaults().withSmooth(!noSmooth).withDensifyMaxStepM(densifyM);
+        } catch (IllegalArgumentException e) {
+            err.println(cmd + e.getMessage());
+            return 2;
+        }
+        GPX gpx;
+        try {
+            gpx = TrackFiles.read(input);
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + input + ": " + Cli.message(e));
+            return 1;
+        }
+        GPXElevationFixer fixer = new GPXElevationFixer(config, options);
+        try {
+            fixer.fixElevation(gpx);
+        } catch (UncheckedIOException | IllegalArgumentException e) {
+            err.println(cmd + input + ": " + e.getMessage());
+            return 1;
+        }
+        try {
+            new GPXFileWriter().write(gpx, output);
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + output + ": " + Cli.message(e));
+            return 1;
+        }
+        out.println(summary(gpx, fixer));
+        out.flush();
+        return 0;
+    }
+
+    private String summary(GPX gpx, GPXElevationFixer fixer) {
+        long points = 0;
+        double min = Double.NaN;
+        double max = Double.NaN;
+        double ascent = 0;
+        for (GPXPath p : gpx.getPaths()) {
+            points += p.size();
+            for (int i = 0; i < p.size(); i++) {
+                double e = p.get(PropertyKeys.ele, i);
+                min = Double.isNaN(min) ? e : Math.min(min, e);
+                max = Double.isNaN(max) ? e : Math.max(max, e);
+            }
+            if (p.size() > 1) {
+                ascent += SmoothService.sumOfDeltas(p.values(PropertyKeys.ele)).ascentM();
+            }
+        }
+        String range = Double.isNaN(min) ? "no point" : String.format(Locale.ROOT, "elevation %.1f .. %.1f m, ascent %.0f m", min, max, ascent);
+        return String.format(
+                Locale.ROOT,
+                "%s: %d path%s, %d points, %s, %d tile%s downloaded -> %s",
+                input,
+                gpx.getPaths().size(),
+                gpx.getPaths().size() == 1 ? "" : "s",
+                points,
+                range,
+                fixer.getTileSource().getFetchCount(),
+                fixer.getTileSource().getFetchCount() == 1 ? "" : "s",
+                output);
+    }
+}
