@@ -1,0 +1,409 @@
+package io.github.glandais.gpx.virtual;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.Point;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.util.Arrays;
+import java.util.Map;
+import java.util.Objects;
+
+/**
+ * Rides a course: integrates the power balance second by second along the path and replaces the
+ * path's points with the ride.
+ *
+ * <p>The loop, as the specification's: start at the first point at {@link Constants#MINIMAL_SPEED};
+ * at every step the net power P (resistances + cyclist, {@link PowerComputer#getNewPower}) gives the
+ * distance covered in {@link Constants#DT} = 1 s ({@link PowerComputer#getDx}); if that reaches the
+ * next input point, the step stops exactly there and its duration comes from {@link
+ * PowerComputer#getDt} (bisection); otherwise the new location is interpolated on the current
+ * segment. The new speed is {@code 2·dx/dt − v} (trapezoid), capped at the location's {@link
+ * PropertyKeys#speedMax}, and dt is recomputed as {@code 2·dx/(v + v_new)}. The loop ends when the
+ * last input point is reached (by index, never by comparing distances). Finally the cyclist's pedal
+ * power between consecutive output points is back-computed ({@link
+ * PowerComputer#computeCyclistPower}); the last point repeats the previous value.
+ *
+ * <p>The net power of a step is the mean of the power at its start speed (the specification's
+ * {@code getNewPower}) and at its end speed, the power being linearised in speed (its slope is taken
+ * by a finite difference): the end speed is then the root of a quadratic (a linearised implicit
+ * trapezoid rule), and that mean power goes through the specification's {@code getDx}/{@code getDt}.
+ * Two reasons. With the power at the start speed only (explicit Euler), the energy and the trapezoid
+ * distance disagree: a gravity-only descent gains {@code v·dt/(2·distance)} too little energy (2.5 %
+ * at 20 m/s on a 5 % descent); with the mean, gravity's work is exact. And a 1 s explicit step is
+ * unstable where the power falls fast with speed (on a 40 % ramp the time constant is 0.25 s: the
+ * explicit ride oscillates between 2 km/h and 10 km/h instead of settling at 3.3 km/h); the implicit
+ * rule is stable. A steady state is unchanged (P = 0 at both ends).
+ *
+ * <p>Other differences from the original, on purpose: every input point is a stop (the original stopped
+ * only at the last input point a step crossed, so it dropped points above 10 m/s on a 10 m path);
+ * during a step the grade and bearing are those of the segment being ridden (the grade to the next
+ * point), not interpolated between two segments, so gravity's work equals {@code m·g·Δh} exactly.
+ *
+ * <p>Output, in place: one point per step (about one per second) plus every input point, with
+ * position, elevation and the other location properties interpolated by distance; {@link
+ * PropertyKeys#time} from the course's start, {@link PropertyKeys#speed} (m/s), {@link
+ * PropertyKeys#speedMax}, {@link PropertyKeys#power} (the simulated pedal power, W). The input's
+ * recorded power is kept under {@link PropertyKeys#powerRecorded} (unless the input already has that
+ * column, which is then carried over); the recorded heart rate and cadence, which belong to the
+ * recorded timing, are dropped. Points keep their segment.
+ *
+ * <p>Edge cases: a path of one point (or of points all at the same place) becomes the same points at
+ * the start time, speed {@link Constants#MINIMAL_SPEED}, 0 W. Duplicated points are output at the
+ * same time. The speed never drops below {@link Constants#MINIMAL_SPEED}, so a rider without power on
+ * a climb crawls at 2 km/h rather than stopping: the loop always terminates.
+ *
+ * <p>Stateless and thread-safe (different courses may be ridden concurrently); primitive arrays,
+ * no allocation per step.
+ */
+public final class VirtualizeService {
+
+    /** Distance below which the next input point counts as reached, metres. */
+    private static final double REACH_EPS_M = 1e-9;
+
+    /** Relative speed increment for the slope of the power with speed, m/s per (1 + v). */
+    private static final double SLOPE_STEP = 1e-4;
+
+    /** Fixed-point iterations for the end speed of a step stopping at an input point. */
+    private static final int CROSSING_ITERATIONS = 4;
+
+    /** Input columns not carried over to the ride (recomputed, replaced, or tied to the recorded timing). */
+    private static final PropertyKeys[] NOT_INTERPOLATED = {
+        PropertyKeys.lat,
+        PropertyKeys.lon,
+        PropertyKeys.time,
+        PropertyKeys.elapsed,
+        PropertyKeys.dist,
+        PropertyKeys.grade,
+        PropertyKeys.bearing,
+        PropertyKeys.speed,
+        PropertyKeys.power,
+        PropertyKeys.powerRecorded,
+        PropertyKeys.heartRate,
+        PropertyKeys.cadence
+    };
+
+    /** Location properties given to the providers besides dist, grade, bearing, speed and time. */
+    private static final PropertyKeys[] LOCATION_KEYS = {
+        PropertyKeys.lat,
+        PropertyKeys.lon,
+        PropertyKeys.ele,
+        PropertyKeys.power,
+        PropertyKeys.powerRecorded,
+        PropertyKeys.temperature
+    };
+
+    private final PowerComputer powerComputer;
+    private final MaxSpeedComputer maxSpeedComputer;
+
+    /** With a new {@link PowerComputer} and {@link MaxSpeedComputer}. */
+    public VirtualizeService() {
+        this(new PowerComputer(), new MaxSpeedComputer());
+    }
+
+    /**
+     * @param powerComputer the physics, not {@code null}
+     * @param maxSpeedComputer computes speed limits when the path has none, not {@code null}
+     */
+    public VirtualizeService(PowerComputer powerComputer, MaxSpeedComputer maxSpeedComputer) {
+        this.powerComputer = Objects.requireNonNull(powerComputer, "powerComputer");
+        this.maxSpeedComputer = Objects.requireNonNull(maxSpeedComputer, "maxSpeedComputer");
+    }
+
+    /**
+     * Rides the course and replaces its path's points with the ride (see the class comment). When the
+     * path has no {@link PropertyKeys#speedMax} yet, {@link MaxSpeedComputer#computeMaxSpeeds} is run
+     * first.
+     *
+     * @param course the course
+     * @throws IllegalArgumentException when the path is empty
+     * @throws IllegalStateException when a power provider returns NaN
+     */
+    public void virtualizeTrack(Course course) {
+        GPXPath path = course.getPath();
+        int n = path.size();
+        if (n == 0) {
+            throw new IllegalArgumentException("cannot virtualize an empty path: " + path);
+        }
+        if (path.rawColumn(PropertyKeys.dist) == null || path.rawColumn(PropertyKeys.grade) == null) {
+            path.computeArrays();
+        }
+        if (path.rawColumn(PropertyKeys.speedMax) == null) {
+            maxSpeedComputer.computeMaxSpeeds(course);
+        }
+        Input in = new Input(path);
+        Ride ride = simulate(course, in);
+        double[] power = computePowers(course, in, ride);
+        write(course, path, in, ride, power);
+    }
+
+    /** The input path's columns, read once. */
+    private static final class Input {
+        final int n;
+        final double[] dist;
+        final double[] grade;
+        final double[] bearing;
+        final double[] speedMax;
+        final double[][] location;
+        final int[] segments;
+
+        Input(GPXPath path) {
+            n = path.size();
+            dist = Arrays.copyOf(path.rawColumn(PropertyKeys.dist), n);
+            grade = column(path, PropertyKeys.grade);
+            bearing = column(path, PropertyKeys.bearing);
+            speedMax = column(path, PropertyKeys.speedMax);
+            location = new double[LOCATION_KEYS.length][];
+            for (int k = 0; k < LOCATION_KEYS.length; k++) {
+                double[] c = path.rawColumn(LOCATION_KEYS[k]);
+                location[k] = c == null ? null : Arrays.copyOf(c, n);
+            }
+            segments = new int[n];
+            for (int i = 0; i < n; i++) {
+                segments[i] = path.getSegment(i);
+            }
+        }
+
+        private static double[] column(GPXPath path, PropertyKeys key) {
+            double[] c = path.rawColumn(key);
+            if (c == null) {
+                double[] r = new double[path.size()];
+                Arrays.fill(r, Double.NaN);
+                return r;
+            }
+            return Arrays.copyOf(c, path.size());
+        }
+    }
+
+    /** The ride: per output point its input segment, fraction, distance, elapsed time and speed. */
+    private static final class Ride {
+        int size;
+        int[] seg;
+        double[] coef;
+        double[] dist;
+        double[] elapsed;
+        double[] speed;
+
+        Ride(int capacity) {
+            seg = new int[capacity];
+            coef = new double[capacity];
+            dist = new double[capacity];
+            elapsed = new double[capacity];
+            speed = new double[capacity];
+        }
+
+        void add(int s, double c, double x, double t, double v) {
+            if (size == seg.length) {
+                int cap = seg.length + (seg.length >> 1) + 16;
+                seg = Arrays.copyOf(seg, cap);
+                coef = Arrays.copyOf(coef, cap);
+                dist = Arrays.copyOf(dist, cap);
+                elapsed = Arrays.copyOf(elapsed, cap);
+                speed = Arrays.copyOf(speed, cap);
+            }
+            seg[size] = s;
+            coef[size] = c;
+            dist[size] = x;
+            elapsed[size] = t;
+            speed[size] = v;
+            size++;
+        }
+    }
+
+    private Ride simulate(Course course, Input in) {
+        int n = in.n;
+        double[] dist = in.dist;
+        double[] speedMax = in.speedMax;
+        double total = dist[n - 1] - dist[0];
+        Ride ride = new Ride(n + (int) Math.min(Integer.MAX_VALUE / 4, total / 5) + 16);
+        double equivalentMass = powerComputer.getEquivalentMass(course);
+        double startEpoch = GPXPath.toEpochSeconds(course.getStart());
+        Point current = new Point();
+
+        int seg = 0;
+        double coef = 0;
+        double x = dist[0];
+        double t = 0;
+        double v = Constants.MINIMAL_SPEED;
+        ride.add(0, 0, x, t, v);
+        while (seg + 1 < n && !(dist[seg + 1] > x)) {
+            seg++;
+            ride.add(seg, 0, x, t, v);
+        }
+        long maxSteps = n + (long) Math.ceil(total / Constants.MINIMAL_SPEED) + 16;
+        long steps = 0;
+        while (seg < n - 1) {
+            if (++steps > maxSteps) {
+                throw new IllegalStateException("virtual ride did not reach the end after " + steps + " steps");
+            }
+            fill(current, in, seg, coef, x, startEpoch, t, v);
+            double next = dist[seg + 1];
+            // the specification's power at the start of the step, and its slope with speed
+            double p1 = powerComputer.getNewPower(course, current, true);
+            double h = SLOPE_STEP * (1 + v);
+            current.setSpeed(v + h);
+            double slope = (powerComputer.getNewPower(course, current, true) - p1) / h;
+            // implicit trapezoid, linearised: the step's power is the mean of the start and end ones
+            double sEnd = implicitEndSpeed(v, p1, slope, Constants.DT, equivalentMass);
+            double dxTry = (v + sEnd) * Constants.DT / 2;
+            boolean reached = x + dxTry >= next - REACH_EPS_M;
+            double dxToNext;
+            double dtToNext;
+            double cap;
+            if (reached) {
+                dxToNext = next - x;
+                double dtGuess = Constants.DT * dxToNext / dxTry;
+                for (int k = 0; k < CROSSING_ITERATIONS; k++) {
+                    sEnd = implicitEndSpeed(v, p1, slope, dtGuess, equivalentMass);
+                    dtGuess = 2 * dxToNext / (v + sEnd);
+                }
+                double pSum = p1 + 0.5 * slope * (sEnd - v);
+                dtToNext = powerComputer.getDt(pSum, equivalentMass, v, dxToNext);
+                cap = speedMax[seg + 1];
+            } else {
+                double pSum = p1 + 0.5 * slope * (sEnd - v);
+                double dx = powerComputer.getDx(pSum, equivalentMass, v, Constants.DT);
+                dxToNext = dx;
+                dtToNext = Constants.DT;
+                coef = (x + dx - dist[seg]) / (next - dist[seg]);
+                if (!(coef < 1)) {
+                    coef = Math.nextDown(1.0);
+                }
+                cap = interpolate(speedMax, seg, coef);
+            }
+            double speedNew = dtToNext > 0 ? 2 * (dxToNext / dtToNext) - v : v;
+            if (!(speedNew >= Constants.MINIMAL_SPEED)) {
+                speedNew = Constants.MINIMAL_SPEED;
+            }
+            if (speedNew > cap) {
+                speedNew = Math.max(cap, Constants.MINIMAL_SPEED);
+            }
+            dtToNext = 2 * dxToNext / (v + speedNew);
+            t += dtToNext;
+            v = speedNew;
+            if (reached) {
+                seg++;
+                coef = 0;
+                x = next;
+                ride.add(seg, 0, x, t, v);
+                while (seg + 1 < n && !(dist[seg + 1] > x)) {
+                    seg++;
+                    ride.add(seg, 0, x, t, v);
+                }
+            } else {
+                x += dxToNext;
+                ride.add(seg, coef, x, t, v);
+            }
+        }
+        return ride;
+    }
+
+    /**
+     * The end speed s of a step of {@code dt} seconds by the trapezoid rule on kinetic energy with
+     * the power linearised around the start speed v: {@code s² − v² = dt·(2·P1 + P'·(s − v))/M}, the
+     * positive root of that quadratic, at least {@link Constants#MINIMAL_SPEED} (no real root: the
+     * minimal speed).
+     */
+    static double implicitEndSpeed(double v, double p1, double slope, double dt, double equivalentMass) {
+        double beta = dt * slope / equivalentMass;
+        double gamma = v * v + dt * (2 * p1 - slope * v) / equivalentMass;
+        double disc = beta * beta + 4 * gamma;
+        if (!(disc > 0)) {
+            return Constants.MINIMAL_SPEED;
+        }
+        double s = (beta + Math.sqrt(disc)) / 2;
+        return s > Constants.MINIMAL_SPEED ? s : Constants.MINIMAL_SPEED;
+    }
+
+    /** Sets the provider-visible state of a location on segment {@code seg} at fraction {@code coef}. */
+    private static void fill(Point p, Input in, int seg, double coef, double x, double startEpoch, double t, double v) {
+        for (int k = 0; k < LOCATION_KEYS.length; k++) {
+            double[] c = in.location[k];
+            p.set(LOCATION_KEYS[k], c == null ? Double.NaN : interpolate(c, seg, coef));
+        }
+        p.setDist(x);
+        p.setGrade(in.grade[seg]);
+        p.setBearing(in.bearing[seg]);
+        p.setSpeed(v);
+        p.set(PropertyKeys.time, startEpoch + t);
+        p.set(PropertyKeys.elapsed, t);
+    }
+
+    private static double interpolate(double[] c, int seg, double coef) {
+        if (coef == 0) {
+            return c[seg];
+        }
+        return c[seg] + (c[seg + 1] - c[seg]) * coef;
+    }
+
+    private double[] computePowers(Course course, Input in, Ride ride) {
+        int m = ride.size;
+        double[] power = new double[m];
+        double equivalentMass = powerComputer.getEquivalentMass(course);
+        double startEpoch = GPXPath.toEpochSeconds(course.getStart());
+        Point p1 = new Point();
+        Point p2 = new Point();
+        for (int i = 0; i < m - 1; i++) {
+            fill(p1, in, ride.seg[i], ride.coef[i], ride.dist[i], startEpoch, ride.elapsed[i], ride.speed[i]);
+            p2.setSpeed(ride.speed[i + 1]);
+            p2.set(PropertyKeys.elapsed, ride.elapsed[i + 1]);
+            p2.set(PropertyKeys.time, startEpoch + ride.elapsed[i + 1]);
+            power[i] = powerComputer.computeCyclistPower(course, equivalentMass, p1, p2);
+        }
+        power[m - 1] = m > 1 ? power[m - 2] : 0.0;
+        return power;
+    }
+
+    private static void write(Course course, GPXPath path, Input in, Ride ride, double[] power) {
+        int m = ride.size;
+        int n = in.n;
+        Map<PropertyKeys, double[]> out = PathContent.newColumns();
+        for (PropertyKeys key : PropertyKeys.values()) {
+            if (contains(NOT_INTERPOLATED, key) && key != PropertyKeys.lat && key != PropertyKeys.lon) {
+                continue;
+            }
+            double[] c = path.rawColumn(key);
+            if (c == null) {
+                continue;
+            }
+            out.put(key, interpolateAll(Arrays.copyOf(c, n), ride));
+        }
+        double[] recorded = path.rawColumn(PropertyKeys.powerRecorded);
+        if (recorded == null) {
+            recorded = path.rawColumn(PropertyKeys.power);
+        }
+        if (recorded != null) {
+            out.put(PropertyKeys.powerRecorded, interpolateAll(Arrays.copyOf(recorded, n), ride));
+        }
+        double startEpoch = GPXPath.toEpochSeconds(course.getStart());
+        double[] time = new double[m];
+        for (int i = 0; i < m; i++) {
+            time[i] = startEpoch + ride.elapsed[i];
+        }
+        out.put(PropertyKeys.time, time);
+        out.put(PropertyKeys.elapsed, Arrays.copyOf(ride.elapsed, m));
+        out.put(PropertyKeys.speed, Arrays.copyOf(ride.speed, m));
+        out.put(PropertyKeys.power, power);
+        int[] segments = new int[m];
+        for (int i = 0; i < m; i++) {
+            segments[i] = in.segments[ride.seg[i]];
+        }
+        PathContent.replace(path, m, out, segments);
+    }
+
+    private static double[] interpolateAll(double[] c, Ride ride) {
+        int m = ride.size;
+        double[] r = new double[m];
+        for (int i = 0; i < m; i++) {
+            r[i] = interpolate(c, ride.seg[i], ride.coef[i]);
+        }
+        return r;
+    }
+
+    private static boolean contains(PropertyKeys[] keys, PropertyKeys key) {
+        for (PropertyKeys k : keys) {
+            if (k == key) {
+                return true;
+            }
+        }
+        return false;
+    }
+}

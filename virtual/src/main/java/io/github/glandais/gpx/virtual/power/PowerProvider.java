@@ -1,0 +1,25 @@
+package io.github.glandais.gpx.virtual.power;
+
+import io.github.glandais.gpx.data.Point;
+import io.github.glandais.gpx.virtual.Course;
+
+/**
+ * One term of the power balance at the wheel, in watts: negative for a resistance (rolling, bearings,
+ * climbing, drag), positive for a propulsion (the cyclist, descending, a tailwind).
+ *
+ * <p>Implementations read the location's {@link Point#getSpeed() speed} (m/s), {@link
+ * Point#getGrade() grade} (ratio) and {@link Point#getBearing() bearing} (radians) and, for cyclist
+ * providers, its distance, elapsed time or recorded power. They must be stateless and thread-safe,
+ * allocate nothing (they run once per simulated second) and never return NaN for a location whose
+ * speed, grade and bearing are finite.
+ */
+@FunctionalInterface
+public interface PowerProvider {
+
+    /**
+     * @param course the ride (cyclist, bike, air density, wind and aero providers)
+     * @param location the state: position, speed, grade, bearing, time
+     * @return the power at the wheel, watts (negative for a loss)
+     */
+    double getPowerW(Course course, Point location);
+}
