@@ -16,7 +16,9 @@ import io.github.glandais.gpx.virtual.power.aero.wind.Wind;
  *
  * <p>Solved directly per location (safeguarded Newton inside a bisection bracket, relative
  * precision 1e-12, a handful of iterations), instead of the original library's 526 000-entry table
- * rebuilt on every run. Built once per {@link Course}; stateless and thread-safe.
+ * rebuilt on every run; the last solution is remembered, since a ride asks several times per
+ * segment. Built once per {@link Course}; thread-safe (the memo is an immutable object, a race only
+ * costs a recomputation).
  */
 public final class OptimalSpeeds {
 
@@ -28,6 +30,7 @@ public final class OptimalSpeeds {
     private final double massKg;
     private final double crr;
     private final double efficiency;
+    private Memo memo;
 
     OptimalSpeeds(Course course) {
         this.course = course;
@@ -48,14 +51,52 @@ public final class OptimalSpeeds {
             return 0.0;
         }
         double grade = location.getGrade();
-        double theta = Double.isNaN(grade) ? 0.0 : Math.atan(grade);
-        double a = massKg * Constants.G * (Math.sin(theta) + crr * Math.cos(theta)) + BEARINGS_LINEAR;
+        if (Double.isNaN(grade)) {
+            grade = 0.0;
+        }
         double k = course.getAeroProvider().getAeroCoef(course, location);
         Wind wind = course.getWindProvider().getWind(course, location);
-        if (wind.windSpeed() == 0) {
-            return solveStill(a, k, target);
+        double bearing = wind.windSpeed() == 0 ? 0.0 : location.getBearing();
+        Memo memo = this.memo;
+        if (memo != null && memo.matches(grade, k, target, bearing, wind)) {
+            return memo.vStar;
         }
-        return solveWind(a, k, target, location.getBearing(), wind);
+        // sin(atan g) = g/√(1+g²), cos(atan g) = 1/√(1+g²)
+        double secant = Math.sqrt(1 + grade * grade);
+        double a = massKg * Constants.G * (grade + crr) / secant + BEARINGS_LINEAR;
+        double vStar = wind.windSpeed() == 0 ? solveStill(a, k, target) : solveWind(a, k, target, bearing, wind);
+        this.memo = new Memo(grade, k, target, bearing, wind, vStar);
+        return vStar;
+    }
+
+    /**
+     * The last solved location (successive calls of a ride are on the same segment). Immutable with
+     * final fields, so a racy read sees either a complete memo or another one, never a torn one.
+     */
+    private static final class Memo {
+        final double grade;
+        final double k;
+        final double target;
+        final double bearing;
+        final Wind wind;
+        final double vStar;
+
+        Memo(double grade, double k, double target, double bearing, Wind wind, double vStar) {
+            this.grade = grade;
+            this.k = k;
+            this.target = target;
+            this.bearing = bearing;
+            this.wind = wind;
+            this.vStar = vStar;
+        }
+
+        boolean matches(double grade, double k, double target, double bearing, Wind wind) {
+            return this.grade == grade
+                    && this.k == k
+                    && this.target == target
+                    && this.bearing == bearing
+                    && (this.wind == wind || this.wind.equals(wind));
+        }
     }
 
     /** Resistances minus target in still air: f(v) = a·v + b·v² + k·v³ − target (convex for v > 0). */
@@ -91,7 +132,16 @@ public final class OptimalSpeeds {
         return v * (a + v * (BEARINGS_QUADRATIC + k * v)) - target;
     }
 
+    /** A speed at which the resistances exceed the target (a starting point right of the root). */
     private static double initialUpper(double a, double k, double target) {
+        if (a > 0) {
+            // each term alone over-estimates v: f >= 0 at the smaller of the two
+            double v0 = target / a;
+            if (k > 0) {
+                v0 = Math.min(v0, Math.cbrt(target / k));
+            }
+            return Math.max(v0, 1e-3);
+        }
         if (k > 0) {
             double v0 = Math.cbrt(2 * target / k);
             if (a < 0) {

@@ -129,6 +129,41 @@ public final class PowerComputer {
                 }
             }
         }
+        return bisect(pSum, equivalentMass, currentSpeed, dx, lo, hi);
+    }
+
+    /**
+     * {@link #getDt(double, double, double, double)} with a first guess of the duration: when the
+     * guess is within 0.01 % the bisection starts from that narrow bracket (about 11 halvings instead
+     * of 25), otherwise from the full one. Same result within the same tolerance.
+     *
+     * @param pSum net power, watts
+     * @param equivalentMass M_eq, kg
+     * @param currentSpeed speed at the start, m/s
+     * @param dx distance, metres
+     * @param dtGuess a guess of the duration, seconds (NaN or {@code <= 0}: no guess)
+     * @return the duration, seconds, {@code >= 0}, never NaN
+     */
+    public double getDt(double pSum, double equivalentMass, double currentSpeed, double dx, double dtGuess) {
+        if (!(dx > 0)) {
+            return 0.0;
+        }
+        if (dtGuess > 0 && dtGuess < Double.POSITIVE_INFINITY) {
+            double lo = dtGuess * (1 - 1e-4);
+            double hi = dtGuess * (1 + 1e-4);
+            boolean monotonic = pSum >= 0
+                    || currentSpeed / 3 <= Constants.MINIMAL_SPEED
+                    || hi < -4 * currentSpeed * currentSpeed * equivalentMass / (9 * pSum);
+            if (monotonic
+                    && getDx(pSum, equivalentMass, currentSpeed, lo) < dx
+                    && getDx(pSum, equivalentMass, currentSpeed, hi) >= dx) {
+                return bisect(pSum, equivalentMass, currentSpeed, dx, lo, hi);
+            }
+        }
+        return getDt(pSum, equivalentMass, currentSpeed, dx);
+    }
+
+    private double bisect(double pSum, double equivalentMass, double currentSpeed, double dx, double lo, double hi) {
         double tolerance = dx / 1e7;
         for (int iter = 0; iter < MAX_BISECTIONS; iter++) {
             double mid = (lo + hi) / 2;

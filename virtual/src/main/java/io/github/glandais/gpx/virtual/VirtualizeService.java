@@ -256,7 +256,7 @@ public final class VirtualizeService {
                     dtGuess = 2 * dxToNext / (v + sEnd);
                 }
                 double pSum = p1 + 0.5 * slope * (sEnd - v);
-                dtToNext = powerComputer.getDt(pSum, equivalentMass, v, dxToNext);
+                dtToNext = powerComputer.getDt(pSum, equivalentMass, v, dxToNext, dtGuess);
                 cap = speedMax[seg + 1];
             } else {
                 double pSum = p1 + 0.5 * slope * (sEnd - v);
