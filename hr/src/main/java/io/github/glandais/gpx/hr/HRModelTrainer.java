@@ -1,0 +1,206 @@
+package io.github.glandais.gpx.hr;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import smile.data.DataFrame;
+import smile.data.formula.Formula;
+import smile.regression.LinearModel;
+import smile.regression.OLS;
+
+/**
+ * Fits linear heart-rate models by ordinary least squares ({@code smile.regression.OLS}, Smile 2.6)
+ * on samples taken every 5 s of real rides (see {@link DataPoint#getDataPoints(List, GPXPath)}), and
+ * records the training set and the training errors in the model.
+ *
+ * <p>Stateless and thread-safe.
+ */
+public final class HRModelTrainer {
+
+    /** Describes the fitting in the model file. */
+    static final String FITTER = "smile-core 2.6.0 OLS (QR), formula hr ~ .";
+
+    /**
+     * A training or evaluation ride.
+     *
+     * @param file the file it came from (name only) or a label
+     * @param track the track name inside the file, may be {@code null}
+     * @param path the ride: timed, with heart rate and power
+     */
+    public record Ride(String file, String track, GPXPath path) {
+        /** @throws NullPointerException if file or path is null */
+        public Ride {
+            Objects.requireNonNull(file, "file");
+            Objects.requireNonNull(path, "path");
+        }
+
+        /** @return how the ride is named in messages: the file, and the track if any */
+        public String label() {
+            return track == null || track.isBlank() ? file : file + " [" + track + "]";
+        }
+    }
+
+    /** The model variants this trainer fits. */
+    public enum Variant {
+        /** The specification's model: {@code hr ~ hr5 + hr10 + hr30 + p5 + p10 + p60}. */
+        SPEC("ols-spec", DataPoint.FEATURES, "the specification's features: heart rate 5, 10 and 30 s earlier, "
+                + "mean power over the last 5, 10 and 60 s");
+
+        private final String modelName;
+        private final List<Field> features;
+        private final String description;
+
+        Variant(String modelName, List<Field> features, String description) {
+            this.modelName = modelName;
+            this.features = features;
+            this.description = description;
+        }
+
+        /** @return the model name written in the model file */
+        public String modelName() {
+            return modelName;
+        }
+
+        /** @return the features, in coefficient order */
+        public List<Field> features() {
+            return features;
+        }
+
+        /** @return a one-line description */
+        public String description() {
+            return description;
+        }
+
+        /**
+         * @param name a model name such as {@code "ols-spec"}, or an enum constant name
+         * @return the variant
+         * @throws IllegalArgumentException if no variant has that name
+         */
+        public static Variant byName(String name) {
+            for (Variant v : values()) {
+                if (v.modelName.equalsIgnoreCase(name) || v.name().equalsIgnoreCase(name)) {
+                    return v;
+                }
+            }
+            List<String> names = new ArrayList<>();
+            for (Variant v : values()) {
+                names.add(v.modelName);
+            }
+            throw new IllegalArgumentException("unknown model variant '" + name + "', expected one of " + names);
+        }
+    }
+
+    /**
+     * Fits a variant.
+     *
+     * @param rides the training rides
+     * @param variant the features to fit
+     * @return the model, with its training set and training errors
+     * @throws IllegalArgumentException if there is no ride, a ride has no time, no heart rate or no
+     *     power (the message names it), or there are too few samples
+     */
+    public HRModel fit(List<Ride> rides, Variant variant) {
+        return fit(rides, variant.modelName(), variant.description(), variant.features());
+    }
+
+    /**
+     * Fits {@code hr = intercept + Σ c_k · feature_k} by OLS.
+     *
+     * @param rides the training rides
+     * @param name the model name
+     * @param description a description, may be {@code null}
+     * @param features the features (heart-rate ones at least 1 s back)
+     * @return the model, with its training set and training errors
+     * @throws IllegalArgumentException if there is no ride, a ride has no time, no heart rate or no
+     *     power (the message names it), or there are too few samples
+     */
+    public HRModel fit(List<Ride> rides, String name, String description, List<Field> features) {
+        if (rides.isEmpty()) {
+            throw new IllegalArgumentException("no training ride");
+        }
+        List<Field> columns = new ArrayList<>();
+        columns.add(DataPoint.TARGET);
+        columns.addAll(features);
+        List<double[]> rows = new ArrayList<>();
+        List<TrainingSet.Ride> described = new ArrayList<>();
+        for (Ride ride : rides) {
+            double[] times = sampleTimes(ride);
+            GPXPath p = ride.path();
+            for (double t : times) {
+                double[] row = new double[columns.size()];
+                for (int c = 0; c < row.length; c++) {
+                    row[c] = columns.get(c).getValue(p, t);
+                }
+                rows.add(row);
+            }
+            described.add(new TrainingSet.Ride(ride.file(), ride.track(), times.length, durationS(p)));
+        }
+        if (rows.size() <= columns.size()) {
+            throw new IllegalArgumentException("too few training samples: " + rows.size() + " for " + features.size()
+                    + " features");
+        }
+        String[] names = new String[columns.size()];
+        for (int c = 0; c < names.length; c++) {
+            names[c] = columns.get(c).name();
+        }
+        double[][] data = rows.toArray(new double[0][]);
+        LinearModel lm = OLS.fit(Formula.lhs(DataPoint.TARGET.name()), DataFrame.of(data, names));
+        double[] w = lm.coefficients();
+        double intercept;
+        double[] coefficients = new double[features.size()];
+        if (w.length == features.size() + 1) {
+            // Smile 2.6 puts the intercept first in coefficients()
+            intercept = w[0];
+            System.arraycopy(w, 1, coefficients, 0, coefficients.length);
+        } else if (w.length == features.size()) {
+            intercept = lm.intercept();
+            System.arraycopy(w, 0, coefficients, 0, coefficients.length);
+        } else {
+            throw new IllegalStateException("unexpected Smile OLS result: " + w.length + " coefficients for "
+                    + features.size() + " features");
+        }
+        TrainingSet training = new TrainingSet(FITTER, Samples.STEP_S, rows.size(), described);
+        HRModel model = new HRModel(name, description, features, coefficients, intercept, training, Map.of());
+        HREvaluator.Summary train = new HREvaluator().evaluate(model, rides);
+        Map<String, ErrorMetrics> metrics = new LinkedHashMap<>();
+        metrics.put("trainingOneStep", train.oneStep());
+        metrics.put("trainingFreeRunning", train.freeRunning());
+        return model.withMetrics(metrics);
+    }
+
+    /** The sample times of a training ride, after checking it is usable. */
+    static double[] sampleTimes(Ride ride) {
+        GPXPath p = ride.path();
+        String label = "ride " + ride.label();
+        Samples.requireTimed(p, label);
+        if (Samples.countValidHr(p) == 0) {
+            throw new IllegalArgumentException(label + " has no heart rate (none >= "
+                    + (int) Samples.MIN_VALID_HR_BPM + " bpm): cannot train on it");
+        }
+        if (p.count(PropertyKeys.power) == 0) {
+            throw new IllegalArgumentException(label + " has no power: cannot train on it");
+        }
+        double[] times = Samples.sampleTimesS(p);
+        if (times.length == 0) {
+            throw new IllegalArgumentException(label + " has no time where both heart rate and power were recorded");
+        }
+        return times;
+    }
+
+    static double durationS(GPXPath p) {
+        double[] e = p.rawColumn(PropertyKeys.elapsed);
+        double max = 0;
+        if (e != null) {
+            for (int i = 0; i < p.size(); i++) {
+                if (e[i] > max) {
+                    max = e[i];
+                }
+            }
+        }
+        return max;
+    }
+}
