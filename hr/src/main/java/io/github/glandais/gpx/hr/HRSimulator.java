@@ -2,6 +2,7 @@ package io.github.glandais.gpx.hr;
 
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.elevation.SmoothService;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -22,6 +23,8 @@ import java.util.Objects;
  * #simulateHeartRate(GPXPath, double)}. Before the start the heart rate is taken as constant.
  * Every point then gets the grid's heart rate at its elapsed time (linear interpolation), whatever
  * the path's sampling; points without a time get none (NaN). Results are clamped to [60, 220] bpm.
+ * Finally {@link SmoothService#smoothHr(GPXPath)} smooths the heart rate (triangular kernel over
+ * ±{@value SmoothService#HR_HALF_WIDTH_S} s of elapsed time).
  *
  * <p><b>Training.</b> {@link #train(List)} fits the specification's model ({@link DataPoint}: {@code
  * hr ~ hr5 + hr10 + hr30 + p5 + p10 + p60}) by ordinary least squares with Smile on samples taken
@@ -37,6 +40,7 @@ public final class HRSimulator {
     /** Starting heart rate when the path has no recorded heart rate, bpm. */
     public static final double DEFAULT_START_HR_BPM = 90.0;
 
+    private final SmoothService smoothService = new SmoothService();
     private volatile HRModel model;
 
     /** A simulator without a model: call {@link #train(List)} before simulating. */
@@ -113,6 +117,7 @@ public final class HRSimulator {
         }
         double[] hr = simulate(m, gpxPath, startHrBpm);
         gpxPath.setValues(PropertyKeys.heartRate, hr);
+        smoothService.smoothHr(gpxPath);
     }
 
     /**

@@ -1,0 +1,146 @@
+package io.github.glandais.gpx.hr;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PathType;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+
+class HRSimulatorTest {
+
+    /** intercept, hr5, hr10, hr30, p5, p10, p60: steady state (10 + 0.1 P) / 0.2 = 150 bpm at 200 W. */
+    static final double[] EXACT = {10, 0.5, 0.2, 0.1, 0.05, 0.03, 0.02};
+
+    static HRModel exactModel() {
+        double[] c = new double[6];
+        System.arraycopy(EXACT, 1, c, 0, 6);
+        return new HRModel("exact", null, DataPoint.FEATURES, c, EXACT[0], null, Map.of());
+    }
+
+    static GPXPath exactRide(long seed) {
+        GPXPath ride = SyntheticRides.randomPowerRide(7200, seed);
+        SyntheticRides.writeLinearHr(ride, EXACT);
+        return ride;
+    }
+
+    @Test
+    void trainRecoversTheCoefficientsOfARideWhoseHeartRateIsLinearInTheFeatures() {
+        GPXPath ride = exactRide(1);
+        for (double hr : ride.values(PropertyKeys.heartRate)) {
+            assertTrue(hr > Field.MIN_HR_BPM && hr < Field.MAX_HR_BPM, "no clamping in the fixture: " + hr);
+        }
+        HRSimulator simulator = new HRSimulator();
+        HRModel model = simulator.train(List.of(ride));
+        assertEquals(EXACT[0], model.intercept(), 1e-6);
+        double[] c = model.coefficients();
+        for (int k = 0; k < 6; k++) {
+            assertEquals(EXACT[k + 1], c[k], 1e-6, DataPoint.FEATURES.get(k).name());
+        }
+        assertEquals(1440, model.training().samples(), "t = 0, 5, ..., 7195 s");
+        assertEquals(0.0, model.metrics().get("trainingOneStep").maeBpm(), 1e-6);
+        assertTrue(simulator.getModel() == model);
+    }
+
+    @Test
+    void freeRunningSimulationOfTheExactModelReproducesTheRide() {
+        GPXPath ride = exactRide(2);
+        double[] recorded = ride.values(PropertyKeys.heartRate);
+        double[] simulated = HRSimulator.simulate(exactModel(), ride, recorded[0]);
+        for (int i = 0; i < recorded.length; i++) {
+            assertEquals(recorded[i], simulated[i], 1e-9, "point " + i);
+        }
+    }
+
+    @Test
+    void constantPowerConvergesToTheClosedFormSteadyState() {
+        GPXPath ride = SyntheticRides.ride(3600, 1.0, i -> 200.0);
+        new HRSimulator(exactModel()).simulateHeartRate(ride);
+        assertEquals(HRSimulator.DEFAULT_START_HR_BPM, ride.get(PropertyKeys.heartRate, 0), 1e-9);
+        double steady = (10 + 0.1 * 200) / (1 - 0.8);
+        assertEquals(steady, ride.get(PropertyKeys.heartRate, 3599), 1e-6);
+    }
+
+    @Test
+    void startsFromTheFirstRecordedHeartRate() {
+        GPXPath ride = SyntheticRides.ride(600, 1.0, i -> 100.0);
+        ride.set(PropertyKeys.heartRate, 0, 0.0); // a dropout, ignored
+        ride.set(PropertyKeys.heartRate, 3, 131.0);
+        assertEquals(131.0, HRSimulator.startHr(ride));
+        double[] hr = HRSimulator.simulate(exactModel(), ride, HRSimulator.startHr(ride));
+        assertEquals(131.0, hr[0], 1e-9);
+        assertEquals(HRSimulator.DEFAULT_START_HR_BPM, HRSimulator.startHr(SyntheticRides.ride(10, 1, i -> 0)));
+    }
+
+    @Test
+    void everyTimedPointGetsAHeartRateWhateverTheSampling() {
+        GPXPath ride = SyntheticRides.ride(200, 7.0, i -> 150 + 100 * Math.sin(i / 10.0));
+        ride.set(PropertyKeys.time, 50, Double.NaN);
+        ride.computeArrays();
+        new HRSimulator(exactModel()).simulateHeartRate(ride);
+        for (int i = 0; i < ride.size(); i++) {
+            double hr = ride.get(PropertyKeys.heartRate, i);
+            if (i == 50) {
+                assertTrue(Double.isNaN(hr), "untimed point gets no heart rate");
+            } else {
+                assertTrue(hr >= Field.MIN_HR_BPM && hr <= Field.MAX_HR_BPM, "point " + i + ": " + hr);
+            }
+        }
+    }
+
+    @Test
+    void aPathWithoutTimeIsAClearError() {
+        GPXPath path = new GPXPath("untimed", PathType.TRACK);
+        for (int i = 0; i < 10; i++) {
+            int k = path.addPoint(45 + i * 1e-4, 6);
+            path.set(PropertyKeys.power, k, 200);
+        }
+        path.computeArrays();
+        HRSimulator simulator = new HRSimulator(exactModel());
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> simulator.simulateHeartRate(path));
+        assertTrue(e.getMessage().contains("untimed") && e.getMessage().contains("no time"), e.getMessage());
+    }
+
+    @Test
+    void aPathWithoutPowerIsAClearError() {
+        GPXPath path = SyntheticRides.ride(100, 1, i -> 0);
+        path.clear(PropertyKeys.power);
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class, () -> new HRSimulator(exactModel()).simulateHeartRate(path));
+        assertTrue(e.getMessage().contains("no power"), e.getMessage());
+    }
+
+    @Test
+    void simulatingWithoutAModelIsAnIllegalState() {
+        GPXPath path = SyntheticRides.ride(100, 1, i -> 100);
+        assertThrows(IllegalStateException.class, () -> new HRSimulator().simulateHeartRate(path));
+    }
+
+    @Test
+    void trainingOnARideWithoutHeartRateOrPowerIsAClearError() {
+        GPXPath good = exactRide(3);
+        GPXPath noHr = SyntheticRides.ride(600, 1, i -> 200);
+        noHr.setName("no-hr");
+        IllegalArgumentException e1 =
+                assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(good, noHr)));
+        assertTrue(e1.getMessage().contains("ride 2 'no-hr'") && e1.getMessage().contains("no heart rate"),
+                e1.getMessage());
+
+        GPXPath zeroHr = SyntheticRides.ride(600, 1, i -> 200);
+        zeroHr.setValues(PropertyKeys.heartRate, new double[600]); // a strap that never made contact
+        assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(zeroHr)));
+
+        GPXPath noPower = exactRide(4);
+        noPower.setName("no-power");
+        noPower.clear(PropertyKeys.power);
+        IllegalArgumentException e2 =
+                assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(noPower)));
+        assertTrue(e2.getMessage().contains("'no-power'") && e2.getMessage().contains("no power"), e2.getMessage());
+
+        assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of()));
+    }
+}
