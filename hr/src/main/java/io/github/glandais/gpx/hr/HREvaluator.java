@@ -91,21 +91,18 @@ public final class HREvaluator {
      * @throws IllegalArgumentException if there are fewer than two rides or one is unusable
      */
     public Summary crossValidate(List<HRModelTrainer.Ride> rides, HRModelTrainer.Variant variant) {
-        return crossValidate(rides, variant.modelName(), variant.description(), variant.features());
+        return crossValidate(rides, variant.spec());
     }
 
     /**
-     * Leave-one-ride-out cross-validation of an OLS model with the given features.
+     * Leave-one-ride-out cross-validation of an OLS model.
      *
      * @param rides at least two rides
-     * @param name the model name
-     * @param description its description, may be {@code null}
-     * @param features its features
+     * @param spec what to fit
      * @return per ride the errors of the model that did not see it, and the pooled errors
      * @throws IllegalArgumentException if there are fewer than two rides or one is unusable
      */
-    public Summary crossValidate(
-            List<HRModelTrainer.Ride> rides, String name, String description, List<Field> features) {
+    public Summary crossValidate(List<HRModelTrainer.Ride> rides, HRModelTrainer.ModelSpec spec) {
         if (rides.size() < 2) {
             throw new IllegalArgumentException("cross-validation needs at least two rides, got " + rides.size());
         }
@@ -116,7 +113,7 @@ public final class HREvaluator {
         for (int i = 0; i < rides.size(); i++) {
             List<HRModelTrainer.Ride> others = new ArrayList<>(rides);
             HRModelTrainer.Ride left = others.remove(i);
-            HRModel model = trainer.fit(others, name, description, features);
+            HRModel model = trainer.fit(others, spec);
             ErrorMetrics.Accumulator f = new ErrorMetrics.Accumulator();
             ErrorMetrics.Accumulator o = new ErrorMetrics.Accumulator();
             int n = accumulate(model, left, f, o);

@@ -64,6 +64,7 @@ public final class HRModel {
     private final List<Field> features;
     private final double[] coefficients;
     private final double intercept;
+    private final double startTransientS;
     private final TrainingSet training;
     private final Map<String, ErrorMetrics> metrics;
 
@@ -87,6 +88,37 @@ public final class HRModel {
             double intercept,
             TrainingSet training,
             Map<String, ErrorMetrics> metrics) {
+        this(name, description, features, coefficients, intercept, 0.0, training, metrics);
+    }
+
+    /**
+     * A model whose simulation starts with a transient: for a model without heart-rate features, the
+     * simulated heart rate is the linear prediction plus {@code (hr0 − prediction(0))·exp(−t /
+     * startTransientS)}, so it starts at the starting heart rate {@code hr0} and relaxes to the
+     * power-driven level with that time constant.
+     *
+     * @param name a short name of the model variant
+     * @param description free text, may be {@code null}
+     * @param features the features, in the order of {@code coefficients}
+     * @param coefficients one finite coefficient per feature (copied)
+     * @param intercept the constant term, bpm
+     * @param startTransientS the time constant of the start transient, seconds; 0 for none
+     * @param training what it was trained on, may be {@code null}
+     * @param metrics named errors, may be empty (copied)
+     * @throws IllegalArgumentException as the other constructor, or if {@code startTransientS} is
+     *     negative or not finite, or positive for a model with heart-rate features (those start from
+     *     the starting heart rate through their lags)
+     */
+    public HRModel(
+            String name,
+            String description,
+            List<Field> features,
+            double[] coefficients,
+            double intercept,
+            double startTransientS,
+            TrainingSet training,
+            Map<String, ErrorMetrics> metrics) {
+        this.startTransientS = startTransientS;
         this.name = Objects.requireNonNull(name, "name");
         this.description = description;
         this.features = List.copyOf(features);
@@ -119,6 +151,13 @@ public final class HRModel {
                     throw new IllegalArgumentException("duplicate feature name " + f.name());
                 }
             }
+        }
+        if (!Double.isFinite(startTransientS) || startTransientS < 0) {
+            throw new IllegalArgumentException("startTransientS must be finite and >= 0, got " + startTransientS);
+        }
+        if (startTransientS > 0 && usesHeartRate()) {
+            throw new IllegalArgumentException(
+                    "a start transient is only for models without heart-rate features (" + name + " has some)");
         }
     }
 
@@ -302,6 +341,21 @@ public final class HRModel {
         return intercept;
     }
 
+    /** @return the time constant of the start transient, seconds (0: none) */
+    public double startTransientS() {
+        return startTransientS;
+    }
+
+    /** @return whether a feature reads the (simulated) heart rate */
+    public boolean usesHeartRate() {
+        for (Field f : features) {
+            if (f.isHeartRate()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     /** @return what the model was trained on, or {@code null} */
     public TrainingSet training() {
         return training;
@@ -319,7 +373,15 @@ public final class HRModel {
     public HRModel withMetrics(Map<String, ErrorMetrics> more) {
         Map<String, ErrorMetrics> m = new LinkedHashMap<>(metrics);
         m.putAll(more);
-        return new HRModel(name, description, features, coefficients, intercept, training, m);
+        return new HRModel(name, description, features, coefficients, intercept, startTransientS, training, m);
+    }
+
+    /**
+     * @param newTraining the training set description, may be {@code null}
+     * @return a copy of this model with this training set description
+     */
+    public HRModel withTraining(TrainingSet newTraining) {
+        return new HRModel(name, description, features, coefficients, intercept, startTransientS, newTraining, metrics);
     }
 
     /**
@@ -327,7 +389,8 @@ public final class HRModel {
      * @return a copy of this model with this description
      */
     public HRModel withDescription(String newDescription) {
-        return new HRModel(name, newDescription, features, coefficients, intercept, training, metrics);
+        return new HRModel(
+                name, newDescription, features, coefficients, intercept, startTransientS, training, metrics);
     }
 
     @Override
@@ -342,7 +405,7 @@ public final class HRModel {
     // ---- JSON mapping ---------------------------------------------------------------------------
 
     @JsonPropertyOrder({"format", "version", "name", "description", "target", "hrRangeBpm", "intercept", "features",
-        "training", "metrics"})
+        "startTransientS", "training", "metrics"})
     @JsonInclude(JsonInclude.Include.NON_NULL)
     record ModelFile(
             String format,
@@ -353,6 +416,7 @@ public final class HRModel {
             double[] hrRangeBpm,
             Double intercept,
             List<FeatureJson> features,
+            Double startTransientS,
             TrainingSet training,
             Map<String, ErrorMetrics> metrics) {
 
@@ -371,6 +435,7 @@ public final class HRModel {
                     new double[] {Field.MIN_HR_BPM, Field.MAX_HR_BPM},
                     m.intercept,
                     fs,
+                    m.startTransientS,
                     m.training,
                     m.metrics.isEmpty() ? null : m.metrics);
         }
@@ -417,7 +482,14 @@ public final class HRModel {
             }
             try {
                 return new HRModel(
-                        name, description, fs, cs, intercept, training, metrics == null ? Map.of() : metrics);
+                        name,
+                        description,
+                        fs,
+                        cs,
+                        intercept,
+                        startTransientS == null ? 0.0 : startTransientS,
+                        training,
+                        metrics == null ? Map.of() : metrics);
             } catch (IllegalArgumentException | NullPointerException e) {
                 throw new HRModelFormatException(source, e.getMessage(), e);
             }

@@ -44,35 +44,76 @@ public final class HRModelTrainer {
         }
     }
 
+    /**
+     * What to fit: a linear model's name, features and start transient.
+     *
+     * @param name the model name written in the model file
+     * @param description a one-line description
+     * @param features the features, in coefficient order (heart-rate ones at least 1 s back)
+     * @param startTransientS the start transient of models without heart-rate features, seconds (see
+     *     {@link HRModel#startTransientS()}); 0 for none
+     */
+    public record ModelSpec(String name, String description, List<Field> features, double startTransientS) {
+        /** Copies the features. */
+        public ModelSpec {
+            Objects.requireNonNull(name, "name");
+            features = List.copyOf(features);
+        }
+    }
+
     /** The model variants this trainer fits. */
     public enum Variant {
+        /**
+         * The shipped model: {@code hr ~ p0_30 + p30_120 + p120_300 + p300_600 + p600_1200 + t}, the
+         * mean power over five windows of the last 20 minutes and the elapsed time (cardiac drift),
+         * with a 60 s start transient from the first heart rate. No heart-rate feedback, so it cannot
+         * drift; the best free-running error on unseen rides, and all its power coefficients are
+         * positive, so more power never lowers the heart rate (docs/hr.md).
+         */
+        POWER_HISTORY(new ModelSpec(
+                "ols-power-history",
+                "mean power over [0,30], [30,120], [120,300], [300,600], [600,1200] s before t, and the elapsed "
+                        + "time t; starts at the first heart rate and relaxes to the power-driven level with a "
+                        + "60 s time constant",
+                List.of(
+                        new Field("p0_30", PropertyKeys.power, 0, 30),
+                        new Field("p30_120", PropertyKeys.power, 30, 120),
+                        new Field("p120_300", PropertyKeys.power, 120, 300),
+                        new Field("p300_600", PropertyKeys.power, 300, 600),
+                        new Field("p600_1200", PropertyKeys.power, 600, 1200),
+                        new Field("t", PropertyKeys.elapsed, 0)),
+                60.0)),
         /** The specification's model: {@code hr ~ hr5 + hr10 + hr30 + p5 + p10 + p60}. */
-        SPEC("ols-spec", DataPoint.FEATURES, "the specification's features: heart rate 5, 10 and 30 s earlier, "
-                + "mean power over the last 5, 10 and 60 s");
+        SPEC(new ModelSpec(
+                "ols-spec",
+                "the specification's features: heart rate 5, 10 and 30 s earlier, mean power over the last 5, "
+                        + "10 and 60 s",
+                DataPoint.FEATURES,
+                0.0)),
+        /**
+         * A first-order response: {@code hr ~ hr5 + p60}, i.e. {@code HR(t) = a·HR(t − 5 s) + b·P60(t) +
+         * c}, steady state {@code (b·P + c) / (1 − a)}, time constant {@code −5 s / ln a}.
+         */
+        FIRST_ORDER(new ModelSpec(
+                "ols-first-order",
+                "first-order response: heart rate 5 s earlier and mean power over the last 60 s",
+                List.of(new Field("hr5", PropertyKeys.heartRate, 5.0), new Field("p60", PropertyKeys.power, 0.0, 60.0)),
+                0.0));
 
-        private final String modelName;
-        private final List<Field> features;
-        private final String description;
+        private final ModelSpec spec;
 
-        Variant(String modelName, List<Field> features, String description) {
-            this.modelName = modelName;
-            this.features = features;
-            this.description = description;
+        Variant(ModelSpec spec) {
+            this.spec = spec;
+        }
+
+        /** @return what this variant fits */
+        public ModelSpec spec() {
+            return spec;
         }
 
         /** @return the model name written in the model file */
         public String modelName() {
-            return modelName;
-        }
-
-        /** @return the features, in coefficient order */
-        public List<Field> features() {
-            return features;
-        }
-
-        /** @return a one-line description */
-        public String description() {
-            return description;
+            return spec.name();
         }
 
         /**
@@ -82,13 +123,13 @@ public final class HRModelTrainer {
          */
         public static Variant byName(String name) {
             for (Variant v : values()) {
-                if (v.modelName.equalsIgnoreCase(name) || v.name().equalsIgnoreCase(name)) {
+                if (v.modelName().equalsIgnoreCase(name) || v.name().equalsIgnoreCase(name)) {
                     return v;
                 }
             }
             List<String> names = new ArrayList<>();
             for (Variant v : values()) {
-                names.add(v.modelName);
+                names.add(v.modelName());
             }
             throw new IllegalArgumentException("unknown model variant '" + name + "', expected one of " + names);
         }
@@ -104,21 +145,20 @@ public final class HRModelTrainer {
      *     power (the message names it), or there are too few samples
      */
     public HRModel fit(List<Ride> rides, Variant variant) {
-        return fit(rides, variant.modelName(), variant.description(), variant.features());
+        return fit(rides, variant.spec());
     }
 
     /**
      * Fits {@code hr = intercept + Σ c_k · feature_k} by OLS.
      *
      * @param rides the training rides
-     * @param name the model name
-     * @param description a description, may be {@code null}
-     * @param features the features (heart-rate ones at least 1 s back)
+     * @param spec the model's name, features and start transient
      * @return the model, with its training set and training errors
      * @throws IllegalArgumentException if there is no ride, a ride has no time, no heart rate or no
      *     power (the message names it), or there are too few samples
      */
-    public HRModel fit(List<Ride> rides, String name, String description, List<Field> features) {
+    public HRModel fit(List<Ride> rides, ModelSpec spec) {
+        List<Field> features = spec.features();
         if (rides.isEmpty()) {
             throw new IllegalArgumentException("no training ride");
         }
@@ -164,7 +204,8 @@ public final class HRModelTrainer {
                     + features.size() + " features");
         }
         TrainingSet training = new TrainingSet(FITTER, Samples.STEP_S, rows.size(), described);
-        HRModel model = new HRModel(name, description, features, coefficients, intercept, training, Map.of());
+        HRModel model = new HRModel(spec.name(), spec.description(), features, coefficients, intercept,
+                spec.startTransientS(), training, Map.of());
         HREvaluator.Summary train = new HREvaluator().evaluate(model, rides);
         Map<String, ErrorMetrics> metrics = new LinkedHashMap<>();
         metrics.put("trainingOneStep", train.oneStep());

@@ -20,7 +20,9 @@ import java.util.Objects;
  * averages and from the heart rates <em>simulated</em> at the earlier steps (never the recorded
  * ones). The first step is the starting heart rate: the path's first recorded heart rate when it has
  * one (≥ 30 bpm), otherwise {@value #DEFAULT_START_HR_BPM} bpm, or the value given to {@link
- * #simulateHeartRate(GPXPath, double)}. Before the start the heart rate is taken as constant.
+ * #simulateHeartRate(GPXPath, double)}. Before the start the heart rate is taken as constant. A
+ * model without heart-rate features starts there through its start transient ({@link
+ * HRModel#startTransientS()}).
  * Every point then gets the grid's heart rate at its elapsed time (linear interpolation), whatever
  * the path's sampling; points without a time get none (NaN). Results are clamped to [60, 220] bpm.
  * Finally {@link SmoothService#smoothHr(GPXPath)} smooths the heart rate (triangular kernel over
@@ -188,6 +190,16 @@ public final class HRSimulator {
         double[] x = new double[nf];
         g.h[0] = Field.clampHr(startHrBpm);
         g.known = 1;
+        double tau = m.startTransientS();
+        double offset = 0;
+        if (tau > 0) {
+            // no heart-rate feature here: the features at 0 only read the path
+            for (int f = 0; f < nf; f++) {
+                x[f] = path.getAverage(-start[f], -end[f], keys[f]);
+            }
+            double p0 = m.predictRaw(x);
+            offset = Double.isNaN(p0) ? 0 : g.h[0] - p0;
+        }
         for (int k = 1; k < steps; k++) {
             double t = k * dt;
             for (int f = 0; f < nf; f++) {
@@ -195,7 +207,7 @@ public final class HRSimulator {
                         ? g.average(t - end[f], t - start[f])
                         : path.getAverage(t - start[f], t - end[f], keys[f]);
             }
-            double hr = m.predict(x);
+            double hr = tau > 0 ? Field.clampHr(m.predictRaw(x) + offset * Math.exp(-t / tau)) : m.predict(x);
             g.h[k] = Double.isNaN(hr) ? g.h[k - 1] : hr;
             g.integral[k] = g.integral[k - 1] + dt * (g.h[k - 1] + g.h[k]) / 2;
             g.known = k + 1;

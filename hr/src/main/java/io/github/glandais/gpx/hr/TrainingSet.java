@@ -1,5 +1,7 @@
 package io.github.glandais.gpx.hr;
 
+import com.fasterxml.jackson.annotation.JsonInclude;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 
@@ -32,8 +34,12 @@ public record TrainingSet(String fitter, double sampleStepS, int samples, List<R
      * @param track the track name inside the file, may be {@code null}
      * @param samples its number of training samples
      * @param durationS its elapsed duration, seconds
+     * @param crossValidationFreeRunning the free-running errors on this ride of the model fitted on the
+     *     other rides (leave-one-ride-out), {@code null} when not measured
      */
-    public record Ride(String file, String track, int samples, double durationS) {
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    public record Ride(
+            String file, String track, int samples, double durationS, ErrorMetrics crossValidationFreeRunning) {
         /** @throws IllegalArgumentException if {@code samples < 0} */
         public Ride {
             Objects.requireNonNull(file, "file");
@@ -41,5 +47,32 @@ public record TrainingSet(String fitter, double sampleStepS, int samples, List<R
                 throw new IllegalArgumentException("samples must be >= 0, got " + samples);
             }
         }
+
+        /**
+         * @param file the file name
+         * @param track the track name, may be {@code null}
+         * @param samples its number of training samples
+         * @param durationS its elapsed duration, seconds
+         */
+        public Ride(String file, String track, int samples, double durationS) {
+            this(file, track, samples, durationS, null);
+        }
+    }
+
+    /**
+     * @param perRide one result per ride, in {@link #rides()} order
+     * @return a copy with each ride's cross-validation errors
+     * @throws IllegalArgumentException if the sizes differ
+     */
+    public TrainingSet withCrossValidation(List<HREvaluator.RideResult> perRide) {
+        if (perRide.size() != rides.size()) {
+            throw new IllegalArgumentException("expected " + rides.size() + " results, got " + perRide.size());
+        }
+        List<Ride> out = new ArrayList<>();
+        for (int i = 0; i < rides.size(); i++) {
+            Ride r = rides.get(i);
+            out.add(new Ride(r.file(), r.track(), r.samples(), r.durationS(), perRide.get(i).freeRunning()));
+        }
+        return new TrainingSet(fitter, sampleStepS, samples, out);
     }
 }
