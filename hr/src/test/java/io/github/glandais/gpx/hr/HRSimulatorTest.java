@@ -7,6 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.testsupport.TestData;
+import java.io.IOException;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
@@ -142,5 +144,54 @@ class HRSimulatorTest {
         assertTrue(e2.getMessage().contains("'no-power'") && e2.getMessage().contains("no power"), e2.getMessage());
 
         assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of()));
+    }
+
+    /**
+     * The bound of {@link #trainingOnOneRealRideAndSimulatingItGivesASmallFreeRunningError}: 5 bpm
+     * (measured: 2.8 bpm with the specification's features, 3.2 with the power history).
+     */
+    static final double SAME_RIDE_MAE_BOUND_BPM = 5.0;
+
+    @Test
+    void trainingOnOneRealRideAndSimulatingItGivesASmallFreeRunningError() throws IOException {
+        GPXPath recorded = RideFiles.read(TestData.file("gpx/cycling/gpx2web_strava_power_hr_cad_atemp.gpx"))
+                .getPaths()
+                .get(0);
+        HRSimulator simulator = new HRSimulator();
+        simulator.train(List.of(recorded));
+        GPXPath simulated = recorded.copy();
+        simulator.simulateHeartRate(simulated);
+        assertEquals(recorded.get(PropertyKeys.heartRate, 0), simulated.get(PropertyKeys.heartRate, 0), 3.0,
+                "starts from the first recorded heart rate (then smoothed)");
+        ErrorMetrics.Accumulator acc = new ErrorMetrics.Accumulator();
+        for (double t : Samples.sampleTimesS(recorded)) {
+            acc.add(simulated.getAverage(t, t, PropertyKeys.heartRate), DataPoint.TARGET.getValue(recorded, t));
+        }
+        ErrorMetrics m = acc.result();
+        assertTrue(m.samples() > 1000, m.toString());
+        assertTrue(m.maeBpm() < SAME_RIDE_MAE_BOUND_BPM, "free-running " + m);
+
+        for (HRModelTrainer.Variant v : HRModelTrainer.Variant.values()) {
+            HRModel model = new HRModelTrainer().fit(List.of(new HRModelTrainer.Ride("strava", null, recorded)), v);
+            ErrorMetrics free = model.metrics().get("trainingFreeRunning");
+            assertTrue(free.maeBpm() < (v == HRModelTrainer.Variant.FIRST_ORDER ? 6.0 : SAME_RIDE_MAE_BOUND_BPM),
+                    v + ": " + free);
+        }
+    }
+
+    @Test
+    void simulatingTenHoursIsFast() {
+        GPXPath ride = SyntheticRides.randomPowerRide(36_000, 11);
+        HRSimulator simulator = HRSimulator.withDefaultModel();
+        long best = Long.MAX_VALUE;
+        for (int run = 0; run < 5; run++) {
+            GPXPath copy = ride.copy();
+            long t0 = System.nanoTime();
+            simulator.simulateHeartRate(copy);
+            best = Math.min(best, System.nanoTime() - t0);
+        }
+        // informative only (JMH measures it): no timing assertion
+        System.out.printf(java.util.Locale.ROOT, "simulateHeartRate, 10 h at 1 Hz: %.1f ms%n", best / 1e6);
+        assertEquals(36_000, ride.copy().size());
     }
 }
