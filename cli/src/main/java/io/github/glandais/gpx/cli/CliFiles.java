@@ -105,7 +105,7 @@ final class CliFiles {
                         BatchProgress.Stage.SUCCEEDED, file, done, failed.size(), files.size(), since(start), null));
             } catch (IOException | RuntimeException e) {
                 done++;
-                BatchFailure failure = new BatchFailure(file, Cli.message(e), e.getClass().getSimpleName());
+                BatchFailure failure = BatchFailure.of(file, e);
                 failed.add(failure);
                 if (many) {
                     listener.onProgress(new BatchProgress(

@@ -15,7 +15,7 @@ import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.io.TrackFiles;
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.UncheckedIOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -31,7 +31,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code climbs FILE [--json] [--fix-elevation [--tiles URL] [--cache DIR] [--offline]]}: every path
+ * {@code climbs FILE… [--json] [--fix-elevation [--tiles URL] [--cache DIR] [--offline]]}: every path
  * resampled at 10 m, its elevation smoothed over 150 m (or, with {@code --fix-elevation}, replaced by
  * the Mapterhorn terrain elevation and smoothed over 150 m), then {@link ClimbDetector} with the
  * default rules.
@@ -39,8 +39,9 @@ import picocli.CommandLine.Spec;
 @Command(
         name = "climbs",
         mixinStandardHelpOptions = true,
-        description = "Detects the climbs of every track and route of a GPX or FIT file (resampled at 10 m,"
-                + " elevation smoothed over 150 m) and prints them with their parts, category and FIETS index.")
+        description = "Detects the climbs of every track and route of GPX or FIT files (resampled at 10 m,"
+                + " elevation smoothed over 150 m) and prints them with their parts, category and FIETS index."
+                + " Folders are read recursively, with a progress bar on stderr.")
 final class ClimbsCommand implements Callable<Integer> {
 
     /** Resampling step before detection, metres. */
@@ -49,8 +50,8 @@ final class ClimbsCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "FILE", description = "a GPX or FIT file")
-    private Path input;
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT files, or folders (read recursively)")
+    private List<Path> inputs;
 
     @Option(names = "--json", description = "print one JSON document on stdout")
     private boolean json;
@@ -85,13 +86,33 @@ final class ClimbsCommand implements Callable<Integer> {
             err.println("gpx2web climbs: --tiles, --cache and --offline need --fix-elevation");
             return 2;
         }
-        GPX gpx;
-        try {
-            gpx = TrackFiles.read(input);
-        } catch (IOException | RuntimeException e) {
-            err.println("gpx2web climbs: " + input + ": " + Cli.message(e));
-            return 1;
+        List<Map<String, Object>> docs = new ArrayList<>();
+        // folders recursively, a progress bar on stderr for several files, errors per file
+        int code = CliFiles.forEach(inputs, err, "gpx2web climbs", file -> {
+            GPX gpx = TrackFiles.read(file);
+            docs.add(climbsOf(file, gpx));
+            return gpx.getPointCount();
+        });
+        if (json) {
+            ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+            boolean single = inputs.size() == 1 && !Files.isDirectory(inputs.get(0));
+            out.println(mapper.writeValueAsString(single && docs.size() == 1 ? docs.get(0) : docs));
+        } else {
+            for (Map<String, Object> doc : docs) {
+                printText(out, doc);
+            }
         }
+        out.flush();
+        return code;
+    }
+
+    /**
+     * @param file the file read
+     * @param gpx its document
+     * @return the JSON-ready description of its climbs
+     * @throws java.io.UncheckedIOException when {@code --fix-elevation} cannot read its tiles
+     */
+    private Map<String, Object> climbsOf(Path file, GPX gpx) {
         List<Map<String, Object>> paths = new ArrayList<>();
         for (GPXPath original : gpx.getPaths()) {
             Map<String, Object> p = new LinkedHashMap<>();
@@ -100,28 +121,15 @@ final class ClimbsCommand implements Callable<Integer> {
             boolean hasEle = fixElevation ? original.size() >= 2 : original.count(PropertyKeys.ele) >= 2;
             p.put("hasElevation", hasEle);
             GPXPath path = original.copy();
-            List<Climb> climbs;
-            try {
-                climbs = hasEle ? detector.getClimbs(prepare(path)) : List.of();
-            } catch (UncheckedIOException e) {
-                err.println("gpx2web climbs: " + input + ": " + e.getMessage());
-                return 1;
-            }
+            List<Climb> climbs = hasEle ? detector.getClimbs(prepare(path)) : List.of();
             p.put("distanceM", InfoCommand.round1(path.getTotalDistanceM()));
             p.put("climbs", climbs);
             paths.add(p);
         }
-        if (json) {
-            Map<String, Object> doc = new LinkedHashMap<>();
-            doc.put("file", input.toString());
-            doc.put("paths", paths);
-            ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
-            out.println(mapper.writeValueAsString(doc));
-        } else {
-            printText(out, paths);
-        }
-        out.flush();
-        return 0;
+        Map<String, Object> doc = new LinkedHashMap<>();
+        doc.put("file", file.toString());
+        doc.put("paths", paths);
+        return doc;
     }
 
     /**
@@ -148,8 +156,9 @@ final class ClimbsCommand implements Callable<Integer> {
     }
 
     @SuppressWarnings("unchecked")
-    private void printText(PrintWriter out, List<Map<String, Object>> paths) {
-        out.printf(Locale.ROOT, "%s%n", input);
+    private void printText(PrintWriter out, Map<String, Object> doc) {
+        out.printf(Locale.ROOT, "%s%n", doc.get("file"));
+        List<Map<String, Object>> paths = (List<Map<String, Object>>) doc.get("paths");
         for (Map<String, Object> p : paths) {
             List<Climb> climbs = (List<Climb>) p.get("climbs");
             String type = p.get("type").toString().toLowerCase(Locale.ROOT);

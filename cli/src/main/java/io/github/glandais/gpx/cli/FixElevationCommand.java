@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.cli;
 
+import io.github.glandais.gpx.batch.BatchOperations;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
@@ -12,7 +13,9 @@ import io.github.glandais.gpx.io.write.GPXFileWriter;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -32,6 +35,8 @@ import picocli.CommandLine.Spec;
         description = {
             "Replaces the elevation of every point (and waypoint) of a GPX or FIT file by the terrain elevation"
                     + " from Mapterhorn tiles (zoom 12, bilinear), smooths it over 150 m, and writes a GPX file.",
+            "With a folder IN (or an existing folder OUT), every .gpx/.fit file under IN is fixed into"
+                    + " OUT/<name>.gpx, sub-folders kept, with a progress bar on stderr; the tiles are shared.",
             "Elevation data (c) Mapterhorn and its upstream sources, mostly CC BY 4.0: credit them when you publish."
         })
 final class FixElevationCommand implements Callable<Integer> {
@@ -39,10 +44,10 @@ final class FixElevationCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write")
+    @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write, or the output folder")
     private Path output;
 
     @Mixin
@@ -63,7 +68,8 @@ final class FixElevationCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         String cmd = "gpx2web fix-elevation: ";
-        if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
+        boolean folders = Files.isDirectory(input) || Files.isDirectory(output);
+        if (!folders && !output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
             err.println(cmd + output + ": the output must be a .gpx file");
             return 2;
         }
@@ -75,6 +81,11 @@ final class FixElevationCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             err.println(cmd + e.getMessage());
             return 2;
+        }
+        if (folders) {
+            GPXElevationFixer shared = new GPXElevationFixer(config, options);
+            return CliFiles.convert(List.of(input), output, BatchOperations.fixElevation(shared), err,
+                    "gpx2web fix-elevation");
         }
         GPX gpx;
         try {

@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.cli;
 
+import io.github.glandais.gpx.batch.BatchOperations;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.filter.GPXFilter;
@@ -7,7 +8,9 @@ import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -21,16 +24,18 @@ import picocli.CommandLine.Spec;
         name = "simplify",
         mixinStandardHelpOptions = true,
         description = "Simplifies every track and route (Douglas-Peucker on location and elevation, elevation"
-                + " weighted ×3, each segment kept) and writes a GPX file. Waypoints are copied.")
+                + " weighted ×3, each segment kept) and writes a GPX file. Waypoints are copied. With a folder IN"
+                + " (or an existing folder OUT), every .gpx/.fit file under IN is simplified into OUT/<name>.gpx,"
+                + " sub-folders kept, with a progress bar on stderr.")
 final class SimplifyCommand implements Callable<Integer> {
 
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write")
+    @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write, or the output folder")
     private Path output;
 
     @Option(names = "--tolerance", paramLabel = "M", description = "tolerance in metres (default: ${DEFAULT-VALUE})")
@@ -43,6 +48,9 @@ final class SimplifyCommand implements Callable<Integer> {
         if (!(toleranceM >= 0) || Double.isInfinite(toleranceM)) {
             err.println("gpx2web simplify: --tolerance must be a finite number of metres >= 0, got " + toleranceM);
             return 2;
+        }
+        if (Files.isDirectory(input) || Files.isDirectory(output)) {
+            return CliFiles.convert(List.of(input), output, BatchOperations.simplify(toleranceM), err, "gpx2web simplify");
         }
         if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
             err.println("gpx2web simplify: " + output + ": the output must be a .gpx file (use convert for other formats)");

@@ -98,4 +98,62 @@ class CliFilesTest {
         assertEquals(CliFiles.FAILED, code);
         assertEquals("gpx2web t: " + missing + ": no such file", err.toString().trim());
     }
+
+    // the commands that take files, with folders
+
+    static final Path SAMPLE = Path.of("../samples/col-de-l-exemple.gpx");
+
+    private Path sampleTree() throws IOException {
+        Path in = dir.resolve("rides");
+        Files.createDirectories(in.resolve("2024"));
+        Files.copy(SAMPLE, in.resolve("a.gpx"));
+        Files.copy(SAMPLE, in.resolve("2024/b.gpx"));
+        Files.writeString(in.resolve("2024/broken.gpx"), "<gpx><trk><trkseg><trkpt lat=\"1\"");
+        return in;
+    }
+
+    @Test
+    void simplifyAFolderIntoAFolder() throws IOException {
+        Path in = sampleTree();
+        Path out = dir.resolve("out");
+        CliRun run = CliRun.of("simplify", in.toString(), out.toString(), "--tolerance", "5");
+        assertEquals(1, run.exitCode(), run.err());
+        assertTrue(Files.size(out.resolve("a.gpx")) < Files.size(SAMPLE));
+        assertTrue(Files.exists(out.resolve("2024/b.gpx")));
+        assertFalse(Files.exists(out.resolve("2024/broken.gpx")));
+        assertTrue(run.err().contains("gpx2web simplify: " + in.resolve("2024/broken.gpx") + ": "), run.err());
+        assertTrue(run.err().contains("3 files: 2 ok, 1 failed"), run.err());
+    }
+
+    @Test
+    void aSingleFileIntoAnExistingFolderIsNamedAfterIt() throws IOException {
+        Path out = Files.createDirectories(dir.resolve("out"));
+        CliRun run = CliRun.of("simplify", SAMPLE.toString(), out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(Files.exists(out.resolve("col-de-l-exemple.gpx")));
+    }
+
+    @Test
+    void climbsOfAFolderIsOneJsonArray() throws IOException {
+        Path in = sampleTree();
+        CliRun run = CliRun.of("climbs", "--json", in.toString());
+        assertEquals(1, run.exitCode(), run.err());
+        com.fasterxml.jackson.databind.JsonNode docs = new com.fasterxml.jackson.databind.ObjectMapper().readTree(run.out());
+        assertEquals(2, docs.size());
+        assertTrue(docs.get(0).get("file").asText().endsWith("b.gpx"), run.out()); // sorted: 2024/b.gpx first
+        assertTrue(docs.get(0).get("paths").get(0).get("climbs").size() >= 1, run.out());
+        assertTrue(run.err().contains("broken.gpx"), run.err());
+    }
+
+    @Test
+    void fixElevationOfAFolderOfflineWithoutTilesFailsEachFileNamingTheTile() throws IOException {
+        Path in = sampleTree();
+        Path out = dir.resolve("out");
+        Path cache = Files.createDirectories(dir.resolve("cache"));
+        CliRun run = CliRun.of("fix-elevation", in.toString(), out.toString(), "--offline", "--cache", cache.toString());
+        assertEquals(1, run.exitCode(), run.err());
+        assertTrue(run.err().contains("gpx2web fix-elevation: " + in.resolve("a.gpx") + ": Mapterhorn tile 12/"), run.err());
+        assertTrue(run.err().contains("3 files: 0 ok, 3 failed"), run.err());
+        assertTrue(!Files.exists(out.resolve("a.gpx")));
+    }
 }

@@ -27,18 +27,23 @@ public record BatchFailure(Path file, String message, String errorType) {
      * java.io.IOException} or an {@link IllegalArgumentException} (malformed input, with its
      * location), "no such file" and "permission denied" for those file-system errors (whose message
      * is only the path), the class name followed by the message for any other exception. An {@link
-     * java.io.UncheckedIOException} is reported as its cause.
+     * java.io.UncheckedIOException} is reported by its own message when it has one, else as its
+     * cause.
      *
      * @param file the input
      * @param error the failure
      * @return the failure
      */
-    static BatchFailure of(Path file, Throwable error) {
+    public static BatchFailure of(Path file, Throwable error) {
         Throwable t = error instanceof java.io.UncheckedIOException && error.getCause() != null
                 ? error.getCause()
                 : error;
         String message;
-        if (t instanceof java.nio.file.NoSuchFileException) {
+        if (t != error && error.getMessage() != null && !error.getMessage().isBlank()
+                && !error.getMessage().equals(t.toString())) {
+            // an UncheckedIOException with its own message (e.g. naming the tile and URL that failed)
+            message = error.getMessage();
+        } else if (t instanceof java.nio.file.NoSuchFileException) {
             message = "no such file";
         } else if (t instanceof java.nio.file.AccessDeniedException) {
             message = "permission denied";

@@ -70,13 +70,13 @@ public final class BatchOperations {
      * Simplifies every path with {@link GPXFilter#filterPointsDouglasPeucker(GPXPath, double)}
      * (location and elevation), written as GPX.
      *
-     * @param toleranceM the tolerance, metres, {@code > 0}
+     * @param toleranceM the tolerance, metres, finite and {@code >= 0}
      * @return the operation
-     * @throws IllegalArgumentException when the tolerance is not a positive number
+     * @throws IllegalArgumentException when the tolerance is negative, NaN or infinite
      */
     public static BatchOperation simplify(double toleranceM) {
-        if (!(toleranceM > 0) || Double.isInfinite(toleranceM)) {
-            throw new IllegalArgumentException("toleranceM must be a finite number > 0, got " + toleranceM);
+        if (!(toleranceM >= 0) || Double.isInfinite(toleranceM)) {
+            throw new IllegalArgumentException("toleranceM must be a finite number >= 0, got " + toleranceM);
         }
         return of(STRICT, gpx -> {
             for (GPXPath path : gpx.getPaths()) {

@@ -116,7 +116,7 @@ class BatchOperationsTest {
         for (BatchFileResult r : s.results()) {
             Path o = r.outputs().get(0);
             assertNull(GpxSchemas.validationError(Files.readAllBytes(o)), o.toString());
-            assertEquals(TrackFiles.read(r.file()).getPointCount(), TrackFiles.read(o).getPointCount());
+            assertEquals(r.points(), TrackFiles.read(o).getPointCount(), o.toString());
         }
     }
 
@@ -133,7 +133,7 @@ class BatchOperationsTest {
         assertEquals(p.get(PropertyKeys.lat, 0), back.get(PropertyKeys.lat, 0), 1e-7);
         assertEquals(p.get(PropertyKeys.lat, 199), back.get(PropertyKeys.lat, back.size() - 1), 1e-7);
         assertEquals(back.size(), s.points());
-        assertThrows(IllegalArgumentException.class, () -> BatchOperations.simplify(0));
+        assertThrows(IllegalArgumentException.class, () -> BatchOperations.simplify(-1));
         assertThrows(IllegalArgumentException.class, () -> BatchOperations.simplify(Double.NaN));
     }
 
