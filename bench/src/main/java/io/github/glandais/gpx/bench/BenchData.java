@@ -172,6 +172,39 @@ public final class BenchData {
     }
 
     /**
+     * A synthetic ride recorded once per second, as a head unit does: the profile of {@link
+     * #eleAt}, speed from the grade, power 180–300 W rising on the climbs, heart rate, cadence.
+     *
+     * @param seconds its duration, one point per second
+     * @return the path, {@link GPXPath#computeArrays()} applied
+     */
+    public static GPXPath syntheticRideSeconds(int seconds) {
+        GPXPath path = new GPXPath("synthetic " + seconds + " s", PathType.TRACK);
+        double d = 0;
+        double heading = 0.3;
+        double lat = 44.0;
+        double lon = 5.0;
+        for (int s = 0; s <= seconds; s++) {
+            double ele = eleAt(d);
+            double slope = (eleAt(d + 5) - ele) / 5;
+            double power = Math.max(0, 180 + 1200 * Math.max(0, slope) + 30 * Math.sin(s / 40.0));
+            double speedMs = Math.max(2.5, 9.0 - 60.0 * slope);
+            int k = path.addPoint(lat, lon);
+            path.set(PropertyKeys.ele, k, ele);
+            path.set(PropertyKeys.time, k, 1_700_000_000.0 + s);
+            path.set(PropertyKeys.power, k, power);
+            path.set(PropertyKeys.heartRate, k, Math.round(110 + 0.2 * power));
+            path.set(PropertyKeys.cadence, k, 85);
+            heading += 0.02 * Math.sin(d / 900.0);
+            lat += speedMs * Math.cos(heading) / 111_320.0;
+            lon += speedMs * Math.sin(heading) / (111_320.0 * Math.cos(Math.toRadians(lat)));
+            d += speedMs;
+        }
+        path.computeArrays();
+        return path;
+    }
+
+    /**
      * A route as a route planner exports it: positions and elevations only (no time, no sensors).
      *
      * @param lengthM the length, metres

@@ -25,10 +25,16 @@ final class BenchTiles {
 
     private BenchTiles() {}
 
-    /** The analytic terrain, metres, at a position. */
+    /** Version of the terrain, part of the shared cache folder's name: change it with the formula. */
+    static final int TERRAIN_VERSION = 2;
+
+    /**
+     * The analytic terrain, metres, at a position: hills of ±350 m about 25 km apart, with ±80 m
+     * and ±20 m ripples (grades mostly under 10 %).
+     */
     static double terrainM(double latDeg, double lonDeg) {
-        double x = lonDeg * 80.0; // ~ one wave per 0.08° (6 km)
-        double y = latDeg * 110.0;
+        double x = lonDeg * 20.0;
+        double y = latDeg * 25.0;
         return 600 + 350 * Math.sin(x) * Math.cos(y * 0.7) + 80 * Math.sin(3.1 * x + 1.3 * y) + 20 * Math.cos(9 * y);
     }
 
@@ -122,19 +128,24 @@ final class BenchTiles {
         try {
             Files.createDirectories(file.getParent());
             Path png = Files.createTempFile("gpx2web-bench-tile", ".png");
+            Path part = file.resolveSibling("." + file.getFileName() + "." + ProcessHandle.current().pid() + ".part");
             try {
                 ImageIO.write(image(x, y), "png", png.toFile());
                 Process p = new ProcessBuilder(
                                 "cwebp", "-quiet", "-lossless", "-exact", png.toString(), "-o",
-                                file.toString())
+                                part.toString())
                         .redirectErrorStream(true)
                         .redirectOutput(ProcessBuilder.Redirect.DISCARD)
                         .start();
                 if (!p.waitFor(60, TimeUnit.SECONDS) || p.exitValue() != 0) {
                     throw new IOException("cwebp failed for tile " + x + "/" + y);
                 }
+                // atomic: a run interrupted here leaves no half tile in the shared cache
+                Files.move(part, file, java.nio.file.StandardCopyOption.ATOMIC_MOVE,
+                        java.nio.file.StandardCopyOption.REPLACE_EXISTING);
             } finally {
                 Files.deleteIfExists(png);
+                Files.deleteIfExists(part);
             }
         } catch (IOException e) {
             throw new UncheckedIOException(e);
@@ -145,23 +156,17 @@ final class BenchTiles {
     }
 
     /**
-     * @return a new temporary cache root (deleted at exit)
+     * The cache root shared by the benchmarks and kept between runs (generating a tile takes a
+     * fraction of a second): {@code <java.io.tmpdir>/gpx2web-bench-tiles-v<TERRAIN_VERSION>}.
+     *
+     * @return the folder, created when missing
      */
-    static Path tempRoot() {
+    static Path sharedRoot() {
+        Path root = Path.of(System.getProperty("java.io.tmpdir"), "gpx2web-bench-tiles-v" + TERRAIN_VERSION);
         try {
-            Path root = Files.createTempDirectory("gpx2web-bench-tiles");
-            Runtime.getRuntime().addShutdownHook(new Thread(() -> delete(root)));
-            return root;
+            return Files.createDirectories(root);
         } catch (IOException e) {
             throw new UncheckedIOException(e);
-        }
-    }
-
-    private static void delete(Path root) {
-        try (var s = Files.walk(root)) {
-            s.sorted(java.util.Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
-        } catch (IOException ignored) {
-            // a temporary folder: best effort
         }
     }
 }

@@ -51,7 +51,7 @@ public class ElevationBenchmark {
         double lat0 = 44.0;
         double lon0 = 5.0;
         double span = 0.12; // about 5 × 5 tiles at zoom 12
-        Path root = BenchTiles.tempRoot();
+        Path root = BenchTiles.sharedRoot();
         BenchTiles.fill(root, lat0, lat0 + span, lon0, lon0 + span);
         source = new MapterhornTileSource(BenchTiles.offline(root));
         SplittableRandom rnd = new SplittableRandom(42);

@@ -40,11 +40,11 @@ public class WebpDecodeBenchmark {
 
     @Setup
     public void setup() throws IOException {
-        root = BenchTiles.tempRoot();
+        root = BenchTiles.sharedRoot();
         x = BenchTiles.tileX(5.0);
         y = BenchTiles.tileY(44.0);
         Path file = root.resolve("mapterhorn/" + BenchTiles.ZOOM + "/" + x + "/" + y + ".webp");
-        BenchTiles.write(x, y, file);
+        BenchTiles.fill(root, 44.0, 44.0, 5.0, 5.0);
         webp = Files.readAllBytes(file);
         System.out.printf(java.util.Locale.ROOT, "%ntile %d/%d: %d bytes of lossless WebP%n", x, y, webp.length);
     }
