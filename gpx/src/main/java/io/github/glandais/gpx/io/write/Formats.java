@@ -112,7 +112,7 @@ final class Formats {
         }
         String s = Double.toString(v);
         if (s.indexOf('E') >= 0) {
-            s = new BigDecimal(s).toPlainString();
+            s = new BigDecimal(s).stripTrailingZeros().toPlainString();
         }
         return s;
     }
