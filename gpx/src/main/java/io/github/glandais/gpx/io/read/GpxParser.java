@@ -55,6 +55,9 @@ final class GpxParser {
         PropertyKeys.temperature
     };
 
+    /** The longest element text accepted, in characters (a name, a number, a time). */
+    static final int MAX_TEXT_LENGTH = 1 << 20;
+
     private static final int ELE = PropertyKeys.ele.ordinal();
     private static final int TIME = PropertyKeys.time.ordinal();
     private static final int SPEED = PropertyKeys.speed.ordinal();
@@ -443,7 +446,7 @@ final class GpxParser {
     }
 
     /** @return the trimmed text of the current element, {@code null} when blank */
-    private String readString() throws XMLStreamException {
+    private String readString() throws XMLStreamException, GPXParseException {
         readText();
         int s = 0;
         int e = textLen;
@@ -460,7 +463,7 @@ final class GpxParser {
      * Collects the character data directly inside the current element (nested elements are skipped)
      * into {@link #text}, up to and including its end tag.
      */
-    private void readText() throws XMLStreamException {
+    private void readText() throws XMLStreamException, GPXParseException {
         textLen = 0;
         int inside = depth;
         while (true) {
@@ -470,6 +473,9 @@ final class GpxParser {
                 case XMLStreamConstants.CDATA:
                 case XMLStreamConstants.SPACE:
                     if (depth == inside) {
+                        if (textLen + r.getTextLength() > MAX_TEXT_LENGTH) {
+                            throw error("text longer than " + MAX_TEXT_LENGTH + " characters");
+                        }
                         append(r.getTextCharacters(), r.getTextStart(), r.getTextLength());
                     }
                     break;

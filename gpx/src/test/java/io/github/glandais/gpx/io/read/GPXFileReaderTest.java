@@ -496,6 +496,17 @@ class GPXFileReaderTest {
     }
 
     @Test
+    void hugeTextIsRefusedWithoutBufferingIt() throws IOException {
+        String digits = "1".repeat(GpxParser.MAX_TEXT_LENGTH + 10);
+        String xml = track("<trkpt lat=\"1\" lon=\"1\"><ele>" + digits + "</ele></trkpt><trkpt lat=\"2\" lon=\"2\"/>");
+        GPXParseException e = strictError(xml);
+        assertTrue(e.getReason().contains("text longer than"), e.getReason());
+        GPXReadResult r = readLenient(xml);
+        assertEquals(1, r.skippedPoints());
+        assertEquals(1, r.gpx().getPointCount());
+    }
+
+    @Test
     void unboundPrefixFailsStrictAndIsToleratedLeniently() throws IOException {
         String xml = track("<trkpt lat=\"1\" lon=\"1\"><extensions><gpxpx:PowerExtension><gpxpx:PowerInWatts>200"
                 + "</gpxpx:PowerInWatts></gpxpx:PowerExtension></extensions></trkpt>");
