@@ -1,0 +1,171 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitFileType;
+import io.github.glandais.gpx.io.fit.FitFileWriter;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
+import io.github.glandais.gpx.io.write.PathCsvWriter;
+import io.github.glandais.gpx.io.write.PathJsonWriter;
+import io.github.glandais.gpx.io.write.PowerEncoding;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code convert IN OUT}: GPX/FIT in; GPX, FIT (course or activity), JSON or CSV out. */
+@Command(
+        name = "convert",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Converts a GPX or FIT file. The output format follows OUT's extension: .gpx, .fit, .json or .csv.",
+            "A FIT file holds one path: a document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ...",
+            "With a folder as IN, every .gpx/.fit file under it is converted into the folder OUT, in the format"
+                    + " given by --to."
+        })
+final class ConvertCommand implements Callable<Integer> {
+
+    enum Format {
+        gpx,
+        fit,
+        json,
+        csv
+    }
+
+    enum FitType {
+        auto,
+        course,
+        activity
+    }
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
+    private Path input;
+
+    @Parameters(index = "1", paramLabel = "OUT", description = "the file (or folder) to write")
+    private Path output;
+
+    @Option(names = "--to", paramLabel = "FORMAT", description = "output format when IN is a folder: ${COMPLETION-CANDIDATES}")
+    private Format to;
+
+    @Option(names = "--fit-type", paramLabel = "TYPE",
+            description = "FIT file type: ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}: activity when the path is"
+                    + " timed, course otherwise)")
+    private FitType fitType = FitType.auto;
+
+    @Option(names = "--strava-power",
+            description = "GPX: write power as the bare <power> element Strava reads (outside the GPX schema) instead of"
+                    + " Garmin's PowerExtension PowerInWatts")
+    private boolean stravaPower;
+
+    @Option(names = "--csv-separator", paramLabel = "CHAR", description = "CSV separator: ',' or ';' (default: ${DEFAULT-VALUE})")
+    private char csvSeparator = ',';
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (csvSeparator != ',' && csvSeparator != ';') {
+            err.println("gpx2web convert: --csv-separator must be ',' or ';', got '" + csvSeparator + "'");
+            return 2;
+        }
+        List<Path[]> jobs = new ArrayList<>();
+        if (Files.isDirectory(input)) {
+            if (to == null) {
+                err.println("gpx2web convert: " + input + " is a folder: give the output format with --to");
+                return 2;
+            }
+            for (Path file : TrackFiles.expand(List.of(input))) {
+                Path relative = input.relativize(file);
+                Path parent = relative.getParent();
+                Path dir = parent == null ? output : output.resolve(parent.toString());
+                jobs.add(new Path[] {file, dir.resolve(TrackFiles.baseName(file) + "." + to.name())});
+            }
+        } else {
+            Format format = formatOf(output);
+            if (format == null) {
+                err.println("gpx2web convert: " + output + ": unknown output extension (use .gpx, .fit, .json or .csv)");
+                return 2;
+            }
+            jobs.add(new Path[] {input, output});
+        }
+        int failures = 0;
+        for (Path[] job : jobs) {
+            try {
+                GPX gpx = TrackFiles.read(job[0]);
+                List<Path> written = write(gpx, job[1]);
+                out.printf(Locale.ROOT, "%s -> %s%n", job[0], String.join(", ", written.stream().map(Path::toString).toList()));
+            } catch (IOException | RuntimeException e) {
+                failures++;
+                err.println("gpx2web convert: " + job[0] + ": " + Cli.message(e));
+            }
+        }
+        out.flush();
+        return failures == 0 ? 0 : 1;
+    }
+
+    private List<Path> write(GPX gpx, Path target) throws IOException {
+        Path parent = target.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        Format format = formatOf(target);
+        List<Path> written = new ArrayList<>();
+        switch (format) {
+            case gpx -> new GPXFileWriter(stravaPower ? PowerEncoding.STRAVA_POWER : PowerEncoding.GARMIN_POWER_EXTENSION)
+                    .write(gpx, target);
+            case json -> new PathJsonWriter().write(gpx, target);
+            case csv -> new PathCsvWriter(csvSeparator).write(gpx, target);
+            case fit -> {
+                if (gpx.getPaths().isEmpty()) {
+                    throw new IllegalArgumentException("no track or route to write as FIT");
+                }
+                FitFileWriter writer = new FitFileWriter();
+                for (int i = 0; i < gpx.getPaths().size(); i++) {
+                    GPXPath path = gpx.getPaths().get(i);
+                    Path file = i == 0 ? target
+                            : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit");
+                    writer.write(path, file, fitTypeFor(path));
+                    written.add(file);
+                }
+                return written;
+            }
+            default -> throw new IllegalStateException("unknown format " + format);
+        }
+        written.add(target);
+        return written;
+    }
+
+    private FitFileType fitTypeFor(GPXPath path) {
+        return switch (fitType) {
+            case course -> FitFileType.COURSE;
+            case activity -> FitFileType.ACTIVITY;
+            case auto -> path.count(PropertyKeys.time) == path.size() && !path.isEmpty()
+                    ? FitFileType.ACTIVITY
+                    : FitFileType.COURSE;
+        };
+    }
+
+    private static Format formatOf(Path file) {
+        String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        for (Format f : Format.values()) {
+            if (name.endsWith("." + f.name())) {
+                return f;
+            }
+        }
+        return null;
+    }
+}
