@@ -76,7 +76,7 @@ import java.util.Objects;
  * at its predecessor's; see {@link #makeAscending(long[])}. Nothing else about the point changes.
  *
  * <p>Misuse raises {@link IllegalArgumentException}: an empty path, a NaN position, a time outside
- * FIT's UTC range (1998-07 to 2126), an untimed point in an ACTIVITY. Stateless and thread-safe.
+ * FIT's UTC range (1998-07-03 to 2126-02-06), an untimed point in an ACTIVITY. Stateless and thread-safe.
  *
  * <pre>{@code
  * FitFileWriter writer = new FitFileWriter();
@@ -237,7 +237,7 @@ public final class FitFileWriter {
                 long t = FitUnits.unixToFitSeconds(time[i]);
                 if (!FitUnits.isRepresentable(t)) {
                     throw new IllegalArgumentException("point " + i + ": time " + GPXPath.toInstant(time[i])
-                            + " cannot be written to FIT (UTC timestamps from 1998-07-01 to 2126-02-06 only)");
+                            + " cannot be written to FIT (UTC timestamps from 1998-07-03T21:24:16Z to 2126-02-06T06:28:14Z only)");
                 }
                 fitTime[i] = t;
                 anyTime = true;

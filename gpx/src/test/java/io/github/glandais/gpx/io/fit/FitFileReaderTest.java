@@ -477,4 +477,46 @@ class FitFileReaderTest {
         assertEquals(40, p.size());
         assertEquals(2, p.getSegmentCount(), "the timer stop/start pair restores the segments");
     }
+
+    @Test
+    void writtenFileCutInHalfRaisesWithItsPosition() throws Exception {
+        byte[] full = new FitFileWriter().toBytes(FitTestSupport.ride(500), FitFileType.ACTIVITY);
+        for (int cut : new int[] {full.length / 2, full.length - 1, 13}) {
+            byte[] part = Arrays.copyOf(full, cut);
+            FitFormatException e = assertThrows(
+                    FitFormatException.class, () -> reader.read(new ByteArrayInputStream(part), "cut.fit"));
+            long at = cut < 14 ? 0 : cut; // an incomplete header is reported at its start
+            assertEquals(at, e.getByteOffset(), e.getMessage());
+            assertTrue(e.getMessage().contains("at byte " + at), e.getMessage());
+        }
+        byte[] half = Arrays.copyOf(full, full.length / 2);
+        FitReadResult r = FitFileReader.lenient().readWithReport(new ByteArrayInputStream(half), "cut.fit");
+        assertTrue(r.pointCount() > 200 && r.pointCount() < 260, "points " + r.pointCount());
+        GPXPath p = r.gpx().getPaths().get(0);
+        GPXPath expected = FitTestSupport.ride(500);
+        for (int i = 0; i < p.size(); i++) {
+            assertEquals(expected.get(PropertyKeys.lat, i), p.get(PropertyKeys.lat, i), 1e-7);
+        }
+    }
+
+    @Test
+    void twoWrittenFilesChainedGiveTwoPaths() throws Exception {
+        FitFileWriter w = new FitFileWriter();
+        byte[] a = w.toBytes(FitTestSupport.ride(30), FitFileType.ACTIVITY);
+        GPXPath second = FitTestSupport.ride(20);
+        second.setActivityType("running");
+        byte[] b = w.toBytes(second, FitFileType.ACTIVITY);
+        byte[] chained = Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, chained, a.length, b.length);
+        GPX gpx = reader.read(new ByteArrayInputStream(chained), "chained.fit");
+        assertEquals(2, gpx.getPaths().size());
+        assertEquals(30, gpx.getPaths().get(0).size());
+        assertEquals(20, gpx.getPaths().get(1).size());
+        assertEquals("running", gpx.getPaths().get(1).getActivityType());
+        // a bad CRC in the second file is located there
+        chained[chained.length - 1] ^= 0x55;
+        FitFormatException e = assertThrows(
+                FitFormatException.class, () -> reader.read(new ByteArrayInputStream(chained), "chained.fit"));
+        assertEquals(chained.length - 2, e.getByteOffset(), e.getMessage());
+    }
 }
