@@ -120,8 +120,8 @@ public final class MapterhornTileSource {
      * neighbouring tiles near tile edges, wrapping across the antimeridian and clamping at the
      * Web-Mercator limit ±85.0511°.
      *
-     * <p>Successive calls on the same tile reuse it without a cache look-up. For many points on one
-     * thread {@link GPXElevationFixer} is faster still (a private memo per path).
+     * <p>Calls on the last few tiles used reuse them without a cache look-up (no allocation, no
+     * lock); {@link GPXElevationFixer} does the same with a private memo per path.
      *
      * @param latDeg latitude, degrees, in [-90, 90]
      * @param lonDeg longitude, degrees, finite (wrapped)
@@ -270,10 +270,17 @@ public final class MapterhornTileSource {
                 "Mapterhorn tile " + z + "/" + x + "/" + y + " (" + url + "): " + why, cause);
     }
 
-    /** The sampler behind {@link #getElevationM}: a last-tile memo shared by all threads. */
+    /**
+     * The sampler behind {@link #getElevationM}: like {@link TerrainSampler.Memo} (8 direct-mapped
+     * slots) but shared by all threads. The slots are read and written without synchronisation, which
+     * is safe because a {@link TileRef} is immutable (final fields are visible to any thread that sees
+     * the reference) and is checked against the wanted tile before use: a race only costs a look-up in
+     * the shared cache.
+     */
     private static final class Shared extends TerrainSampler {
+        private static final int SLOTS = 8;
         private final MapterhornTileSource source;
-        private volatile TileRef last;
+        private final TileRef[] slots = new TileRef[SLOTS];
 
         Shared(MapterhornTileSource source) {
             super(source.config.zoom(), source.config.tileSize());
@@ -282,12 +289,13 @@ public final class MapterhornTileSource {
 
         @Override
         float[] tile(int tx, int ty) {
-            TileRef ref = last;
+            int slot = (tx + 3 * ty) & (SLOTS - 1);
+            TileRef ref = slots[slot];
             if (ref != null && ref.x == tx && ref.y == ty) {
                 return ref.data;
             }
             float[] data = source.tileData(zoom, tx, ty);
-            last = new TileRef(tx, ty, data);
+            slots[slot] = new TileRef(tx, ty, data);
             return data;
         }
     }

@@ -127,12 +127,17 @@ abstract class TerrainSampler {
         return t[(int) (j - (long) tj * size) * size + (int) (i - (long) ti * size)];
     }
 
-    /** A sampler that remembers the last tile it used; for one thread. */
+    /**
+     * A sampler remembering the last tiles it used (8 slots, direct-mapped on the tile coordinates),
+     * so a path, or points scattered over a few tiles, never goes back to the shared cache; for one
+     * thread.
+     */
     static final class Memo extends TerrainSampler {
+        private static final int SLOTS = 8;
         private final MapterhornTileSource source;
-        private int lastX = -1;
-        private int lastY = -1;
-        private float[] last;
+        private final int[] xs = new int[SLOTS];
+        private final int[] ys = new int[SLOTS];
+        private final float[][] tiles = new float[SLOTS][];
 
         Memo(MapterhornTileSource source) {
             super(source.getConfig().zoom(), source.getConfig().tileSize());
@@ -141,13 +146,15 @@ abstract class TerrainSampler {
 
         @Override
         float[] tile(int tx, int ty) {
-            if (tx == lastX && ty == lastY) {
-                return last;
+            int slot = (tx + 3 * ty) & (SLOTS - 1);
+            float[] t = tiles[slot];
+            if (t != null && xs[slot] == tx && ys[slot] == ty) {
+                return t;
             }
-            float[] t = source.tileData(zoom, tx, ty);
-            last = t;
-            lastX = tx;
-            lastY = ty;
+            t = source.tileData(zoom, tx, ty);
+            tiles[slot] = t;
+            xs[slot] = tx;
+            ys[slot] = ty;
             return t;
         }
     }
