@@ -5,9 +5,11 @@ import java.awt.image.BufferedImage;
 import java.awt.image.ColorModel;
 import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBuffer;
+import java.awt.image.DataBufferByte;
 import java.awt.image.DataBufferInt;
 import java.awt.image.DirectColorModel;
 import java.awt.image.IndexColorModel;
+import java.awt.image.PixelInterleavedSampleModel;
 import java.awt.image.Raster;
 import java.awt.image.SinglePixelPackedSampleModel;
 import java.io.IOException;
@@ -127,6 +129,32 @@ final class TerrariumDecoder {
                 int dst = row * w;
                 for (int col = 0; col < w; col++) {
                     out[dst + col] = terrarium(data[src + col]);
+                }
+            }
+            return out;
+        }
+        if (cm instanceof ComponentColorModel
+                && db instanceof DataBufferByte
+                && db.getNumBanks() == 1
+                && raster.getSampleModel() instanceof PixelInterleavedSampleModel
+                && raster.getNumBands() >= 3
+                && raster.getSampleModelTranslateX() == 0
+                && raster.getSampleModelTranslateY() == 0) {
+            // TYPE_3BYTE_BGR / TYPE_4BYTE_ABGR and the like (what the WebP and PNG readers return)
+            PixelInterleavedSampleModel sm = (PixelInterleavedSampleModel) raster.getSampleModel();
+            byte[] data = ((DataBufferByte) db).getData();
+            int[] offsets = sm.getBandOffsets();
+            int pixelStride = sm.getPixelStride();
+            int stride = sm.getScanlineStride();
+            int base = db.getOffset();
+            int ro = offsets[0];
+            int go = offsets[1];
+            int bo = offsets[2];
+            for (int row = 0; row < h; row++) {
+                int src = base + row * stride;
+                int dst = row * w;
+                for (int col = 0; col < w; col++, src += pixelStride) {
+                    out[dst + col] = terrarium(data[src + ro] & 0xFF, data[src + go] & 0xFF, data[src + bo] & 0xFF);
                 }
             }
             return out;

@@ -47,6 +47,30 @@ class TerrariumDecoderTest {
         assertArrayEquals(expected, TerrariumDecoder.decode(png(rgba), 512), 0f);
     }
 
+    /** Every raster layout (packed int, interleaved bytes, banded) is read the same. */
+    @Test
+    void everyPixelLayoutGivesTheSameElevations() throws IOException {
+        BufferedImage rgb = TerrariumFixtures.image(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0);
+        float[] expected = TerrariumFixtures.expected(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0);
+        int[] types = {
+            BufferedImage.TYPE_INT_RGB, BufferedImage.TYPE_INT_ARGB, BufferedImage.TYPE_INT_BGR,
+            BufferedImage.TYPE_3BYTE_BGR, BufferedImage.TYPE_4BYTE_ABGR
+        };
+        for (int type : types) {
+            BufferedImage img = new BufferedImage(512, 512, type);
+            img.getGraphics().drawImage(rgb, 0, 0, null);
+            assertArrayEquals(expected, TerrariumDecoder.elevations(img), 0f, "type " + type);
+        }
+        java.awt.image.WritableRaster banded =
+                java.awt.image.Raster.createBandedRaster(java.awt.image.DataBuffer.TYPE_BYTE, 512, 512, 3, null);
+        java.awt.image.ColorModel cm = new java.awt.image.ComponentColorModel(
+                java.awt.color.ColorSpace.getInstance(java.awt.color.ColorSpace.CS_sRGB), false, false,
+                java.awt.Transparency.OPAQUE, java.awt.image.DataBuffer.TYPE_BYTE);
+        BufferedImage img = new BufferedImage(cm, banded, false, null);
+        img.getGraphics().drawImage(rgb, 0, 0, null);
+        assertArrayEquals(expected, TerrariumDecoder.elevations(img), 0f, "banded");
+    }
+
     @Test
     void palettePng() throws IOException {
         byte[] r = {(byte) 128, (byte) 131};
