@@ -4,8 +4,10 @@ import com.github.benmanes.caffeine.cache.Cache;
 import com.github.benmanes.caffeine.cache.Caffeine;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.ConcurrentHashMap;
@@ -92,9 +94,9 @@ public final class MapterhornTileSource {
      * @param y tile row, in [0, 2^z)
      * @return where this tile is (or would be) cached on disk, empty when there is no disk cache
      */
-    public java.util.Optional<Path> getCacheFile(int z, int x, int y) {
+    public Optional<Path> getCacheFile(int z, int x, int y) {
         checkTile(z, x, y);
-        return disk == null ? java.util.Optional.empty() : java.util.Optional.of(disk.file(z, x, y));
+        return disk == null ? Optional.empty() : Optional.of(disk.file(z, x, y));
     }
 
     /**
@@ -235,7 +237,7 @@ public final class MapterhornTileSource {
             String why = corrupt != null
                     ? corrupt + "; offline mode, not fetched again"
                     : "not in the disk cache (" + disk.file(z, x, y) + ") and offline mode forbids fetching it";
-            throw failure(z, x, y, url, why, new java.nio.file.NoSuchFileException(disk.file(z, x, y).toString()));
+            throw failure(z, x, y, url, why, new NoSuchFileException(disk.file(z, x, y).toString()));
         }
         byte[] bytes;
         fetchCount.incrementAndGet();
