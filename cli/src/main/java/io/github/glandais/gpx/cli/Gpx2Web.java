@@ -9,7 +9,7 @@ import picocli.CommandLine.Command;
         mixinStandardHelpOptions = true,
         version = "gpx2web 1.0.0-SNAPSHOT",
         description = "GPX cycling tools: inspect, convert, analyse and virtually ride GPX/FIT files.",
-        subcommands = {CommandLine.HelpCommand.class, InfoCommand.class})
+        subcommands = {CommandLine.HelpCommand.class, InfoCommand.class, HrCommand.class})
 public final class Gpx2Web {
 
     /**

@@ -4,6 +4,7 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.PositionlessRecords;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import java.io.IOException;
@@ -106,7 +107,7 @@ public final class RideFiles {
      */
     public static GPX read(Path file) throws IOException {
         String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
-        if (n.endsWith(".fit") || (!n.endsWith(".gpx") && looksLikeFit(file))) {
+        if (n.endsWith(".fit") || (!n.endsWith(".gpx") && TrackFiles.isFit(file))) {
             return new FitFileReader().withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION).read(file);
         }
         return new GPXFileReader().read(file);
@@ -137,12 +138,5 @@ public final class RideFiles {
         String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
         return n.endsWith(".gpx") || n.endsWith(".fit");
     }
-
-    private static boolean looksLikeFit(Path file) throws IOException {
-        byte[] head = new byte[12];
-        try (var in = Files.newInputStream(file)) {
-            int n = in.readNBytes(head, 0, 12);
-            return n == 12 && head[8] == '.' && head[9] == 'F' && head[10] == 'I' && head[11] == 'T';
-        }
     }
 }

@@ -1,0 +1,36 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.hr.HRModel;
+import java.io.IOException;
+import java.nio.file.Path;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
+
+/** {@code hr train|evaluate|simulate}: the heart-rate model. */
+@Command(
+        name = "hr",
+        mixinStandardHelpOptions = true,
+        description = "Heart-rate model: train it on rides with heart rate and power, measure it, or simulate a"
+                + " heart rate from a ride's power.",
+        subcommands = {HrTrainCommand.class, HrEvaluateCommand.class, HrSimulateCommand.class})
+final class HrCommand implements Runnable {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Override
+    public void run() {
+        throw new CommandLine.ParameterException(spec.commandLine(), "missing subcommand: train, evaluate or simulate");
+    }
+
+    /**
+     * @param model a model file, or {@code null} for the shipped model
+     * @return the model
+     * @throws IOException if the file cannot be read or is not a model
+     */
+    static HRModel loadModel(Path model) throws IOException {
+        return model == null ? HRModel.defaultModel() : HRModel.read(model);
+    }
+}
