@@ -138,5 +138,4 @@ public final class RideFiles {
         String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
         return n.endsWith(".gpx") || n.endsWith(".fit");
     }
-    }
 }
