@@ -187,6 +187,14 @@ public final class HRSimulator {
             start[f] = field.startS();
             end[f] = field.endS();
         }
+        PropertySeries[] series = new PropertySeries[nf];
+        PropertySeries.Cursor[] cursors = new PropertySeries.Cursor[nf];
+        for (int f = 0; f < nf; f++) {
+            if (!hrField[f]) {
+                series[f] = PropertySeries.of(path, keys[f]);
+                cursors[f] = series[f].new Cursor();
+            }
+        }
         double[] x = new double[nf];
         g.h[0] = Field.clampHr(startHrBpm);
         g.known = 1;
@@ -195,7 +203,7 @@ public final class HRSimulator {
         if (tau > 0) {
             // no heart-rate feature here: the features at 0 only read the path
             for (int f = 0; f < nf; f++) {
-                x[f] = path.getAverage(-start[f], -end[f], keys[f]);
+                x[f] = series[f].new Cursor().average(-end[f], -start[f]);
             }
             double p0 = m.predictRaw(x);
             offset = Double.isNaN(p0) ? 0 : g.h[0] - p0;
@@ -203,9 +211,7 @@ public final class HRSimulator {
         for (int k = 1; k < steps; k++) {
             double t = k * dt;
             for (int f = 0; f < nf; f++) {
-                x[f] = hrField[f]
-                        ? g.average(t - end[f], t - start[f])
-                        : path.getAverage(t - start[f], t - end[f], keys[f]);
+                x[f] = hrField[f] ? g.average(t - end[f], t - start[f]) : cursors[f].average(t - end[f], t - start[f]);
             }
             double hr = tau > 0 ? Field.clampHr(m.predictRaw(x) + offset * Math.exp(-t / tau)) : m.predict(x);
             g.h[k] = Double.isNaN(hr) ? g.h[k - 1] : hr;

@@ -183,15 +183,16 @@ class HRSimulatorTest {
     void simulatingTenHoursIsFast() {
         GPXPath ride = SyntheticRides.randomPowerRide(36_000, 11);
         HRSimulator simulator = HRSimulator.withDefaultModel();
+        java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory.getThreadMXBean();
         long best = Long.MAX_VALUE;
-        for (int run = 0; run < 5; run++) {
+        for (int run = 0; run < 10; run++) {
             GPXPath copy = ride.copy();
-            long t0 = System.nanoTime();
+            long t0 = cpu.getCurrentThreadCpuTime();
             simulator.simulateHeartRate(copy);
-            best = Math.min(best, System.nanoTime() - t0);
+            best = Math.min(best, cpu.getCurrentThreadCpuTime() - t0);
         }
-        // informative only (JMH measures it): no timing assertion
-        System.out.printf(java.util.Locale.ROOT, "simulateHeartRate, 10 h at 1 Hz: %.1f ms%n", best / 1e6);
+        // informative only (JMH measures it): no timing assertion; CPU time, robust to a loaded machine
+        System.out.printf(java.util.Locale.ROOT, "simulateHeartRate, 10 h at 1 Hz: %.1f ms of CPU%n", best / 1e6);
         assertEquals(36_000, ride.copy().size());
     }
 }
