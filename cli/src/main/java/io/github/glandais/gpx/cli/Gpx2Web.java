@@ -9,8 +9,8 @@ import picocli.CommandLine.Command;
         mixinStandardHelpOptions = true,
         version = "gpx2web 1.0.0-SNAPSHOT",
         description = "GPX cycling tools: inspect, convert, analyse and virtually ride GPX/FIT files.",
-        subcommands = {CommandLine.HelpCommand.class, InfoCommand.class, ClimbsCommand.class, SimplifyCommand.class,
-            FixElevationCommand.class, ConvertCommand.class})
+        subcommands = {CommandLine.HelpCommand.class, InfoCommand.class, ConvertCommand.class, ClimbsCommand.class,
+            SimplifyCommand.class, FixElevationCommand.class, HrCommand.class})
 public final class Gpx2Web {
 
     /**
