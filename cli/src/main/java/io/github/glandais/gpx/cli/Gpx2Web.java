@@ -9,7 +9,13 @@ import picocli.CommandLine.Command;
         mixinStandardHelpOptions = true,
         version = "gpx2web 1.0.0-SNAPSHOT",
         description = "GPX cycling tools: inspect, convert, analyse and virtually ride GPX/FIT files.",
-        subcommands = {CommandLine.HelpCommand.class, InfoCommand.class, ClimbsCommand.class, SimplifyCommand.class})
+        subcommands = {
+            CommandLine.HelpCommand.class,
+            InfoCommand.class,
+            ClimbsCommand.class,
+            SimplifyCommand.class,
+            VirtualizeCommand.class
+        })
 public final class Gpx2Web {
 
     /**

@@ -1,0 +1,355 @@
+package io.github.glandais.gpx.cli;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PathType;
+import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
+import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.hr.HRModel;
+import io.github.glandais.gpx.hr.HRSimulator;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitFileWriter;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
+import io.github.glandais.gpx.virtual.Bike;
+import io.github.glandais.gpx.virtual.Constants;
+import io.github.glandais.gpx.virtual.Course;
+import io.github.glandais.gpx.virtual.CourseFactory;
+import io.github.glandais.gpx.virtual.Cyclist;
+import io.github.glandais.gpx.virtual.ElevationStep;
+import io.github.glandais.gpx.virtual.GPXEnhancer;
+import io.github.glandais.gpx.virtual.HeartRateModel;
+import io.github.glandais.gpx.virtual.RideSummary;
+import io.github.glandais.gpx.virtual.power.PowerProvider;
+import io.github.glandais.gpx.virtual.power.aero.AeroProviderConstant;
+import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
+import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderConstant;
+import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderNone;
+import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
+import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.time.LocalDate;
+import java.time.LocalDateTime;
+import java.time.LocalTime;
+import java.time.OffsetDateTime;
+import java.time.ZoneOffset;
+import java.time.format.DateTimeParseException;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code virtualize IN… -o DIR}: the {@link GPXEnhancer} pipeline on every path of every input
+ * file; writes {@code <name>.gpx} and {@code <name>.fit} (activity) per path.
+ */
+@Command(
+        name = "virtualize",
+        mixinStandardHelpOptions = true,
+        sortOptions = false,
+        description = {
+            "Rides every track and route of GPX or FIT files with a virtual cyclist (10 m resampling, elevation"
+                    + " fix, cornering and braking limits, power-balance simulation, heart rate, one point per"
+                    + " second) and writes, per path, DIR/<name>.gpx and DIR/<name>.fit (a FIT activity).",
+            "<name> is the input file's name without extension, with _1, _2… appended when the file has several"
+                    + " paths; a folder's files keep their sub-folder under DIR. Path k of a file starts k days"
+                    + " after --start."
+        })
+final class VirtualizeCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(arity = "1..*", paramLabel = "IN", description = "GPX or FIT files, or folders (read recursively)")
+    private List<Path> inputs;
+
+    @Option(names = {"-o", "--output"}, required = true, paramLabel = "DIR", description = "output folder (created)")
+    private Path outputDir;
+
+    @Option(names = "--power", paramLabel = "W", description = "optimal power at the pedals, W (default: ${DEFAULT-VALUE})")
+    private double powerW = Constants.DEFAULT_CYCLIST_POWER_W;
+
+    @Option(names = "--mass", paramLabel = "KG", description = "total mass, rider and bike, kg (default: ${DEFAULT-VALUE})")
+    private double massKg = Constants.DEFAULT_CYCLIST_MASS_KG;
+
+    @Option(names = "--cd", description = "drag coefficient (default: ${DEFAULT-VALUE})")
+    private double cd = Constants.DEFAULT_DRAG_COEFFICIENT;
+
+    @Option(names = "--area", paramLabel = "M2", description = "frontal area, m² (default: ${DEFAULT-VALUE})")
+    private double areaM2 = Constants.DEFAULT_FRONTAL_AREA;
+
+    @Option(names = "--crr", description = "rolling resistance coefficient (default: ${DEFAULT-VALUE})")
+    private double crr = Constants.DEFAULT_CRR;
+
+    @Option(names = "--efficiency", description = "drivetrain efficiency, (0, 1] (default: ${DEFAULT-VALUE})")
+    private double efficiency = Constants.DEFAULT_DRIVETRAIN_EFFICIENCY;
+
+    @Option(names = "--max-brake-g", paramLabel = "G", description = "maximum braking deceleration, g (default: ${DEFAULT-VALUE})")
+    private double maxBrakeG = Constants.DEFAULT_MAX_BRAKE_G;
+
+    @Option(names = "--max-lean-deg", paramLabel = "DEG", description = "maximum lean angle in corners, degrees (default: ${DEFAULT-VALUE})")
+    private double maxLeanDeg = Constants.DEFAULT_MAX_LEAN_ANGLE_DEG;
+
+    @Option(names = "--max-speed-kmh", paramLabel = "KMH", description = "maximum speed, km/h (default: ${DEFAULT-VALUE})")
+    private double maxSpeedKmh = Constants.DEFAULT_MAX_SPEED_KMH;
+
+    @Option(names = "--wheel-radius", paramLabel = "M", description = "wheel radius, m (default: ${DEFAULT-VALUE}, the specification's value)")
+    private double wheelRadiusM = Constants.DEFAULT_WHEEL_RADIUS;
+
+    @Option(names = "--wind-speed", paramLabel = "MS", description = "wind speed, m/s (default: 0)")
+    private double windSpeedMs;
+
+    @Option(names = "--wind-direction", paramLabel = "DEG", description = "where the wind comes from, degrees clockwise from north (default: 0)")
+    private double windDirectionDeg;
+
+    @Option(names = "--start", paramLabel = "ISO-8601", description = "start of the first path: 2025-07-14T08:00:00Z, an offset date-time, a"
+            + " local date-time (UTC) or a date (08:00 UTC); default: today 08:00 UTC")
+    private String start;
+
+    @Option(names = "--no-elevation-fix", description = "keep the file's elevations (still smoothed over 150 m)")
+    private boolean noElevationFix;
+
+    @Option(names = "--power-from-data", description = "ride with the file's recorded power instead of the constant power")
+    private boolean powerFromData;
+
+    @Option(names = "--no-hr", description = "do not simulate heart rate")
+    private boolean noHr;
+
+    @Option(names = "--hr-model", paramLabel = "MODEL", description = "heart-rate model file (JSON, from `hr train`) instead of the shipped one")
+    private Path hrModel;
+
+    @Option(names = "--simplify", description = "simplify the ride with Douglas-Peucker (3 m)")
+    private boolean simplify;
+
+    @Option(names = "--tiles", paramLabel = "URL", description = "elevation tile URL template with {z} {x} {y} (default: Mapterhorn)")
+    private String tiles;
+
+    @Option(names = "--cache", paramLabel = "DIR", description = "tile cache folder (default: the user cache folder)")
+    private Path cache;
+
+    @Option(names = "--offline", description = "use cached tiles only, never the network")
+    private boolean offline;
+
+    @Option(names = "--json", description = "print a JSON summary per path on stdout")
+    private boolean json;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        Settings settings;
+        try {
+            settings = settings();
+        } catch (IllegalArgumentException | IllegalStateException | IOException e) {
+            err.println("gpx2web virtualize: " + Cli.message(e));
+            return 2;
+        }
+        List<Path> files = TrackFiles.expand(inputs);
+        boolean progress = files.size() > 1 || inputs.stream().anyMatch(Files::isDirectory);
+        List<Map<String, Object>> rides = new ArrayList<>();
+        int failures = 0;
+        for (int f = 0; f < files.size(); f++) {
+            Path file = files.get(f);
+            if (progress) {
+                err.printf(Locale.ROOT, "virtualize [%d/%d] %s%n", f + 1, files.size(), file);
+                err.flush();
+            }
+            try {
+                rides.addAll(ride(file, settings, out));
+            } catch (IOException | RuntimeException e) {
+                failures++;
+                err.println("gpx2web virtualize: " + file + ": " + Cli.message(e));
+            }
+        }
+        if (json) {
+            ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+            out.println(mapper.writeValueAsString(rides));
+        }
+        out.flush();
+        return failures == 0 ? 0 : 1;
+    }
+
+    /** Everything built from the options, once. */
+    private record Settings(GPXEnhancer enhancer, CourseFactory courseFactory, Instant start) {}
+
+    private Settings settings() throws IOException {
+        Cyclist cyclist = new Cyclist(massKg, powerW, maxBrakeG, cd, areaM2, maxLeanDeg, maxSpeedKmh);
+        Bike bike = new Bike(crr, Constants.DEFAULT_INERTIA_FRONT, Constants.DEFAULT_INERTIA_REAR, wheelRadiusM, efficiency);
+        PowerProvider power = powerFromData ? new PowerProviderFromData() : new PowerProviderConstant();
+        if (!(Double.isFinite(windDirectionDeg))) {
+            throw new IllegalArgumentException("--wind-direction must be finite, got " + windDirectionDeg);
+        }
+        WindProvider wind = windSpeedMs == 0
+                ? new WindProviderNone()
+                : new WindProviderConstant(windSpeedMs, Math.toRadians(windDirectionDeg));
+        AeroProviderConstant aero = new AeroProviderConstant();
+        CourseFactory factory = (path, startTime) -> new Course(path, startTime, cyclist, bike, power, wind, aero);
+        return new Settings(new GPXEnhancer(elevationStep(), heartRateModel()), factory, parseStart(start));
+    }
+
+    private ElevationStep elevationStep() {
+        if (noElevationFix) {
+            return ElevationStep.smoothFileElevations();
+        }
+        MapterhornConfig config = MapterhornConfig.defaults();
+        if (tiles != null) {
+            config = config.withTileUrlTemplate(tiles);
+        }
+        if (cache != null) {
+            config = config.withCacheRoot(cache);
+        }
+        if (offline) {
+            config = config.withOffline(true);
+        }
+        return new GPXElevationFixer(config)::fixElevation;
+    }
+
+    private HeartRateModel heartRateModel() throws IOException {
+        if (noHr) {
+            return HeartRateModel.none();
+        }
+        HRSimulator simulator;
+        if (hrModel != null) {
+            simulator = new HRSimulator(HRModel.read(hrModel));
+        } else {
+            try {
+                simulator = HRSimulator.withDefaultModel();
+            } catch (IllegalStateException e) {
+                throw new IllegalStateException("no heart-rate model (" + e.getMessage() + "); use --no-hr or --hr-model", e);
+            }
+        }
+        return simulator::simulateHeartRate;
+    }
+
+    /**
+     * @param text null for the default, else an instant, an offset date-time, a local date-time (UTC)
+     *     or a date (08:00 UTC)
+     * @return the start instant
+     */
+    static Instant parseStart(String text) {
+        if (text == null) {
+            return GPXEnhancer.defaultStart();
+        }
+        try {
+            return OffsetDateTime.parse(text).toInstant();
+        } catch (DateTimeParseException e) {
+            // next form
+        }
+        try {
+            return LocalDateTime.parse(text).toInstant(ZoneOffset.UTC);
+        } catch (DateTimeParseException e) {
+            // next form
+        }
+        try {
+            return LocalDate.parse(text).atTime(LocalTime.of(8, 0)).toInstant(ZoneOffset.UTC);
+        } catch (DateTimeParseException e) {
+            throw new IllegalArgumentException("--start: not an ISO-8601 date-time or date: " + text);
+        }
+    }
+
+    private List<Map<String, Object>> ride(Path file, Settings settings, PrintWriter out) throws IOException {
+        GPX gpx = TrackFiles.read(file);
+        int pathCount = gpx.getPaths().size();
+        if (pathCount == 0 || gpx.getPaths().stream().allMatch(GPXPath::isEmpty)) {
+            throw new IOException("no track or route with points");
+        }
+        settings.enhancer().virtualize(gpx, settings.start(), settings.courseFactory(), simplify);
+        Path dir = outputFolder(file);
+        Files.createDirectories(dir);
+        String base = TrackFiles.baseName(file);
+        List<Map<String, Object>> rides = new ArrayList<>();
+        for (int k = 0; k < pathCount; k++) {
+            GPXPath path = gpx.getPaths().get(k);
+            if (path.isEmpty()) {
+                continue;
+            }
+            GPXPath ride = asTrack(path);
+            String name = pathCount == 1 ? base : base + "_" + (k + 1);
+            Path gpxOut = dir.resolve(name + ".gpx");
+            Path fitOut = dir.resolve(name + ".fit");
+            GPX doc = new GPX(gpx.getName() == null ? ride.getName() : gpx.getName(), List.of(ride), gpx.getWaypoints());
+            new GPXFileWriter().write(doc, gpxOut);
+            new FitFileWriter().writeActivity(ride, fitOut);
+            RideSummary s = RideSummary.of(ride);
+            Map<String, Object> r = new LinkedHashMap<>();
+            r.put("file", file.toString());
+            r.put("path", ride.getName());
+            r.put("gpx", gpxOut.toString());
+            r.put("fit", fitOut.toString());
+            r.put("start", ride.getStartTime().orElseThrow().toString());
+            r.put("totalTimeS", round(s.totalTimeS(), 1));
+            r.put("distanceM", round(s.distanceM(), 1));
+            r.put("avgSpeedMs", round(s.avgSpeedMs(), 3));
+            r.put("maxSpeedMs", round(s.maxSpeedMs(), 3));
+            r.put("avgPowerW", round(s.avgPowerW(), 1));
+            r.put("avgHrBpm", round(s.avgHrBpm(), 1));
+            rides.add(r);
+            if (!json) {
+                out.printf(Locale.ROOT, "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s%n", gpxOut, s.distanceM() / 1000,
+                        hms(s.totalTimeS()), s.avgSpeedMs() * 3.6, s.maxSpeedMs() * 3.6,
+                        Double.isNaN(s.avgPowerW()) ? "no power" : String.format(Locale.ROOT, "%.0f W", s.avgPowerW()),
+                        Double.isNaN(s.avgHrBpm()) ? "no heart rate" : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm()));
+            }
+        }
+        return rides;
+    }
+
+    /** The output folder of a file: under a folder input, its relative sub-folder is kept. */
+    private Path outputFolder(Path file) {
+        Path abs = file.toAbsolutePath().normalize();
+        for (Path input : inputs) {
+            Path root = input.toAbsolutePath().normalize();
+            if (Files.isDirectory(input) && abs.startsWith(root)) {
+                Path parent = root.relativize(abs).getParent();
+                return parent == null ? outputDir : outputDir.resolve(parent.toString());
+            }
+        }
+        return outputDir;
+    }
+
+    /** A ride is a track: routes are copied into a track (same points, same segments). */
+    static GPXPath asTrack(GPXPath path) {
+        if (path.getType() == PathType.TRACK) {
+            return path;
+        }
+        GPXPath track = new GPXPath(path.getName(), PathType.TRACK);
+        track.setActivityType(path.getActivityType());
+        for (int i = 0; i < path.size(); i++) {
+            track.addPoint(path.get(PropertyKeys.lat, i), path.get(PropertyKeys.lon, i));
+            track.setSegment(i, path.getSegment(i));
+        }
+        for (PropertyKeys key : PropertyKeys.values()) {
+            if (key != PropertyKeys.lat && key != PropertyKeys.lon && path.has(key)) {
+                track.setValues(key, path.values(key));
+            }
+        }
+        track.computeArrays();
+        return track;
+    }
+
+    private static Double round(double v, int decimals) {
+        if (Double.isNaN(v) || Double.isInfinite(v)) {
+            return null;
+        }
+        double f = Math.pow(10, decimals);
+        return Math.round(v * f) / f;
+    }
+
+    private static String hms(double seconds) {
+        long s = Math.round(seconds);
+        return String.format(Locale.ROOT, "%d:%02d:%02d", s / 3600, (s / 60) % 60, s % 60);
+    }
+}
