@@ -2,9 +2,12 @@ package io.github.glandais.gpx.virtual;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
+import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.filter.GPXPerSecond;
+import io.github.glandais.gpx.hr.HRSimulator;
 import java.time.Clock;
 import java.time.Instant;
 import java.time.LocalDate;
@@ -35,9 +38,7 @@ import java.util.Objects;
  *
  * <pre>{@code
  * GPX gpx = new GPXFileReader().read(Path.of("route.gpx"));
- * GPXEnhancer enhancer = new GPXEnhancer(
- *         new GPXElevationFixer(MapterhornConfig.defaults())::fixElevation,
- *         HRSimulator.withDefaultModel()::simulateHeartRate);
+ * GPXEnhancer enhancer = GPXEnhancer.withDefaults(MapterhornConfig.defaults());
  * enhancer.virtualize(gpx, Instant.parse("2025-07-14T08:00:00Z"), Course::getDefault, false);
  * new GPXFileWriter().write(gpx, Path.of("ride.gpx"));
  * }</pre>
@@ -95,6 +96,19 @@ public final class GPXEnhancer {
         this.virtualizeService = Objects.requireNonNull(virtualizeService, "virtualizeService");
         this.heartRateModel = Objects.requireNonNull(heartRateModel, "heartRateModel");
         this.gpxPerSecond = Objects.requireNonNull(gpxPerSecond, "gpxPerSecond");
+    }
+
+    /**
+     * The standard pipeline: the Mapterhorn elevation fixer with {@code config} and the shipped
+     * heart-rate model ({@link HRSimulator#withDefaultModel()}).
+     *
+     * @param config where the elevation tiles come from
+     * @return the enhancer
+     * @throws IllegalStateException when the shipped heart-rate model is missing or malformed
+     */
+    public static GPXEnhancer withDefaults(MapterhornConfig config) {
+        HRSimulator hr = HRSimulator.withDefaultModel();
+        return new GPXEnhancer(new GPXElevationFixer(config)::fixElevation, hr::simulateHeartRate);
     }
 
     /**

@@ -4,7 +4,8 @@
  * optimal-speed band), {@link
  * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstantWithTiring}, {@link
  * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData} (the recorded power) and {@link
- * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderByDistance} (a power curve).
+ * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderByDistance} (a power curve), and {@link
+ * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderHarmonics} to add seeded harmonics to any of them.
  *
  * <pre>{@code
  * Course course = new Course(path, start, Cyclist.getDefault(), Bike.getDefault(),
