@@ -3,7 +3,7 @@
  * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant} (an optimal power with the
  * optimal-speed band), {@link
  * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstantWithTiring}, {@link
- * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData} (the recorded power) and {@link
+ * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData} (the recorded power), {@link
  * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderByDistance} (a power curve), and {@link
  * io.github.glandais.gpx.virtual.power.cyclist.PowerProviderHarmonics} to add seeded harmonics to any of them.
  *
