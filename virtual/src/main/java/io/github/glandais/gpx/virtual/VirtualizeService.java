@@ -36,7 +36,8 @@ import java.util.Objects;
  * <p>Other differences from the original, on purpose: every input point is a stop (the original stopped
  * only at the last input point a step crossed, so it dropped points above 10 m/s on a 10 m path);
  * during a step the grade and bearing are those of the segment being ridden (the grade to the next
- * point), not interpolated between two segments, so gravity's work equals {@code m·g·Δh} exactly.
+ * point), not interpolated between two segments, so gravity works on each segment at that
+ * segment's grade.
  *
  * <p>Output, in place: one point per step (about one per second) plus every input point, with
  * position, elevation and the other location properties interpolated by distance; {@link
