@@ -14,6 +14,8 @@ import picocli.CommandLine.Command;
             InfoCommand.class,
             ClimbsCommand.class,
             SimplifyCommand.class,
+            FixElevationCommand.class,
+            ConvertCommand.class,
             VirtualizeCommand.class
         })
 public final class Gpx2Web {

@@ -47,6 +47,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -134,14 +135,8 @@ final class VirtualizeCommand implements Callable<Integer> {
     @Option(names = "--simplify", description = "simplify the ride with Douglas-Peucker (3 m)")
     private boolean simplify;
 
-    @Option(names = "--tiles", paramLabel = "URL", description = "elevation tile URL template with {z} {x} {y} (default: Mapterhorn)")
-    private String tiles;
-
-    @Option(names = "--cache", paramLabel = "DIR", description = "tile cache folder (default: the user cache folder)")
-    private Path cache;
-
-    @Option(names = "--offline", description = "use cached tiles only, never the network")
-    private boolean offline;
+    @Mixin
+    private MapterhornOptions mapterhorn;
 
     @Option(names = "--json", description = "print a JSON summary per path on stdout")
     private boolean json;
@@ -204,16 +199,7 @@ final class VirtualizeCommand implements Callable<Integer> {
         if (noElevationFix) {
             return ElevationStep.smoothFileElevations();
         }
-        MapterhornConfig config = MapterhornConfig.defaults();
-        if (tiles != null) {
-            config = config.withTileUrlTemplate(tiles);
-        }
-        if (cache != null) {
-            config = config.withCacheRoot(cache);
-        }
-        if (offline) {
-            config = config.withOffline(true);
-        }
+        MapterhornConfig config = mapterhorn.config();
         return new GPXElevationFixer(config)::fixElevation;
     }
 

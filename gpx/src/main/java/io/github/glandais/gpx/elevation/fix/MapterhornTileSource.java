@@ -4,8 +4,10 @@ import com.github.benmanes.caffeine.cache.Cache;
 import com.github.benmanes.caffeine.cache.Caffeine;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.ConcurrentHashMap;
@@ -92,9 +94,9 @@ public final class MapterhornTileSource {
      * @param y tile row, in [0, 2^z)
      * @return where this tile is (or would be) cached on disk, empty when there is no disk cache
      */
-    public java.util.Optional<Path> getCacheFile(int z, int x, int y) {
+    public Optional<Path> getCacheFile(int z, int x, int y) {
         checkTile(z, x, y);
-        return disk == null ? java.util.Optional.empty() : java.util.Optional.of(disk.file(z, x, y));
+        return disk == null ? Optional.empty() : Optional.of(disk.file(z, x, y));
     }
 
     /**
@@ -120,8 +122,8 @@ public final class MapterhornTileSource {
      * neighbouring tiles near tile edges, wrapping across the antimeridian and clamping at the
      * Web-Mercator limit ±85.0511°.
      *
-     * <p>Successive calls on the same tile reuse it without a cache look-up. For many points on one
-     * thread {@link GPXElevationFixer} is faster still (a private memo per path).
+     * <p>Calls on the last few tiles used reuse them without a cache look-up (no allocation, no
+     * lock); {@link GPXElevationFixer} does the same with a private memo per path.
      *
      * @param latDeg latitude, degrees, in [-90, 90]
      * @param lonDeg longitude, degrees, finite (wrapped)
@@ -235,7 +237,7 @@ public final class MapterhornTileSource {
             String why = corrupt != null
                     ? corrupt + "; offline mode, not fetched again"
                     : "not in the disk cache (" + disk.file(z, x, y) + ") and offline mode forbids fetching it";
-            throw failure(z, x, y, url, why, new java.nio.file.NoSuchFileException(disk.file(z, x, y).toString()));
+            throw failure(z, x, y, url, why, new NoSuchFileException(disk.file(z, x, y).toString()));
         }
         byte[] bytes;
         fetchCount.incrementAndGet();
@@ -270,10 +272,17 @@ public final class MapterhornTileSource {
                 "Mapterhorn tile " + z + "/" + x + "/" + y + " (" + url + "): " + why, cause);
     }
 
-    /** The sampler behind {@link #getElevationM}: a last-tile memo shared by all threads. */
+    /**
+     * The sampler behind {@link #getElevationM}: like {@link TerrainSampler.Memo} (8 direct-mapped
+     * slots) but shared by all threads. The slots are read and written without synchronisation, which
+     * is safe because a {@link TileRef} is immutable (final fields are visible to any thread that sees
+     * the reference) and is checked against the wanted tile before use: a race only costs a look-up in
+     * the shared cache.
+     */
     private static final class Shared extends TerrainSampler {
+        private static final int SLOTS = 8;
         private final MapterhornTileSource source;
-        private volatile TileRef last;
+        private final TileRef[] slots = new TileRef[SLOTS];
 
         Shared(MapterhornTileSource source) {
             super(source.config.zoom(), source.config.tileSize());
@@ -282,12 +291,13 @@ public final class MapterhornTileSource {
 
         @Override
         float[] tile(int tx, int ty) {
-            TileRef ref = last;
+            int slot = (tx + 3 * ty) & (SLOTS - 1);
+            TileRef ref = slots[slot];
             if (ref != null && ref.x == tx && ref.y == ty) {
                 return ref.data;
             }
             float[] data = source.tileData(zoom, tx, ty);
-            last = new TileRef(tx, ty, data);
+            slots[slot] = new TileRef(tx, ty, data);
             return data;
         }
     }
