@@ -16,6 +16,7 @@ import picocli.CommandLine.Command;
             SimplifyCommand.class,
             FixElevationCommand.class,
             ConvertCommand.class,
+            HrCommand.class,
             VirtualizeCommand.class
         })
 public final class Gpx2Web {
