@@ -20,7 +20,6 @@
     <dependency><groupId>io.github.glandais.gpx2web</groupId><artifactId>gpx</artifactId></dependency>
     <dependency><groupId>io.github.glandais.gpx2web</groupId><artifactId>gpx</artifactId><type>test-jar</type><scope>test</scope></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
-    <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter-params</artifactId><scope>test</scope></dependency>
   </dependencies>
 
 </project>

@@ -265,7 +265,9 @@ public final class TileMapProducer {
 
     /** @return the decoded image, or {@code null} when the bytes are not a readable image */
     static BufferedImage decode(byte[] bytes) {
-        try (ImageInputStream in = new MemoryCacheImageInputStream(new ByteArrayInputStream(bytes))) {
+        // in memory, not ImageIO's file cache; ImageIO.read closes the stream
+        ImageInputStream in = new MemoryCacheImageInputStream(new ByteArrayInputStream(bytes));
+        try {
             return ImageIO.read(in);
         } catch (IOException | RuntimeException e) {
             return null;
