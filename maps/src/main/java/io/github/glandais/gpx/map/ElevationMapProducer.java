@@ -1,0 +1,276 @@
+package io.github.glandais.gpx.map;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.map.mercator.Framing;
+import io.github.glandais.gpx.map.mercator.GeoBounds;
+import io.github.glandais.gpx.map.mercator.MapFrame;
+import io.github.glandais.gpx.map.mercator.WebMercator;
+import io.github.glandais.gpx.map.terrain.ElevationColorRamp;
+import io.github.glandais.gpx.map.terrain.HornHillshade;
+import io.github.glandais.gpx.map.terrain.TerrainTileSource;
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.font.TextLayout;
+import java.awt.geom.Line2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Objects;
+
+/**
+ * Draws a GPX over its terrain ("static map with elevation"): the same framing as {@link
+ * TileMapProducer}, the ground coloured by a hypsometric ramp relative to the map's elevation range
+ * and shaded by {@link HornHillshade} (light from the north-west), water at or below 0 m in blue,
+ * the track coloured by its relative elevation (blue lowest, red highest) over a white casing,
+ * start/finish markers, waypoints, a legend with the track's and the terrain's minimum and maximum
+ * in metres, and the attribution.
+ *
+ * <p>Elevations come from a {@link TerrainTileSource} — in production the elevation fixer's
+ * Mapterhorn tile client, so both share one client, one memory cache and one disk cache. Terrain
+ * tiles are read at the zoom whose pixels match the map's ({@code mapZoom − log2(tileSize/256)}),
+ * at most the source's zoom (beyond it the terrain is interpolated), and sampled bilinearly over
+ * pixel centres. A tile that fails leaves the neutral background and is listed in {@link
+ * MapImage#failedTiles()} (terrain tile coordinates), as on the tile map.
+ *
+ * <p>The track's elevation is its own {@code ele}; points without one take the terrain's.
+ * Thread-safe.
+ */
+public final class ElevationMapProducer {
+
+    /** The attribution Mapterhorn's data requires. */
+    public static final String MAPTERHORN_ATTRIBUTION = "Elevation © Mapterhorn and its upstream sources";
+
+    /** How many zoom levels a map may go beyond the terrain's resolution. */
+    public static final int EXTRA_ZOOM = 2;
+
+    private static final float TRACK_WIDTH_PX = 4f;
+
+    private final TerrainTileSource source;
+    private final int tileSizePx;
+    private final int maxTerrainZoom;
+    private final String attribution;
+    private final int parallelism;
+    private final HornHillshade light = HornHillshade.northWest();
+
+    /**
+     * @param source the terrain tiles, e.g. {@code mapterhornTileSource::getTile}
+     * @param tileSizePx their size, a power of two in [64, 4096] (Mapterhorn: 512)
+     * @param maxTerrainZoom the largest zoom the source has (Mapterhorn in the elevation fixer: 12)
+     * @param attribution the credit drawn on the map, e.g. {@link #MAPTERHORN_ATTRIBUTION}; empty
+     *     for none
+     * @param parallelism how many tiles are loaded at once, in [1, 16]
+     */
+    public ElevationMapProducer(
+            TerrainTileSource source, int tileSizePx, int maxTerrainZoom, String attribution, int parallelism) {
+        this.source = Objects.requireNonNull(source, "source");
+        if (tileSizePx < 64 || tileSizePx > 4096 || Integer.bitCount(tileSizePx) != 1) {
+            throw new IllegalArgumentException("terrain tile size must be a power of two in [64, 4096], got " + tileSizePx);
+        }
+        WebMercator.checkZoom(maxTerrainZoom);
+        if (parallelism < 1 || parallelism > 16) {
+            throw new IllegalArgumentException("parallelism must be in [1, 16], got " + parallelism);
+        }
+        this.tileSizePx = tileSizePx;
+        this.maxTerrainZoom = maxTerrainZoom;
+        this.attribution = attribution == null ? "" : attribution;
+        this.parallelism = parallelism;
+    }
+
+    /** @return the largest zoom of a framed map: the terrain's native resolution plus {@link #EXTRA_ZOOM} */
+    public int maxZoom() {
+        int shift = Integer.numberOfTrailingZeros(tileSizePx) - 8;
+        return Math.max(0, Math.min(WebMercator.MAX_ZOOM, maxTerrainZoom + shift + EXTRA_ZOOM));
+    }
+
+    /**
+     * Renders an elevation map.
+     *
+     * @param gpx the document: its paths and waypoints are framed and drawn
+     * @param framing how to choose the zoom and the size
+     * @return the map and the terrain tiles that failed
+     * @throws IllegalArgumentException when the document has no point and no waypoint
+     */
+    public MapImage produce(GPX gpx, Framing framing) {
+        MapFrame frame = framing.frame(GeoBounds.of(gpx), 0, maxZoom());
+        return render(gpx, frame);
+    }
+
+    /**
+     * Renders an elevation map on a given frame.
+     *
+     * @param gpx the document to draw (may be empty: then only the terrain and its legend)
+     * @param frame the window
+     * @return the map and the terrain tiles that failed
+     */
+    public MapImage render(GPX gpx, MapFrame frame) {
+        int w = frame.widthPx();
+        int h = frame.heightPx();
+        TerrainGrid grid = TerrainGrid.load(source, tileSizePx, maxTerrainZoom, frame, parallelism);
+        double[] ele = grid.sampleWithBorder(w, h);
+        double[] cell = new double[h];
+        for (int r = 0; r < h; r++) {
+            cell[r] = WebMercator.metresPerPx(frame.latDeg(r + 0.5), frame.zoom());
+        }
+        double[] shade = light.shade(ele, w, h, cell);
+
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        for (int r = 0; r < h; r++) {
+            for (int c = 0; c < w; c++) {
+                double e = ele[(r + 1) * (w + 2) + c + 1];
+                if (!Double.isNaN(e)) {
+                    lo = Math.min(lo, e);
+                    hi = Math.max(hi, e);
+                }
+            }
+        }
+        double groundLo = Math.max(0, lo);
+        double groundSpan = Math.max(1, hi - groundLo);
+        int background = TileMapProducer.BACKGROUND.getRGB() & 0xFFFFFF;
+        int[] rgb = new int[w * h];
+        for (int r = 0; r < h; r++) {
+            for (int c = 0; c < w; c++) {
+                double e = ele[(r + 1) * (w + 2) + c + 1];
+                int color;
+                if (Double.isNaN(e)) {
+                    color = background;
+                } else if (e <= 0) {
+                    color = ElevationColorRamp.WATER_RGB;
+                } else {
+                    double s = shade[r * w + c];
+                    color = ElevationColorRamp.scale(ElevationColorRamp.ground((e - groundLo) / groundSpan), 0.3 + 0.85 * s);
+                }
+                rgb[r * w + c] = color;
+            }
+        }
+        BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        image.setRGB(0, 0, w, h, rgb, 0, w);
+
+        Graphics2D g = Painter.graphics(image);
+        try {
+            double[] trackRange = drawTracks(g, gpx, frame, grid);
+            for (GPXWaypoint wp : gpx.getWaypoints()) {
+                Painter.waypoint(g, frame.xPx(wp.lonDeg()), frame.yPx(wp.latDeg()), wp.name(), w);
+            }
+            for (GPXPath path : gpx.getPaths()) {
+                if (!path.isEmpty()) {
+                    double[] lat = path.rawColumn(PropertyKeys.lat);
+                    double[] lon = path.rawColumn(PropertyKeys.lon);
+                    int last = path.size() - 1;
+                    Painter.finishMarker(g, frame.xPx(lon[last]), frame.yPx(lat[last]));
+                    Painter.startMarker(g, frame.xPx(lon[0]), frame.yPx(lat[0]));
+                }
+            }
+            drawLegend(g, trackRange, lo, hi, h);
+            Painter.attribution(g, attribution, w, h);
+        } finally {
+            g.dispose();
+        }
+        return new MapImage(image, frame, grid.failedTiles());
+    }
+
+    /** @return the track's {min, max} elevation, metres, NaN when it has none */
+    private double[] drawTracks(Graphics2D g, GPX gpx, MapFrame frame, TerrainGrid grid) {
+        List<Painter.Projected> projected = new ArrayList<>();
+        List<double[]> elevations = new ArrayList<>();
+        double min = Double.POSITIVE_INFINITY;
+        double max = Double.NEGATIVE_INFINITY;
+        for (GPXPath path : gpx.getPaths()) {
+            if (path.isEmpty()) {
+                continue;
+            }
+            Painter.Projected p = Painter.Projected.of(path, frame);
+            double[] fileEle = path.rawColumn(PropertyKeys.ele);
+            double[] e = new double[p.n];
+            for (int k = 0; k < p.n; k++) {
+                double v = fileEle == null ? Double.NaN : fileEle[p.index[k]];
+                if (Double.isNaN(v)) {
+                    v = grid.eleAt(p.x[k], p.y[k]);
+                }
+                e[k] = v;
+                if (!Double.isNaN(v)) {
+                    min = Math.min(min, v);
+                    max = Math.max(max, v);
+                }
+            }
+            projected.add(p);
+            elevations.add(e);
+        }
+        for (Painter.Projected p : projected) {
+            g.setStroke(Painter.roundStroke(TRACK_WIDTH_PX + 3f));
+            g.setColor(new Color(255, 255, 255, 230));
+            g.draw(p.toShape());
+        }
+        double span = Math.max(1e-9, max - min);
+        g.setStroke(Painter.roundStroke(TRACK_WIDTH_PX));
+        for (int i = 0; i < projected.size(); i++) {
+            Painter.Projected p = projected.get(i);
+            double[] e = elevations.get(i);
+            for (int k = 0; k < p.n; k++) {
+                boolean segmentStart = k == 0 || p.segmentStart[k];
+                int from = segmentStart ? k : k - 1;
+                double mid = segmentStart ? e[k] : (e[k - 1] + e[k]) / 2;
+                g.setColor(Double.isNaN(mid) ? Color.DARK_GRAY : new Color(ElevationColorRamp.track((mid - min) / span)));
+                g.draw(new Line2D.Double(p.x[from], p.y[from], p.x[k], p.y[k]));
+            }
+        }
+        return min <= max ? new double[] {min, max} : new double[] {Double.NaN, Double.NaN};
+    }
+
+    private static void drawLegend(Graphics2D g, double[] track, double terrainMin, double terrainMax, int heightPx) {
+        boolean hasTrack = !Double.isNaN(track[0]);
+        boolean hasTerrain = terrainMin <= terrainMax;
+        if (!hasTrack && !hasTerrain) {
+            return;
+        }
+        int barW = 120;
+        int rowH = 26;
+        int rows = (hasTrack ? 1 : 0) + (hasTerrain ? 1 : 0);
+        double boxW = barW + 16;
+        double boxH = rows * rowH + 8;
+        double bx = 6;
+        double by = heightPx - boxH - 22;
+        g.setColor(new Color(255, 255, 255, 215));
+        g.fill(new Rectangle2D.Double(bx, by, boxW, boxH));
+        double y = by + 4;
+        if (hasTrack) {
+            legendRow(g, "Track", track[0], track[1], bx + 8, y, barW, true);
+            y += rowH;
+        }
+        if (hasTerrain) {
+            legendRow(g, "Terrain", terrainMin, terrainMax, bx + 8, y, barW, false);
+        }
+    }
+
+    private static void legendRow(Graphics2D g, String title, double min, double max, double x, double y, int barW,
+            boolean track) {
+        g.setFont(Painter.SMALL_FONT);
+        TextLayout t = new TextLayout(title, Painter.SMALL_FONT, g.getFontRenderContext());
+        g.setColor(Painter.TEXT_COLOR);
+        t.draw(g, (float) x, (float) (y + t.getAscent()));
+        double barY = y + t.getAscent() + 3;
+        for (int i = 0; i < barW; i++) {
+            double f = i / (double) (barW - 1);
+            g.setColor(new Color(track ? ElevationColorRamp.track(f) : ElevationColorRamp.ground(f)));
+            g.fill(new Rectangle2D.Double(x + i, barY, 1, 7));
+        }
+        g.setColor(new Color(0, 0, 0, 120));
+        g.setStroke(new BasicStroke(1f));
+        g.draw(new Rectangle2D.Double(x, barY, barW, 7));
+        String lo = String.format(Locale.ROOT, "%.0f m", min);
+        String hi = String.format(Locale.ROOT, "%.0f m", max);
+        TextLayout loT = new TextLayout(lo, Painter.SMALL_FONT, g.getFontRenderContext());
+        TextLayout hiT = new TextLayout(hi, Painter.SMALL_FONT, g.getFontRenderContext());
+        g.setColor(Painter.TEXT_COLOR);
+        float textY = (float) (y + t.getAscent());
+        float hiX = (float) (x + barW - hiT.getAdvance());
+        loT.draw(g, (float) Math.max(x + t.getAdvance() + 6, hiX - loT.getAdvance() - 8), textY);
+        hiT.draw(g, hiX, textY);
+    }
+}
