@@ -154,7 +154,8 @@ public final class ElevationMapProducer {
 
         Graphics2D g = Painter.graphics(image);
         try {
-            double[] trackRange = drawTracks(g, gpx, frame, grid);
+            List<Painter.Projected> projected = new ArrayList<>();
+            double[] trackRange = drawTracks(g, gpx, frame, grid, projected);
             for (GPXWaypoint wp : gpx.getWaypoints()) {
                 Painter.waypoint(g, frame.xPx(wp.lonDeg()), frame.yPx(wp.latDeg()), wp.name(), w);
             }
@@ -167,7 +168,7 @@ public final class ElevationMapProducer {
                     Painter.startMarker(g, frame.xPx(lon[0]), frame.yPx(lat[0]));
                 }
             }
-            drawLegend(g, trackRange, lo, hi, h);
+            drawLegend(g, trackRange, lo, hi, w, h, projected);
             Painter.attribution(g, attribution, w, h);
         } finally {
             g.dispose();
@@ -176,8 +177,8 @@ public final class ElevationMapProducer {
     }
 
     /** @return the track's {min, max} elevation, metres, NaN when it has none */
-    private double[] drawTracks(Graphics2D g, GPX gpx, MapFrame frame, TerrainGrid grid) {
-        List<Painter.Projected> projected = new ArrayList<>();
+    private double[] drawTracks(
+            Graphics2D g, GPX gpx, MapFrame frame, TerrainGrid grid, List<Painter.Projected> projected) {
         List<double[]> elevations = new ArrayList<>();
         double min = Double.POSITIVE_INFINITY;
         double max = Double.NEGATIVE_INFINITY;
@@ -223,54 +224,67 @@ public final class ElevationMapProducer {
         return min <= max ? new double[] {min, max} : new double[] {Double.NaN, Double.NaN};
     }
 
-    private static void drawLegend(Graphics2D g, double[] track, double terrainMin, double terrainMax, int heightPx) {
+    private static void drawLegend(Graphics2D g, double[] track, double terrainMin, double terrainMax, int widthPx,
+            int heightPx, List<Painter.Projected> projected) {
         boolean hasTrack = !Double.isNaN(track[0]);
         boolean hasTerrain = terrainMin <= terrainMax;
         if (!hasTrack && !hasTerrain) {
             return;
         }
-        int barW = 120;
-        int rowH = 26;
-        int rows = (hasTrack ? 1 : 0) + (hasTerrain ? 1 : 0);
-        double boxW = barW + 16;
-        double boxH = rows * rowH + 8;
-        double bx = 6;
-        double by = heightPx - boxH - 22;
+        List<String[]> rows = new ArrayList<>();
+        if (hasTrack) {
+            rows.add(new String[] {"Track elevation", metres(track[0]), metres(track[1]), "track"});
+        }
+        if (hasTerrain) {
+            rows.add(new String[] {"Terrain", metres(Math.max(0, terrainMin)), metres(terrainMax), "ground"});
+        }
+        g.setFont(Painter.SMALL_FONT);
+        java.awt.font.FontRenderContext frc = g.getFontRenderContext();
+        int barW = 90;
+        double labelW = 0;
+        double titleW = 0;
+        for (String[] r : rows) {
+            titleW = Math.max(titleW, new TextLayout(r[0], Painter.SMALL_FONT, frc).getAdvance());
+            labelW = Math.max(labelW, new TextLayout(r[1], Painter.SMALL_FONT, frc).getAdvance());
+            labelW = Math.max(labelW, new TextLayout(r[2], Painter.SMALL_FONT, frc).getAdvance());
+        }
+        double lineH = 14;
+        double rowH = 2 * lineH + 4;
+        double boxW = Math.max(titleW, 2 * labelW + barW + 12) + 12;
+        double boxH = rows.size() * rowH + 6;
+        Rectangle2D.Double box = Painter.emptiestCorner(widthPx, heightPx, boxW, boxH, projected);
+        double bx = box.x;
+        double by = box.y;
         g.setColor(new Color(255, 255, 255, 215));
         g.fill(new Rectangle2D.Double(bx, by, boxW, boxH));
         double y = by + 4;
-        if (hasTrack) {
-            legendRow(g, "Track", track[0], track[1], bx + 8, y, barW, true);
+        for (String[] r : rows) {
+            TextLayout title = new TextLayout(r[0], Painter.SMALL_FONT, frc);
+            TextLayout lo = new TextLayout(r[1], Painter.SMALL_FONT, frc);
+            TextLayout hi = new TextLayout(r[2], Painter.SMALL_FONT, frc);
+            double x = bx + 6;
+            g.setColor(Painter.TEXT_COLOR);
+            title.draw(g, (float) x, (float) (y + title.getAscent()));
+            double line2 = y + lineH + lo.getAscent();
+            lo.draw(g, (float) (x + labelW - lo.getAdvance()), (float) line2);
+            double barX = x + labelW + 6;
+            double barY = line2 - 8;
+            boolean isTrack = r[3].equals("track");
+            for (int i = 0; i < barW; i++) {
+                double f = i / (double) (barW - 1);
+                g.setColor(new Color(isTrack ? ElevationColorRamp.track(f) : ElevationColorRamp.ground(f)));
+                g.fill(new Rectangle2D.Double(barX + i, barY, 1, 8));
+            }
+            g.setColor(new Color(0, 0, 0, 110));
+            g.setStroke(new BasicStroke(1f));
+            g.draw(new Rectangle2D.Double(barX, barY, barW, 8));
+            g.setColor(Painter.TEXT_COLOR);
+            hi.draw(g, (float) (barX + barW + 6), (float) line2);
             y += rowH;
-        }
-        if (hasTerrain) {
-            legendRow(g, "Terrain", terrainMin, terrainMax, bx + 8, y, barW, false);
         }
     }
 
-    private static void legendRow(Graphics2D g, String title, double min, double max, double x, double y, int barW,
-            boolean track) {
-        g.setFont(Painter.SMALL_FONT);
-        TextLayout t = new TextLayout(title, Painter.SMALL_FONT, g.getFontRenderContext());
-        g.setColor(Painter.TEXT_COLOR);
-        t.draw(g, (float) x, (float) (y + t.getAscent()));
-        double barY = y + t.getAscent() + 3;
-        for (int i = 0; i < barW; i++) {
-            double f = i / (double) (barW - 1);
-            g.setColor(new Color(track ? ElevationColorRamp.track(f) : ElevationColorRamp.ground(f)));
-            g.fill(new Rectangle2D.Double(x + i, barY, 1, 7));
-        }
-        g.setColor(new Color(0, 0, 0, 120));
-        g.setStroke(new BasicStroke(1f));
-        g.draw(new Rectangle2D.Double(x, barY, barW, 7));
-        String lo = String.format(Locale.ROOT, "%.0f m", min);
-        String hi = String.format(Locale.ROOT, "%.0f m", max);
-        TextLayout loT = new TextLayout(lo, Painter.SMALL_FONT, g.getFontRenderContext());
-        TextLayout hiT = new TextLayout(hi, Painter.SMALL_FONT, g.getFontRenderContext());
-        g.setColor(Painter.TEXT_COLOR);
-        float textY = (float) (y + t.getAscent());
-        float hiX = (float) (x + barW - hiT.getAdvance());
-        loT.draw(g, (float) Math.max(x + t.getAdvance() + 6, hiX - loT.getAdvance() - 8), textY);
-        hiT.draw(g, hiX, textY);
+    private static String metres(double m) {
+        return String.format(Locale.ROOT, "%.0f m", m);
     }
 }

@@ -203,4 +203,36 @@ final class Painter {
         g.setColor(TEXT_COLOR);
         layout.draw(g, (float) (bx + 4), (float) (by + 2 + layout.getAscent()));
     }
+
+    /**
+     * The corner box of a given size that covers the fewest track points (the bottom-left one on a
+     * tie), kept clear of the attribution line at the bottom.
+     */
+    static Rectangle2D.Double emptiestCorner(int widthPx, int heightPx, double boxW, double boxH,
+            java.util.List<Projected> tracks) {
+        double pad = 6;
+        double bottom = heightPx - boxH - 22;
+        double[][] corners = {
+            {pad, bottom}, {pad, pad}, {widthPx - boxW - pad, pad}, {widthPx - boxW - pad, bottom}
+        };
+        Rectangle2D.Double best = null;
+        int bestCount = Integer.MAX_VALUE;
+        for (double[] c : corners) {
+            Rectangle2D.Double r = new Rectangle2D.Double(c[0], c[1], boxW, boxH);
+            Rectangle2D.Double grown = new Rectangle2D.Double(c[0] - 10, c[1] - 10, boxW + 20, boxH + 20);
+            int count = 0;
+            for (Projected p : tracks) {
+                for (int k = 0; k < p.n; k++) {
+                    if (grown.contains(p.x[k], p.y[k])) {
+                        count++;
+                    }
+                }
+            }
+            if (count < bestCount) {
+                best = r;
+                bestCount = count;
+            }
+        }
+        return best;
+    }
 }
