@@ -4,6 +4,7 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
 import io.github.glandais.gpx.map.mercator.Framing;
 import io.github.glandais.gpx.map.mercator.GeoBounds;
 import io.github.glandais.gpx.map.mercator.MapFrame;
@@ -80,6 +81,16 @@ public final class ElevationMapProducer {
         this.maxTerrainZoom = maxTerrainZoom;
         this.attribution = attribution == null ? "" : attribution;
         this.parallelism = parallelism;
+    }
+
+    /**
+     * An elevation map over the elevation fixer's Mapterhorn tiles, sharing its client and caches:
+     * its tile size and zoom, the Mapterhorn attribution, 4 tiles loaded at once.
+     *
+     * @param source the Mapterhorn tile source (e.g. the one the elevation fixer uses)
+     */
+    public ElevationMapProducer(MapterhornTileSource source) {
+        this(source::getTile, source.getConfig().tileSize(), source.getConfig().zoom(), MAPTERHORN_ATTRIBUTION, 4);
     }
 
     /** @return the largest zoom of a framed map: the terrain's native resolution plus {@link #EXTRA_ZOOM} */
@@ -159,14 +170,8 @@ public final class ElevationMapProducer {
             for (GPXWaypoint wp : gpx.getWaypoints()) {
                 Painter.waypoint(g, frame.xPx(wp.lonDeg()), frame.yPx(wp.latDeg()), wp.name(), w);
             }
-            for (GPXPath path : gpx.getPaths()) {
-                if (!path.isEmpty()) {
-                    double[] lat = path.rawColumn(PropertyKeys.lat);
-                    double[] lon = path.rawColumn(PropertyKeys.lon);
-                    int last = path.size() - 1;
-                    Painter.finishMarker(g, frame.xPx(lon[last]), frame.yPx(lat[last]));
-                    Painter.startMarker(g, frame.xPx(lon[0]), frame.yPx(lat[0]));
-                }
+            for (Painter.Projected p : projected) {
+                Painter.startAndFinish(g, p);
             }
             drawLegend(g, trackRange, lo, hi, w, h, projected);
             Painter.attribution(g, attribution, w, h);

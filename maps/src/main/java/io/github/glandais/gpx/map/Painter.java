@@ -125,6 +125,26 @@ final class Painter {
         g.draw(shape);
     }
 
+    /**
+     * The start and finish markers of a path; on a loop (both within 12 px) they are drawn side by
+     * side so both show.
+     */
+    static void startAndFinish(Graphics2D g, Projected p) {
+        double sx = p.x[0];
+        double sy = p.y[0];
+        double fx = p.x[p.n - 1];
+        double fy = p.y[p.n - 1];
+        if (Math.hypot(fx - sx, fy - sy) < 12) {
+            double cx = (sx + fx) / 2;
+            double cy = (sy + fy) / 2;
+            finishMarker(g, cx + 8, cy);
+            startMarker(g, cx - 8, cy);
+        } else {
+            finishMarker(g, fx, fy);
+            startMarker(g, sx, sy);
+        }
+    }
+
     /** Start marker: a green disc with a white ring. */
     static void startMarker(Graphics2D g, double x, double y) {
         disc(g, x, y, 7, START_COLOR);

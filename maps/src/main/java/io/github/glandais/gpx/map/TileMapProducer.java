@@ -291,8 +291,7 @@ public final class TileMapProducer {
         }
         if (style.markers()) {
             for (Painter.Projected p : projected) {
-                Painter.finishMarker(g, p.x[p.n - 1], p.y[p.n - 1]);
-                Painter.startMarker(g, p.x[0], p.y[0]);
+                Painter.startAndFinish(g, p);
             }
         }
     }
