@@ -56,15 +56,15 @@ public final class ElevationProfileProducer {
         new Color(0x8BC34A), new Color(0xFDD835), new Color(0xFB8C00), new Color(0xE53935), new Color(0x6A1B1A)
     };
 
-    private static final Color PROFILE_FILL = new Color(0xB0BEC5);
+    static final Color PROFILE_FILL = new Color(0xB0BEC5);
     private static final Color PROFILE_LINE = new Color(0x37474F);
     private static final Color GRID = new Color(0xE3E3E3);
     private static final Font TITLE_FONT = new Font(Font.SANS_SERIF, Font.BOLD, 13);
 
-    private static final int LEFT = 58;
-    private static final int RIGHT = 18;
-    private static final int TOP = 34;
-    private static final int BOTTOM = 36;
+    static final int LEFT = 58;
+    static final int RIGHT = 18;
+    static final int TOP = 34;
+    static final int BOTTOM = 36;
 
     private final int widthPx;
     private final int heightPx;
