@@ -10,7 +10,7 @@ import picocli.CommandLine.Command;
         version = "gpx2web 1.0.0-SNAPSHOT",
         description = "GPX cycling tools: inspect, convert, analyse and virtually ride GPX/FIT files.",
         subcommands = {CommandLine.HelpCommand.class, InfoCommand.class, ClimbsCommand.class, SimplifyCommand.class,
-            FixElevationCommand.class})
+            FixElevationCommand.class, MapCommand.class, ElevationMapCommand.class, ProfileCommand.class})
 public final class Gpx2Web {
 
     /**

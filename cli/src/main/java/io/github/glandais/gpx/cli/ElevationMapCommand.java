@@ -1,0 +1,79 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.map.ElevationMapProducer;
+import io.github.glandais.gpx.map.MapImage;
+import io.github.glandais.gpx.map.mercator.Framing;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code elevation-map IN OUT.png [--tiles URL] [--cache DIR] [--offline] [--width W --height H |
+ * --max-size PX] [--zoom Z]}: the track over its hillshaded terrain from Mapterhorn tiles.
+ */
+@Command(
+        name = "elevation-map",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Draws the tracks of a GPX or FIT file over their terrain (elevation tint and hillshading from"
+                    + " Mapterhorn tiles), each coloured by its relative elevation, and writes a PNG.",
+            "Elevation data (c) Mapterhorn and its upstream sources, mostly CC BY 4.0: credit them when you publish."
+        })
+final class ElevationMapCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    private Path input;
+
+    @Parameters(index = "1", paramLabel = "OUT.png", description = "the PNG file to write")
+    private Path output;
+
+    @Mixin
+    private MapterhornOptions tiles;
+
+    @Mixin
+    private MapFramingOptions frame;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        String cmd = "gpx2web elevation-map: ";
+        ElevationMapProducer producer;
+        Framing framing;
+        try {
+            MapOutputs.checkPng(output);
+            framing = frame.framing();
+            producer = new ElevationMapProducer(new MapterhornTileSource(tiles.config()));
+        } catch (IllegalArgumentException | java.io.UncheckedIOException e) {
+            err.println(cmd + Cli.message(e));
+            return 2;
+        }
+        GPX gpx;
+        try {
+            gpx = TrackFiles.read(input);
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + input + ": " + Cli.message(e));
+            return 1;
+        }
+        MapImage map;
+        try {
+            map = producer.produce(gpx, framing);
+        } catch (IllegalArgumentException e) {
+            err.println(cmd + input + ": " + e.getMessage());
+            return 1;
+        }
+        return MapOutputs.write(map, input, output, cmd, out, err);
+    }
+}

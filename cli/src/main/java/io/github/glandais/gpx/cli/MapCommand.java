@@ -1,0 +1,150 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.map.MapImage;
+import io.github.glandais.gpx.map.TileMapProducer;
+import io.github.glandais.gpx.map.TrackStyle;
+import io.github.glandais.gpx.map.mercator.Framing;
+import io.github.glandais.gpx.map.tile.TileServerConfig;
+import java.awt.Color;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code map IN OUT.png [--tiles URL] [--cache DIR] [--width W --height H | --max-size PX] [--zoom Z]}:
+ * the track over web map tiles.
+ */
+@Command(
+        name = "map",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Draws the tracks, routes and waypoints of a GPX or FIT file over web map tiles and writes a PNG.",
+            "Tiles are cached on disk. Respect the tile server's usage policy: identify yourself with"
+                    + " --user-agent, keep the cache, and keep the attribution on the picture."
+        })
+final class MapCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    private Path input;
+
+    @Parameters(index = "1", paramLabel = "OUT.png", description = "the PNG file to write")
+    private Path output;
+
+    @Option(
+            names = "--tiles",
+            paramLabel = "URL",
+            description = "tile URL template with {z}, {x}, {y} and optionally {s} (default: "
+                    + TileServerConfig.OSM_URL_TEMPLATE + ")")
+    private String tiles;
+
+    @Option(
+            names = "--subdomains",
+            paramLabel = "LIST",
+            split = ",",
+            description = "values of {s} in the template, comma-separated (e.g. a,b,c)")
+    private List<String> subdomains = List.of();
+
+    @Option(
+            names = "--cache",
+            paramLabel = "DIR",
+            description = "tile cache folder; tiles go to DIR/tiles/<hash of the template>/{z}/{x}/{y}"
+                    + " (default: $XDG_CACHE_HOME/gpx2web or ~/.cache/gpx2web)")
+    private Path cache;
+
+    @Option(names = "--offline", description = "never download: use the tiles already in the cache folder")
+    private boolean offline;
+
+    @Option(
+            names = "--user-agent",
+            paramLabel = "UA",
+            description = "User-Agent sent to the tile server (default: " + TileServerConfig.DEFAULT_USER_AGENT + ")")
+    private String userAgent;
+
+    @Option(
+            names = "--attribution",
+            paramLabel = "TEXT",
+            description = "credit drawn on the map (default: \"" + TileServerConfig.OSM_ATTRIBUTION + "\"; \"\" for none)")
+    private String attribution;
+
+    @Option(names = "--color", paramLabel = "#RRGGBB", description = "track colour (default: #DC143C)")
+    private String color;
+
+    @Option(names = "--line-width", paramLabel = "PX", description = "track width, pixels (default: 4)")
+    private Float lineWidthPx;
+
+    @Mixin
+    private MapFramingOptions frame;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        String cmd = "gpx2web map: ";
+        TileMapProducer producer;
+        Framing framing;
+        TrackStyle style;
+        try {
+            MapOutputs.checkPng(output);
+            framing = frame.framing();
+            TileServerConfig config = TileServerConfig.openStreetMap()
+                    .withCacheDir(cache == null ? MapterhornConfig.defaultCacheRoot() : cache);
+            if (tiles != null) {
+                config = config.withUrlTemplate(tiles, subdomains);
+            }
+            if (userAgent != null) {
+                config = config.withUserAgent(userAgent);
+            }
+            if (attribution != null) {
+                config = config.withAttribution(attribution);
+            }
+            producer = new TileMapProducer(config.withOffline(offline));
+            style = TrackStyle.defaults();
+            if (color != null) {
+                style = style.withColor(parseColor(color));
+            }
+            if (lineWidthPx != null) {
+                style = style.withWidthPx(lineWidthPx);
+            }
+        } catch (IllegalArgumentException | java.io.UncheckedIOException e) {
+            err.println(cmd + Cli.message(e));
+            return 2;
+        }
+        GPX gpx;
+        try {
+            gpx = TrackFiles.read(input);
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + input + ": " + Cli.message(e));
+            return 1;
+        }
+        MapImage map;
+        try {
+            map = producer.produce(gpx, framing, style);
+        } catch (IllegalArgumentException e) {
+            err.println(cmd + input + ": " + e.getMessage());
+            return 1;
+        }
+        return MapOutputs.write(map, input, output, cmd, out, err);
+    }
+
+    static Color parseColor(String text) {
+        String t = text.startsWith("#") ? text.substring(1) : text;
+        if (!t.matches("[0-9A-Fa-f]{6}")) {
+            throw new IllegalArgumentException("--color must be #RRGGBB, got " + text);
+        }
+        return new Color(Integer.parseInt(t, 16));
+    }
+}

@@ -1,0 +1,69 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.map.mercator.Framing;
+import picocli.CommandLine.Option;
+
+/**
+ * The options framing a map ({@code --width W --height H | --max-size PX}, {@code --zoom Z},
+ * {@code --margin PX}), shared by {@code map} and {@code elevation-map} ({@code @Mixin}).
+ */
+final class MapFramingOptions {
+
+    /** Default maximum size of a map, pixels. */
+    static final int DEFAULT_MAX_SIZE_PX = 1024;
+
+    /** Default maximum size of a map at a fixed zoom, pixels. */
+    static final int DEFAULT_MAX_SIZE_AT_ZOOM_PX = 4096;
+
+    @Option(names = "--width", paramLabel = "W", description = "exact image width, pixels (with --height)")
+    Integer widthPx;
+
+    @Option(names = "--height", paramLabel = "H", description = "exact image height, pixels (with --width)")
+    Integer heightPx;
+
+    @Option(
+            names = "--max-size",
+            paramLabel = "PX",
+            description = "largest width and height, pixels; the image is as large as the track needs (default: "
+                    + DEFAULT_MAX_SIZE_PX + ", or " + DEFAULT_MAX_SIZE_AT_ZOOM_PX + " with --zoom)")
+    Integer maxSizePx;
+
+    @Option(
+            names = "--zoom",
+            paramLabel = "Z",
+            description = "fixed zoom level (default: the largest at which the track fits)")
+    Integer zoom;
+
+    @Option(
+            names = "--margin",
+            paramLabel = "PX",
+            description = "space between the track and the image edge, pixels (default: " + Framing.DEFAULT_MARGIN_PX + ")")
+    Integer marginPx;
+
+    /**
+     * @return the framing these options describe
+     * @throws IllegalArgumentException when they are inconsistent or out of range
+     */
+    Framing framing() {
+        if ((widthPx == null) != (heightPx == null)) {
+            throw new IllegalArgumentException("--width and --height go together");
+        }
+        boolean exact = widthPx != null;
+        if (exact && maxSizePx != null) {
+            throw new IllegalArgumentException("--max-size cannot be combined with --width/--height");
+        }
+        int margin = marginPx == null ? Framing.DEFAULT_MARGIN_PX : marginPx;
+        if (zoom != null) {
+            if (exact) {
+                return new Framing.AtZoomInto(zoom, widthPx, heightPx);
+            }
+            int max = maxSizePx == null ? DEFAULT_MAX_SIZE_AT_ZOOM_PX : maxSizePx;
+            return new Framing.AtZoom(zoom, max, max, margin);
+        }
+        if (exact) {
+            return new Framing.FitInto(widthPx, heightPx, margin);
+        }
+        int max = maxSizePx == null ? DEFAULT_MAX_SIZE_PX : maxSizePx;
+        return new Framing.FitWithin(max, max, margin);
+    }
+}

@@ -1,0 +1,79 @@
+package io.github.glandais.gpx.cli;
+
+import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.map.ElevationProfileProducer;
+import io.github.glandais.gpx.map.Png;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code profile IN OUT.png [--width W] [--height H]}: the elevation profile chart with its climbs. */
+@Command(
+        name = "profile",
+        mixinStandardHelpOptions = true,
+        description = "Draws the elevation profile of a GPX or FIT file (its paths end to end, resampled at 10 m,"
+                + " smoothed over 150 m) with its climbs shaded by grade, and writes a PNG.")
+final class ProfileCommand implements Callable<Integer> {
+
+    @Spec
+    private CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    private Path input;
+
+    @Parameters(index = "1", paramLabel = "OUT.png", description = "the PNG file to write")
+    private Path output;
+
+    @Option(names = "--width", paramLabel = "W", description = "image width, pixels (default: 1000)")
+    private int widthPx = ElevationProfileProducer.DEFAULT_WIDTH_PX;
+
+    @Option(names = "--height", paramLabel = "H", description = "image height, pixels (default: 360)")
+    private int heightPx = ElevationProfileProducer.DEFAULT_HEIGHT_PX;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        String cmd = "gpx2web profile: ";
+        ElevationProfileProducer producer;
+        try {
+            MapOutputs.checkPng(output);
+            producer = new ElevationProfileProducer(widthPx, heightPx);
+        } catch (IllegalArgumentException e) {
+            err.println(cmd + e.getMessage());
+            return 2;
+        }
+        GPX gpx;
+        try {
+            gpx = TrackFiles.read(input);
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + input + ": " + Cli.message(e));
+            return 1;
+        }
+        BufferedImage image;
+        try {
+            image = producer.produce(gpx);
+        } catch (IllegalArgumentException e) {
+            err.println(cmd + input + ": " + e.getMessage());
+            return 1;
+        }
+        try {
+            Png.write(image, output);
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + output + ": " + Cli.message(e));
+            return 1;
+        }
+        out.println(String.format(Locale.ROOT, "%s: %dx%d px -> %s", input, widthPx, heightPx, output));
+        out.flush();
+        return 0;
+    }
+}
