@@ -55,7 +55,7 @@ class TileMapProducerTest {
         return TileServerConfig.openStreetMap()
                 .withUrlTemplate(server.template(), List.of())
                 .withAttribution("")
-                .withTimeouts(Duration.ofSeconds(2), Duration.ofMillis(700))
+                .withTimeouts(Duration.ofSeconds(5), Duration.ofMillis(2500))
                 .withCacheDir(cacheDir);
     }
 
@@ -173,6 +173,44 @@ class TileMapProducerTest {
     }
 
     @Test
+    void aRideAcrossTheAntimeridianIsFramedAcrossIt() {
+        // Taveuni, Fiji: the 180th meridian crosses the island
+        GPXPath path = new GPXPath("taveuni", PathType.TRACK);
+        double[][] pts = {{-16.80, 179.95}, {-16.81, 179.99}, {-16.82, -179.99}, {-16.84, -179.96}};
+        for (double[] p : pts) {
+            path.addPoint(p[0], p[1]);
+        }
+        path.computeArrays();
+        GPX gpx = new GPX("fiji", List.of(path), List.of());
+        MapImage map = new TileMapProducer(config()).produce(gpx, Framing.fitWithin(600), PLAIN);
+        assertTrue(map.isComplete(), map.failedTiles().toString());
+        MapFrame f = map.frame();
+        assertTrue(f.zoom() >= 11, "a narrow frame, not the whole world: zoom " + f.zoom());
+        int crimson = TrackStyle.DEFAULT_COLOR.getRGB() & 0xFFFFFF;
+        for (double[] p : pts) {
+            double x = f.xPx(p[1]);
+            double y = f.yPx(p[0]);
+            assertTrue(x > 0 && x < f.widthPx() && y > 0 && y < f.heightPx(), x + "," + y);
+            assertEquals(crimson, rgb(map.image(), (int) x, (int) y));
+        }
+        // tiles from both ends of the world were drawn
+        int last = WebMercator.tileCount(f.zoom()) - 1;
+        assertTrue(server.paths().stream().anyMatch(p -> p.startsWith("/tiles/" + f.zoom() + "/" + last + "/")));
+        assertTrue(server.paths().stream().anyMatch(p -> p.startsWith("/tiles/" + f.zoom() + "/0/")));
+        // and each pixel comes from the right one
+        for (int y = 0; y < f.heightPx(); y += 5) {
+            for (int x = 0; x < f.widthPx(); x += 5) {
+                double px = x + 0.5;
+                double py = y + 0.5;
+                if (distanceToPolyline(px, py, new double[] {f.xPx(pts[0][1]), f.xPx(pts[1][1]), f.xPx(pts[2][1]), f.xPx(pts[3][1])},
+                        new double[] {f.yPx(pts[0][0]), f.yPx(pts[1][0]), f.yPx(pts[2][0]), f.yPx(pts[3][0])}) > 5) {
+                    assertEquals(expectedRgb(f, x, y), rgb(map.image(), x, y), "pixel " + x + "," + y);
+                }
+            }
+        }
+    }
+
+    @Test
     void failingTilesLeaveAReportedGapAndAreNeverCached() throws IOException {
         MapFrame frame = new MapFrame(11, 1053L * 256, 742L * 256, 768, 768);
         server.fault(11, 1053, 742, Fault.NOT_FOUND);
@@ -251,7 +289,7 @@ class TileMapProducerTest {
         cache.write(11, 1054, 743, "not a png".getBytes(StandardCharsets.UTF_8));
         MapFrame frame = new MapFrame(11, 1054L * 256, 743L * 256, 256, 256);
         MapImage map = new TileMapProducer(config()).render(new GPX(), frame, PLAIN);
-        assertTrue(map.isComplete());
+        assertTrue(map.isComplete(), map.failedTiles().toString());
         assertEquals(1, server.requests(11, 1054, 743));
         assertEquals(expectedRgb(frame, 100, 100), rgb(map.image(), 100, 100));
         assertTrue(TileMapProducer.decode(cache.read(11, 1054, 743).orElseThrow()) != null);

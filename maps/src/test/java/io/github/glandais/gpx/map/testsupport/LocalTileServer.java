@@ -40,7 +40,7 @@ public final class LocalTileServer implements AutoCloseable {
         NOT_FOUND,
         /** HTTP 500 whose body is a valid PNG (an error body must still not be drawn). */
         SERVER_ERROR,
-        /** An answer delayed by 5 s, longer than the tests' client timeout. */
+        /** An answer delayed by 10 s, longer than the tests' client timeout. */
         TIMEOUT,
         /** HTTP 200 with a body that is not an image. */
         GARBAGE
@@ -168,7 +168,7 @@ public final class LocalTileServer implements AutoCloseable {
                 case GARBAGE -> send(ex, 200, "image/png", "<html>rate limited</html>".getBytes(StandardCharsets.UTF_8));
                 case TIMEOUT -> {
                     try {
-                        Thread.sleep(5000);
+                        Thread.sleep(10_000);
                     } catch (InterruptedException e) {
                         Thread.currentThread().interrupt();
                         return;

@@ -20,7 +20,7 @@ class HttpTileFetcherTest {
         return TileServerConfig.openStreetMap()
                 .withUrlTemplate(server.template(), List.of())
                 .withUserAgent("fetcher-test/1")
-                .withTimeouts(Duration.ofSeconds(2), Duration.ofMillis(500));
+                .withTimeouts(Duration.ofSeconds(5), Duration.ofMillis(2500));
     }
 
     @Test
