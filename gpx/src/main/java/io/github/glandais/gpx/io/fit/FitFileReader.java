@@ -58,7 +58,7 @@ import java.util.Objects;
  *
  * <pre>{@code
  * GPX gpx = new FitFileReader().read(Path.of("ride.fit"));
- * FitReadResult r = FitFileReader.lenient().readWithReport(Path.of("broken.fit"));
+ * FitReadResult r = FitFileReader.lenient().readDetailed(Path.of("broken.fit"));
  * }</pre>
  */
 public final class FitFileReader {
@@ -106,7 +106,7 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public GPX read(Path file) throws IOException {
-        return readWithReport(file).gpx();
+        return readDetailed(file).gpx();
     }
 
     /**
@@ -117,7 +117,7 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public GPX read(InputStream in, String sourceName) throws IOException {
-        return readWithReport(in, sourceName).gpx();
+        return readDetailed(in, sourceName).gpx();
     }
 
     /**
@@ -126,8 +126,8 @@ public final class FitFileReader {
      * @throws FitFormatException when the file is not a readable FIT file (strict mode)
      * @throws IOException when it cannot be read
      */
-    public FitReadResult readWithReport(Path file) throws IOException {
-        return readWithReport(Files.readAllBytes(file), file.toString());
+    public FitReadResult readDetailed(Path file) throws IOException {
+        return readDetailed(Files.readAllBytes(file), file.toString());
     }
 
     /**
@@ -137,11 +137,11 @@ public final class FitFileReader {
      * @throws FitFormatException when the stream is not readable FIT (strict mode)
      * @throws IOException when it cannot be read
      */
-    public FitReadResult readWithReport(InputStream in, String sourceName) throws IOException {
-        return readWithReport(in.readAllBytes(), sourceName);
+    public FitReadResult readDetailed(InputStream in, String sourceName) throws IOException {
+        return readDetailed(in.readAllBytes(), sourceName);
     }
 
-    private FitReadResult readWithReport(byte[] data, String sourceName) throws FitFormatException {
+    private FitReadResult readDetailed(byte[] data, String sourceName) throws FitFormatException {
         List<String> warnings = new ArrayList<>();
         List<FitDecodedFile> files = decode(data, sourceName, warnings);
         GPX gpx = new GPX();

@@ -5,7 +5,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * What {@link FitFileReader#readWithReport} read, with the counts a caller may want to report.
+ * What {@link FitFileReader#readDetailed} read, with the counts a caller may want to report.
  *
  * @param gpx the document (never {@code null}; no path when the input has no usable record)
  * @param recordCount the number of {@code record} messages decoded, over every chained file

@@ -74,7 +74,7 @@ class FitFileReaderTest {
         assertTrue(e.getMessage().startsWith(fit.toString() + ": file CRC mismatch"), e.getMessage());
         assertEquals(Files.size(fit) - 2, e.getByteOffset());
 
-        FitReadResult r = FitFileReader.lenient().readWithReport(fit);
+        FitReadResult r = FitFileReader.lenient().readDetailed(fit);
         assertEquals(2, r.warnings().size(), r.warnings().toString());
         assertTrue(r.warnings().get(0).contains("CRC"), r.warnings().toString());
         String decodeWarning = r.warnings().get(1);
@@ -240,7 +240,7 @@ class FitFileReaderTest {
         assertEquals(offset, e.getByteOffset(), e.getMessage());
         assertTrue(e.getMessage().contains("at byte " + offset), e.getMessage());
         // leniently, the 14 records before the problem are kept and the problem is reported
-        FitReadResult r = FitFileReader.lenient().readWithReport(file);
+        FitReadResult r = FitFileReader.lenient().readDetailed(file);
         assertFalse(r.warnings().isEmpty());
         assertTrue(r.recordCount() >= 14, "records " + r.recordCount());
         assertTrue(r.pointCount() >= 14);
@@ -264,7 +264,7 @@ class FitFileReaderTest {
 
     @Test
     void elemntBoltWithoutApplicationIdDecodes() throws Exception {
-        FitReadResult r = reader.readWithReport(TestData.file("fit/invalid/fitparse_elemnt-bolt-no-application-id.fit"));
+        FitReadResult r = reader.readDetailed(TestData.file("fit/invalid/fitparse_elemnt-bolt-no-application-id.fit"));
         assertEquals(132, r.recordCount());
         assertEquals(131, r.pointCount());
         GPXPath p = r.gpx().getPaths().get(0);
@@ -294,7 +294,7 @@ class FitFileReaderTest {
         }
         assertEquals(84, native_);
         // the walk has no GPS position: no point, every record counted as skipped
-        FitReadResult result = reader.readWithReport(file);
+        FitReadResult result = reader.readDetailed(file);
         assertEquals(310, result.recordsWithoutPosition());
         assertEquals(310, result.skippedRecords());
         assertEquals(0, result.pointCount());
@@ -305,7 +305,7 @@ class FitFileReaderTest {
 
     @Test
     void bwrHas32412RecordsOf32408WithPosition() throws Exception {
-        FitReadResult r = reader.readWithReport(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
+        FitReadResult r = reader.readDetailed(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
         assertEquals(32412, r.recordCount());
         assertEquals(4, r.recordsWithoutPosition());
         assertEquals(4, r.skippedRecords());
@@ -321,7 +321,7 @@ class FitFileReaderTest {
         assertEquals(List.of(), r.warnings());
 
         FitReadResult held = reader.withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
-                .readWithReport(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
+                .readDetailed(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
         assertEquals(32412, held.pointCount());
         assertEquals(4, held.recordsWithoutPosition());
         assertEquals(0, held.skippedRecords());
@@ -343,7 +343,7 @@ class FitFileReaderTest {
 
     @Test
     void multisportGivesOnePathPerSession() throws Exception {
-        FitReadResult r = reader.readWithReport(TestData.file("fit/multisport/fitparse_activity-large-fenix2-multisport.fit"));
+        FitReadResult r = reader.readDetailed(TestData.file("fit/multisport/fitparse_activity-large-fenix2-multisport.fit"));
         assertEquals(24239, r.recordCount());
         List<GPXPath> paths = r.gpx().getPaths();
         assertTrue(paths.size() > 1 && paths.size() <= 7, "paths: " + paths.size());
@@ -366,7 +366,7 @@ class FitFileReaderTest {
                 "fit/non_activity/fitparse_MonitoringFile.fit",
                 "fit/non_activity/fitparse_Settings.fit",
                 "fit/non_activity/fitparse_WorkoutIndividualSteps.fit")) {
-            FitReadResult r = reader.readWithReport(TestData.file(f));
+            FitReadResult r = reader.readDetailed(TestData.file(f));
             assertEquals(0, r.gpx().getPaths().size(), f);
             assertEquals(0, r.recordCount(), f);
         }
@@ -393,7 +393,7 @@ class FitFileReaderTest {
         assertTrue(e.getMessage().startsWith("half.fit: truncated FIT file"), e.getMessage());
         assertTrue(e.getMessage().contains("at byte " + half.length), e.getMessage());
 
-        FitReadResult r = FitFileReader.lenient().readWithReport(new ByteArrayInputStream(half), "half.fit");
+        FitReadResult r = FitFileReader.lenient().readDetailed(new ByteArrayInputStream(half), "half.fit");
         assertTrue(r.recordCount() > 10000 && r.recordCount() < 32412, "records " + r.recordCount());
         assertTrue(r.warnings().get(0).contains("truncated"), r.warnings().toString());
     }
@@ -425,7 +425,7 @@ class FitFileReaderTest {
                     "a first header that is not FIT fails even leniently");
             assertEquals(offset, l.getByteOffset());
         } else {
-            FitReadResult r = FitFileReader.lenient().readWithReport(new ByteArrayInputStream(data), "x.fit");
+            FitReadResult r = FitFileReader.lenient().readDetailed(new ByteArrayInputStream(data), "x.fit");
             assertEquals(0, r.recordCount());
             assertFalse(r.warnings().isEmpty());
         }
@@ -452,7 +452,7 @@ class FitFileReaderTest {
             data[data.length - 2] = (byte) crc;
             data[data.length - 1] = (byte) (crc >> 8);
             try {
-                FitFileReader.lenient().readWithReport(new ByteArrayInputStream(data), "fuzz.fit");
+                FitFileReader.lenient().readDetailed(new ByteArrayInputStream(data), "fuzz.fit");
                 reader.read(new ByteArrayInputStream(data), "fuzz.fit");
             } catch (FitFormatException e) {
                 failures++;
@@ -490,7 +490,7 @@ class FitFileReaderTest {
             assertTrue(e.getMessage().contains("at byte " + at), e.getMessage());
         }
         byte[] half = Arrays.copyOf(full, full.length / 2);
-        FitReadResult r = FitFileReader.lenient().readWithReport(new ByteArrayInputStream(half), "cut.fit");
+        FitReadResult r = FitFileReader.lenient().readDetailed(new ByteArrayInputStream(half), "cut.fit");
         assertTrue(r.pointCount() > 200 && r.pointCount() < 260, "points " + r.pointCount());
         GPXPath p = r.gpx().getPaths().get(0);
         GPXPath expected = FitTestSupport.ride(500);

@@ -11,6 +11,10 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.read.GPXFileReader;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
 import io.github.glandais.gpx.testsupport.TestData;
 import java.io.ByteArrayInputStream;
 import java.nio.file.Path;
@@ -25,9 +29,10 @@ import org.junit.jupiter.api.TestFactory;
 /**
  * Write → read round trips through FIT. Tolerances: lat/lon 1e-7° (a semicircle is 180/2^31 ≈
  * 8.4e-8°, so rounding to the nearest one errs by at most 4.2e-8°), elevation 0.1 m (FIT altitude
- * has 0.2 m steps; the reader's input is already on them), time to the second (FIT timestamps are
- * whole seconds: at most 0.5 s of rounding, 0 for FIT input), speed 0.0005 m/s, heart rate,
- * cadence, power and temperature equal (integers in FIT).
+ * has 0.2 m steps, so rounding errs by at most 0.1 m; 0.2 m after GPX's 1-decimal output), time to
+ * the second (FIT timestamps are whole seconds: at most 0.5 s of rounding, 0 for FIT input), speed
+ * 0.0005 m/s, heart rate, cadence, power and temperature equal (integers in FIT; fractional GPX
+ * values are rounded to the nearest).
  */
 class FitRoundTripTest {
 
@@ -55,6 +60,78 @@ class FitRoundTripTest {
                 }
             }
         }));
+    }
+
+    /**
+     * GPX → FIT (course, and activity when every point is timed) → GPX on every readable corpus
+     * GPX file, through {@link GPXFileReader} and {@link GPXFileWriter}. Paths FIT cannot hold are
+     * refused with an {@link IllegalArgumentException} naming the point (times before 1998-07-03);
+     * empty paths are skipped.
+     */
+    @TestFactory
+    Stream<DynamicTest> gpxToFitToGpxOnEveryReadableCorpusFile() {
+        Path root = TestData.corpus();
+        List<Path> files = TestData.files("gpx", "gpx");
+        assertTrue(files.size() > 100, "corpus GPX files: " + files.size());
+        return files.stream().map(f -> DynamicTest.dynamicTest(root.relativize(f).toString(), () -> {
+            GPX gpx;
+            try {
+                gpx = new GPXFileReader().read(f);
+            } catch (IOException e) {
+                return; // malformed on purpose (gpx/edge/): the GPX reader's tests cover them
+            }
+            for (GPXPath path : gpx.getPaths()) {
+                if (path.isEmpty()) {
+                    continue;
+                }
+                if (!representable(path)) {
+                    IllegalArgumentException e = org.junit.jupiter.api.Assertions.assertThrows(
+                            IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.COURSE));
+                    assertTrue(e.getMessage().contains("cannot be written to FIT"), e.getMessage());
+                    continue;
+                }
+                GPX viaFit = assertRoundTrip(path, FitFileType.COURSE, 0.5);
+                assertGpxAfterFit(path, viaFit);
+                if (path.count(PropertyKeys.time) == path.size()) {
+                    assertRoundTrip(path, FitFileType.ACTIVITY, 0.5);
+                }
+            }
+        }));
+    }
+
+    private static boolean representable(GPXPath path) {
+        for (int i = 0; i < path.size(); i++) {
+            double t = path.get(PropertyKeys.time, i);
+            if (!Double.isNaN(t) && !FitUnits.isRepresentable(FitUnits.unixToFitSeconds(t))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** The full chain: the FIT read back, written as GPX and read again, still matches the input. */
+    private void assertGpxAfterFit(GPXPath in, GPX viaFit) throws Exception {
+        ByteArrayOutputStream gpxOut = new ByteArrayOutputStream();
+        new GPXFileWriter().write(viaFit, gpxOut);
+        GPX again = new GPXFileReader().read(new ByteArrayInputStream(gpxOut.toByteArray()), "round trip.gpx");
+        assertEquals(1, again.getPaths().size());
+        GPXPath out = again.getPaths().get(0);
+        assertEquals(in.size(), out.size(), "point count after GPX -> FIT -> GPX");
+        List<String> errors = new ArrayList<>();
+        GPXPath expectedTimes = expectedTimes(in);
+        for (int i = 0; i < in.size() && errors.size() < 10; i++) {
+            near(errors, i, PropertyKeys.lat, in, out, 1e-7);
+            near(errors, i, PropertyKeys.lon, in, out, 1e-7);
+            if (eleInFitRange(in, i)) {
+                near(errors, i, PropertyKeys.ele, in, out, 0.2);
+            }
+            near(errors, i, PropertyKeys.time, expectedTimes, out, 0);
+            sensor(errors, i, PropertyKeys.heartRate, in, out);
+            sensor(errors, i, PropertyKeys.cadence, in, out);
+            sensor(errors, i, PropertyKeys.power, in, out);
+            sensor(errors, i, PropertyKeys.temperature, in, out);
+        }
+        assertEquals(List.of(), errors, "GPX -> FIT -> GPX of " + in.getName());
     }
 
     /** Model (as a GPX reader builds it: millisecond times, 7+ decimals) → FIT → model. */
@@ -106,7 +183,7 @@ class FitRoundTripTest {
         }
     }
 
-    private void assertRoundTrip(GPXPath in, FitFileType type, double timeTolS) throws Exception {
+    private GPX assertRoundTrip(GPXPath in, FitFileType type, double timeTolS) throws Exception {
         byte[] fit = writer.toBytes(in, type);
         List<Mesg> mesgs = decodeChecked(fit);
         assertTimestampsAscending(mesgs);
@@ -117,39 +194,75 @@ class FitRoundTripTest {
         GPXPath out = back.getPaths().get(0);
         assertEquals(in.size(), out.size(), "point count");
         List<String> errors = new ArrayList<>();
-        int glitches = 0;
+        GPXPath expectedTimes = expectedTimes(in);
         for (int i = 0; i < in.size() && errors.size() < 10; i++) {
             near(errors, i, PropertyKeys.lat, in, out, 1e-7);
             near(errors, i, PropertyKeys.lon, in, out, 1e-7);
-            near(errors, i, PropertyKeys.ele, in, out, 0.1 + 1e-9);
-            if (inOrder(in, i)) {
-                near(errors, i, PropertyKeys.time, in, out, timeTolS + 1e-6);
-            } else {
-                glitches++; // repaired by FitFileWriter.makeAscending, checked in its own test
+            if (eleInFitRange(in, i)) {
+                near(errors, i, PropertyKeys.ele, in, out, 0.1 + 1e-9);
             }
-            near(errors, i, PropertyKeys.heartRate, in, out, 0);
-            near(errors, i, PropertyKeys.cadence, in, out, 0);
-            near(errors, i, PropertyKeys.power, in, out, 0);
-            near(errors, i, PropertyKeys.temperature, in, out, 0);
-            near(errors, i, PropertyKeys.speed, in, out, 0.0005 + 1e-9);
-            if (in.getSegment(i) != out.getSegment(i)) {
-                errors.add("point " + i + " segment " + in.getSegment(i) + " -> " + out.getSegment(i));
+            near(errors, i, PropertyKeys.time, expectedTimes, out, 0);
+            if (expectedTimes.get(PropertyKeys.time, i) == Math.round(in.get(PropertyKeys.time, i))) {
+                near(errors, i, PropertyKeys.time, in, out, timeTolS + 1e-6);
+            }
+            sensor(errors, i, PropertyKeys.heartRate, in, out);
+            sensor(errors, i, PropertyKeys.cadence, in, out);
+            sensor(errors, i, PropertyKeys.power, in, out);
+            sensor(errors, i, PropertyKeys.temperature, in, out);
+            if (!Double.isNaN(in.get(PropertyKeys.speed, i))) {
+                near(errors, i, PropertyKeys.speed, in, out, 0.0005 + 1e-9);
+            }
+            // segments travel as timer stop/start events, which need a time on both sides
+            if (i > 0 && timed(in, i - 1) && timed(in, i)) {
+                boolean inBreak = in.getSegment(i) != in.getSegment(i - 1);
+                boolean outBreak = out.getSegment(i) != out.getSegment(i - 1);
+                if (inBreak != outBreak) {
+                    errors.add("point " + i + ": segment break " + inBreak + " -> " + outBreak);
+                }
             }
         }
         assertEquals(List.of(), errors, type + " round trip of " + in.getName());
-        assertTrue(glitches <= 6, glitches + " points next to clock glitches");
-        assertEquals(in.getTotalDistanceM(), out.getTotalDistanceM(), in.getTotalDistanceM() * 1e-6 + 0.01);
+        // each step moves by at most two half-semicircle roundings (2 × 6.6 mm)
+        assertEquals(in.getTotalDistanceM(), out.getTotalDistanceM(), 0.014 * in.size());
         if (in.getActivityType() != null) {
             assertEquals(FitFileWriter.sport(in.getActivityType()), FitFileWriter.sport(out.getActivityType()));
         }
+        return back;
     }
 
-    /** Whether point i's time is ordered with its neighbours (else the writer repairs it). */
-    private static boolean inOrder(GPXPath p, int i) {
-        double t = p.get(PropertyKeys.time, i);
-        boolean afterPrevious = i == 0 || !(t < p.get(PropertyKeys.time, i - 1));
-        boolean beforeNext = i == p.size() - 1 || !(t > p.get(PropertyKeys.time, i + 1));
-        return afterPrevious && beforeNext;
+    /**
+     * The times the writer must produce: the input rounded to whole seconds, with clock glitches
+     * repaired by {@link FitFileWriter#makeAscending} (tested on its own in FitFileWriterTest).
+     */
+    private static GPXPath expectedTimes(GPXPath in) {
+        long[] fit = new long[in.size()];
+        for (int i = 0; i < fit.length; i++) {
+            double t = in.get(PropertyKeys.time, i);
+            fit[i] = Double.isNaN(t) ? FitRecords.NO_TIME : FitUnits.unixToFitSeconds(t);
+        }
+        FitFileWriter.makeAscending(fit);
+        GPXPath e = new GPXPath("expected times", PathType.TRACK);
+        for (int i = 0; i < fit.length; i++) {
+            int k = e.addPoint(0, 0);
+            e.set(PropertyKeys.time, k, fit[i] == FitRecords.NO_TIME ? Double.NaN : FitUnits.fitToUnixSeconds(fit[i]));
+        }
+        return e;
+    }
+
+    private static boolean timed(GPXPath p, int i) {
+        return !Double.isNaN(p.get(PropertyKeys.time, i));
+    }
+
+    /** FIT altitude starts at -500 m: lower (GPS garbage) is clamped, as the writer documents. */
+    private static boolean eleInFitRange(GPXPath p, int i) {
+        double e = p.get(PropertyKeys.ele, i);
+        return Double.isNaN(e) || e >= -500;
+    }
+
+    /** FIT stores these as integers: equal for integral input, else rounded to the nearest. */
+    private static void sensor(List<String> errors, int i, PropertyKeys key, GPXPath in, GPXPath out) {
+        double a = in.get(key, i);
+        near(errors, i, key, in, out, a == Math.rint(a) ? 0 : 0.5);
     }
 
     private static void near(List<String> errors, int i, PropertyKeys key, GPXPath in, GPXPath out, double tol) {
