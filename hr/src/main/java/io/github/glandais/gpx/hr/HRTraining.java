@@ -77,6 +77,7 @@ public final class HRTraining {
             Map<String, ErrorMetrics> m = new LinkedHashMap<>();
             m.put("crossValidationFreeRunning", cv.freeRunning());
             m.put("crossValidationOneStep", cv.oneStep());
+            m.put("crossValidationFreeRunningMeanOfRides", meanOfRides(cv, true));
             model = model.withMetrics(m).withTraining(model.training().withCrossValidation(cv.rides()));
         }
         HREvaluator.Summary rf = null;
@@ -109,7 +110,8 @@ public final class HRTraining {
      * Formats per-ride errors as a text table.
      *
      * @param summary the errors
-     * @return the table, one line per ride and a pooled line
+     * @return the table, one line per ride, a line pooled over all samples and a line of the means
+     *     of the per-ride errors (every ride weighs the same)
      */
     public static String table(HREvaluator.Summary summary) {
         StringBuilder sb = new StringBuilder();
@@ -119,7 +121,30 @@ public final class HRTraining {
             sb.append(row(r.ride(), r.samples(), r.freeRunning(), r.oneStep()));
         }
         sb.append(row("all (pooled)", summary.freeRunning().samples(), summary.freeRunning(), summary.oneStep()));
+        sb.append(row("mean of rides", summary.rides().size(), meanOfRides(summary, true), meanOfRides(summary, false)));
         return sb.toString();
+    }
+
+    /**
+     * @param summary per-ride errors
+     * @param freeRunning free-running errors, else one-step ones
+     * @return the means over the rides of their MAE, RMSE and bias ({@code samples} = number of rides)
+     */
+    public static ErrorMetrics meanOfRides(HREvaluator.Summary summary, boolean freeRunning) {
+        int n = summary.rides().size();
+        if (n == 0) {
+            return new ErrorMetrics(0, Double.NaN, Double.NaN, Double.NaN);
+        }
+        double mae = 0;
+        double rmse = 0;
+        double bias = 0;
+        for (HREvaluator.RideResult r : summary.rides()) {
+            ErrorMetrics m = freeRunning ? r.freeRunning() : r.oneStep();
+            mae += m.maeBpm();
+            rmse += m.rmseBpm();
+            bias += m.biasBpm();
+        }
+        return new ErrorMetrics(n, mae / n, rmse / n, bias / n);
     }
 
     private static String row(String name, int n, ErrorMetrics free, ErrorMetrics one) {
