@@ -1,6 +1,25 @@
 /**
- * Heart-rate simulation: features ({@code DataPoint}, {@code Field}), an OLS model trained on real
- * rides with power and heart rate ({@code HRSimulator.train}), and the simulation of a heart rate
- * from a path's power ({@code HRSimulator.simulateHeartRate}).
+ * Heart-rate simulation: features ({@link io.github.glandais.gpx.hr.Field}, {@link
+ * io.github.glandais.gpx.hr.DataPoint}), linear models fitted by OLS with Smile on real rides with
+ * power and heart rate ({@link io.github.glandais.gpx.hr.HRModelTrainer}, {@link
+ * io.github.glandais.gpx.hr.HRTraining}), stored as readable JSON ({@link
+ * io.github.glandais.gpx.hr.HRModel}), measured free-running on unseen rides ({@link
+ * io.github.glandais.gpx.hr.HREvaluator}), and the free-running simulation of a heart rate from a
+ * path's power ({@link io.github.glandais.gpx.hr.HRSimulator}).
+ *
+ * <pre>{@code
+ * // simulate with the shipped model (no Smile needed at run time: a linear model is a dot product)
+ * HRSimulator.withDefaultModel().simulateHeartRate(path);   // timed path with power
+ *
+ * // train the specification's model on your own rides and use it
+ * HRSimulator mine = new HRSimulator();
+ * mine.train(List.of(ride1, ride2));                         // rides with heart rate and power
+ * mine.simulateHeartRate(path);
+ *
+ * // measure a model free-running (only the first heart rate given) on rides it has not seen
+ * HREvaluator.Summary s = new HREvaluator().evaluate(HRModel.defaultModel(), rides);
+ * }</pre>
+ *
+ * <p>Units: heart rates in bpm (clamped to [60, 220]), powers in W, times in elapsed seconds.
  */
 package io.github.glandais.gpx.hr;
