@@ -73,13 +73,26 @@ public final class HRSimulator {
      *     power (the message names the ride), or the rides give too few samples
      */
     public HRModel train(List<GPXPath> samples) {
+        return train(samples, HRModelTrainer.Variant.SPEC);
+    }
+
+    /**
+     * Fits a variant (see {@link HRModelTrainer.Variant}) on rides with recorded heart rate and power,
+     * and uses it from now on.
+     *
+     * @param samples the training rides (timed paths with heart rate and power)
+     * @param variant the features to fit
+     * @return the fitted model
+     * @throws IllegalArgumentException as {@link #train(List)}
+     */
+    public HRModel train(List<GPXPath> samples, HRModelTrainer.Variant variant) {
         List<HRModelTrainer.Ride> rides = new ArrayList<>();
         for (int i = 0; i < samples.size(); i++) {
             GPXPath p = samples.get(i);
-            String label = "ride " + (i + 1) + (p.getName() == null ? "" : " '" + p.getName() + "'");
-            rides.add(new HRModelTrainer.Ride(label, p.getName(), p));
+            // named "#1 [track name]" in the model file and in error messages ("ride #2 [x] has no power")
+            rides.add(new HRModelTrainer.Ride("#" + (i + 1), p.getName(), p));
         }
-        HRModel fitted = new HRModelTrainer().fit(rides, HRModelTrainer.Variant.SPEC);
+        HRModel fitted = new HRModelTrainer().fit(rides, variant);
         this.model = fitted;
         return fitted;
     }

@@ -129,7 +129,7 @@ class HRSimulatorTest {
         noHr.setName("no-hr");
         IllegalArgumentException e1 =
                 assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(good, noHr)));
-        assertTrue(e1.getMessage().contains("ride 2 'no-hr'") && e1.getMessage().contains("no heart rate"),
+        assertTrue(e1.getMessage().contains("ride #2 [no-hr]") && e1.getMessage().contains("no heart rate"),
                 e1.getMessage());
 
         GPXPath zeroHr = SyntheticRides.ride(600, 1, i -> 200);
@@ -141,7 +141,7 @@ class HRSimulatorTest {
         noPower.clear(PropertyKeys.power);
         IllegalArgumentException e2 =
                 assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(noPower)));
-        assertTrue(e2.getMessage().contains("'no-power'") && e2.getMessage().contains("no power"), e2.getMessage());
+        assertTrue(e2.getMessage().contains("ride #1 [no-power]") && e2.getMessage().contains("no power"), e2.getMessage());
 
         assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of()));
     }
