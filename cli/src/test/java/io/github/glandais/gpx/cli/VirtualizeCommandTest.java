@@ -162,6 +162,20 @@ class VirtualizeCommandTest {
     }
 
     @Test
+    void shippedHeartRateModelByDefault(@TempDir Path dir) throws IOException {
+        CliRun run = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(),
+                "--no-elevation-fix", "--start", START, "--json");
+        assertEquals(0, run.exitCode(), run.err());
+        JsonNode r = new ObjectMapper().readTree(run.out()).get(0);
+        double hr = r.get("avgHrBpm").asDouble();
+        assertTrue(hr >= 60 && hr <= 220, "average HR " + hr);
+        GPXPath ride = checkOutputs(dir.resolve("col-de-l-exemple.gpx"), dir.resolve("col-de-l-exemple.fit"), 3600, 6000);
+        assertEquals(ride.size(), ride.count(PropertyKeys.heartRate));
+        GPXPath fitRide = new FitFileReader().read(dir.resolve("col-de-l-exemple.fit")).getPaths().get(0);
+        assertTrue(fitRide.has(PropertyKeys.heartRate));
+    }
+
+    @Test
     void heartRateFromAModelFile(@TempDir Path dir) throws IOException {
         // hr = 0.8·hr5 + 0.05·p60 + 13: a steady 280 W settles at (0.05·280 + 13) / 0.2 = 135 bpm
         double[] coefficients = new double[DataPoint.FEATURES.size()];
