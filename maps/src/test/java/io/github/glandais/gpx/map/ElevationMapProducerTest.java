@@ -16,14 +16,19 @@ import io.github.glandais.gpx.map.mercator.WebMercator;
 import io.github.glandais.gpx.map.terrain.ElevationColorRamp;
 import io.github.glandais.gpx.map.terrain.HornHillshade;
 import io.github.glandais.gpx.map.terrain.TerrainTileSource;
+import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
 import io.github.glandais.gpx.map.testsupport.GoldenImages;
+import io.github.glandais.gpx.map.testsupport.LocalTileServer;
 import io.github.glandais.gpx.map.testsupport.SyntheticTerrain;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 class ElevationMapProducerTest {
 
@@ -178,6 +183,37 @@ class ElevationMapProducerTest {
         int high = rgb(map, (int) map.frame().xPx(path.get(PropertyKeys.lon, 35)), (int) map.frame().yPx(path.get(PropertyKeys.lat, 35)));
         assertRgbClose(ElevationColorRamp.track(12 / 40.0), low, 12, "low");
         assertRgbClose(ElevationColorRamp.track(35 / 40.0), high, 12, "high");
+    }
+
+    @Test
+    void theElevationFixersMapterhornClientGivesTheSameMap(@TempDir Path cache) {
+        SyntheticTerrain.Surface terrain = SyntheticTerrain::ventoux;
+        GPX gpx = climb(true);
+        MapImage direct = new ElevationMapProducer(SyntheticTerrain.source(terrain, 512), 512, 12,
+                ElevationMapProducer.MAPTERHORN_ATTRIBUTION, 2).produce(gpx, Framing.fitInto(400, 300));
+        try (LocalTileServer server =
+                new LocalTileServer((z, x, y) -> SyntheticTerrain.terrarium(terrain, 512, z, x, y))) {
+            MapterhornTileSource source = new MapterhornTileSource(
+                    MapterhornConfig.defaults().withTileUrlTemplate(server.template()).withCacheRoot(cache));
+            ElevationMapProducer producer = new ElevationMapProducer(source);
+            assertEquals(15, producer.maxZoom());
+            MapImage viaMapterhorn = producer.produce(gpx, Framing.fitInto(400, 300));
+            assertTrue(viaMapterhorn.isComplete(), viaMapterhorn.failedTiles().toString());
+            assertEquals(direct.frame(), viaMapterhorn.frame());
+            // Terrarium keeps 1/256 m: the pictures agree to rounding
+            for (int y = 0; y < 300; y += 3) {
+                for (int x = 0; x < 400; x += 3) {
+                    assertRgbClose(rgb(direct, x, y), rgb(viaMapterhorn, x, y), 2, "pixel " + x + "," + y);
+                }
+            }
+            int fetched = server.totalRequests();
+            assertTrue(fetched > 0);
+            // the fixer's disk cache serves the next map offline
+            MapterhornTileSource offline = new MapterhornTileSource(MapterhornConfig.defaults()
+                    .withTileUrlTemplate(server.template()).withCacheRoot(cache).withOffline(true));
+            assertTrue(new ElevationMapProducer(offline).produce(gpx, Framing.fitInto(400, 300)).isComplete());
+            assertEquals(fetched, server.totalRequests());
+        }
     }
 
     @Test

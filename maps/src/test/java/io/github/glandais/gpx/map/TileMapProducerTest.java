@@ -185,7 +185,8 @@ class TileMapProducerTest {
         MapImage map = new TileMapProducer(config()).produce(gpx, Framing.fitWithin(600), PLAIN);
         assertTrue(map.isComplete(), map.failedTiles().toString());
         MapFrame f = map.frame();
-        assertTrue(f.zoom() >= 11, "a narrow frame, not the whole world: zoom " + f.zoom());
+        // 0.09° of longitude: 524 px at zoom 13 fits in 600 − 2 × 24 px, 1048 px at zoom 14 does not
+        assertEquals(13, f.zoom(), "a narrow frame across the meridian, not the whole world");
         int crimson = TrackStyle.DEFAULT_COLOR.getRGB() & 0xFFFFFF;
         for (double[] p : pts) {
             double x = f.xPx(p[1]);
