@@ -29,8 +29,8 @@ public sealed interface Framing permits Framing.FitWithin, Framing.FitInto, Fram
     /** Smallest side of an automatically sized image, pixels (unless the maximum is smaller). */
     int MIN_AUTO_SIZE_PX = 256;
 
-    /** Largest side of any image, pixels. */
-    int MAX_SIZE_PX = 16_384;
+    /** Largest side of any map, pixels (8192² RGB is 256 MiB; at most 33 × 33 tiles). */
+    int MAX_SIZE_PX = 8192;
 
     /**
      * Chooses the zoom and the window.
