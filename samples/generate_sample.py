@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates samples/col-de-l-exemple.gpx, the bundled sample route of the README.
 
-The route is invented (authored for this project, not taken from any dataset): a 33 km loop in
+The route is invented (authored for this project, not taken from any dataset): a 42 km loop in
 Provence-like terrain with a flat approach, a 9 km climb at about 6.5 % up eight switchbacks
 with hairpin bends, a winding descent and a flat return. Elevations are analytic, so the file is
 reproducible: run `python3 samples/generate_sample.py` to rewrite it byte for byte.
