@@ -37,6 +37,9 @@ final class FitDecodedFile implements MesgListener {
     /** A course point: a named place of a course. */
     record CoursePoint(String name, int latSc, int lonSc, long fitTime) {}
 
+    /** The SDK's own error position, "Error at byte: N" (from the start of the decoded stream). */
+    private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
+
     private final FitRecords records = new FitRecords();
     private final List<Session> sessions = new ArrayList<>();
     private final List<CoursePoint> coursePoints = new ArrayList<>();
@@ -126,8 +129,6 @@ final class FitDecodedFile implements MesgListener {
         }
         return file;
     }
-
-    private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
 
     private static String sdkMessage(RuntimeException e) {
         String m = e.getMessage();

@@ -127,7 +127,9 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public FitReadResult readDetailed(Path file) throws IOException {
-        return readDetailed(Files.readAllBytes(file), file.toString());
+        try (InputStream in = Files.newInputStream(file)) {
+            return readDetailed(in, file.toString());
+        }
     }
 
     /**
@@ -138,7 +140,25 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public FitReadResult readDetailed(InputStream in, String sourceName) throws IOException {
-        return readDetailed(in.readAllBytes(), sourceName);
+        return readDetailed(readFit(in, sourceName), sourceName);
+    }
+
+    /**
+     * Reads the whole input, after checking that it starts with a FIT header: a large file that is
+     * not FIT (a video, a GPX) is refused after 12 bytes instead of being loaded.
+     */
+    private static byte[] readFit(InputStream in, String sourceName) throws IOException {
+        byte[] head = in.readNBytes(FitContainer.MIN_HEADER_SIZE);
+        boolean fit = head.length == FitContainer.MIN_HEADER_SIZE
+                && head[8] == '.' && head[9] == 'F' && head[10] == 'I' && head[11] == 'T';
+        if (!fit) {
+            return head; // FitContainer reports what is wrong with it
+        }
+        byte[] rest = in.readAllBytes();
+        byte[] all = new byte[head.length + rest.length];
+        System.arraycopy(head, 0, all, 0, head.length);
+        System.arraycopy(rest, 0, all, head.length, rest.length);
+        return all;
     }
 
     private FitReadResult readDetailed(byte[] data, String sourceName) throws FitFormatException {

@@ -415,6 +415,22 @@ class FitFileReaderTest {
         assertFormatError(badHeaderCrc, "header CRC mismatch", 0, true);
     }
 
+    @Test
+    void aHugeNonFitStreamIsRefusedWithoutBeingLoaded() {
+        // 8 GiB of 'x' that are never materialised: the header check fails after 12 bytes
+        java.io.InputStream endless = new java.io.InputStream() {
+            long left = 8L << 30;
+
+            @Override
+            public int read() {
+                return left-- > 0 ? 'x' : -1;
+            }
+        };
+        FitFormatException e = assertThrows(FitFormatException.class, () -> reader.read(endless, "video.mp4"));
+        assertTrue(e.getMessage().contains("not a FIT file"), e.getMessage());
+        assertEquals(0, e.getByteOffset());
+    }
+
     private void assertFormatError(byte[] data, String text, long offset, boolean lenientFails) throws IOException {
         FitFormatException e = assertThrows(FitFormatException.class, () -> reader.read(new ByteArrayInputStream(data), "x.fit"));
         assertTrue(e.getMessage().startsWith("x.fit: ") && e.getMessage().contains(text), e.getMessage());
