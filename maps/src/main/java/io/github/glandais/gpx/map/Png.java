@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.map;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
@@ -25,21 +26,7 @@ public final class Png {
      * @throws IOException when it cannot be written
      */
     public static void write(BufferedImage image, Path file) throws IOException {
-        Path abs = file.toAbsolutePath();
-        // a new file (not createTempFile, whose owner-only permissions the picture would keep)
-        Path tmp = abs.resolveSibling("." + abs.getFileName() + "." + Long.toHexString(System.nanoTime()) + ".tmp");
-        try {
-            try (OutputStream out = Files.newOutputStream(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
-                write(image, out);
-            }
-            try {
-                Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFiles.write(file, out -> write(image, out));
     }
 
     /**

@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.elevation.fix;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.IOException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
@@ -43,20 +44,7 @@ final class TileDiskCache {
 
     /** Writes a tile atomically (temporary file in the same folder, then a move). */
     void write(int z, int x, int y, byte[] bytes) throws IOException {
-        Path f = file(z, x, y);
-        Path dir = f.getParent();
-        Files.createDirectories(dir);
-        Path tmp = Files.createTempFile(dir, "." + y + ".webp.", ".tmp");
-        try {
-            Files.write(tmp, bytes);
-            try {
-                Files.move(tmp, f, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, f, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFiles.write(file(z, x, y), bytes);
     }
 
     /** Removes a cached tile; no error when it is absent. */

@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.io.fit;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import com.garmin.fit.Activity;
 import com.garmin.fit.ActivityMesg;
 import com.garmin.fit.BufferEncoder;
@@ -138,20 +139,7 @@ public final class FitFileWriter {
      * @throws IllegalArgumentException when the path cannot be written as {@code type}
      */
     public void write(GPXPath path, Path file, FitFileType type) throws IOException {
-        byte[] bytes = toBytes(path, type);
-        Path target = file.toAbsolutePath();
-        Path dir = target.getParent();
-        Path tmp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
-        try {
-            Files.write(tmp, bytes);
-            try {
-                Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFiles.write(file, toBytes(path, type));
     }
 
     /**

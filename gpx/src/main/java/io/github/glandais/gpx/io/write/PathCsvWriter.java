@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.io.write;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;

@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.io.write;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;

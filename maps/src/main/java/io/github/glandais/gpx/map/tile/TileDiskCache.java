@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.map.tile;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
@@ -43,7 +44,7 @@ public final class TileDiskCache {
             Files.createDirectories(dir);
             Path readme = dir.resolve("template.txt");
             if (!Files.exists(readme)) {
-                writeAtomically(readme, (urlTemplate + "\n").getBytes(StandardCharsets.UTF_8));
+                AtomicFiles.write(readme, (urlTemplate + "\n").getBytes(StandardCharsets.UTF_8));
             }
         } catch (IOException e) {
             throw new UncheckedIOException("cannot create the tile cache " + dir, e);
@@ -86,7 +87,7 @@ public final class TileDiskCache {
     public void write(int zoom, int x, int y, byte[] bytes) throws IOException {
         Path f = file(zoom, x, y);
         Files.createDirectories(f.getParent());
-        writeAtomically(f, bytes);
+        AtomicFiles.write(f, bytes);
     }
 
     /**
@@ -96,20 +97,6 @@ public final class TileDiskCache {
      */
     public void delete(int zoom, int x, int y) throws IOException {
         Files.deleteIfExists(file(zoom, x, y));
-    }
-
-    private static void writeAtomically(Path target, byte[] bytes) throws IOException {
-        Path tmp = Files.createTempFile(target.getParent(), target.getFileName().toString(), ".tmp");
-        try {
-            Files.write(tmp, bytes);
-            try {
-                Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
     }
 
     static String hash(String template) {

@@ -1,4 +1,4 @@
-package io.github.glandais.gpx.io.write;
+package io.github.glandais.gpx.io;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
@@ -15,13 +15,16 @@ import java.util.concurrent.ThreadLocalRandom;
 /**
  * Writes a file atomically: into a hidden temporary file of the same folder, forced to disk, then
  * moved over the target (atomically where the file system allows). On any failure the temporary
- * file is deleted and the target is left as it was, so no half-written file is ever visible.
+ * file is deleted and the target is left as it was, so no half-written file is ever visible. The
+ * target's folder is created when missing; the file gets the default permissions of a new file
+ * (not the owner-only ones of {@link Files#createTempFile}). Every writer of the library (GPX, FIT,
+ * JSON, CSV, PNG, models, tile caches, batch outputs) goes through it.
  */
-final class AtomicFiles {
+public final class AtomicFiles {
 
     /** The content of a file. */
     @FunctionalInterface
-    interface Body {
+    public interface Body {
         /**
          * @param out the stream to write to (closed by the caller)
          * @throws IOException on failure
@@ -36,9 +39,12 @@ final class AtomicFiles {
      * @param body writes the content
      * @throws IOException if writing or moving fails (the target is then unchanged)
      */
-    static void write(Path file, Body body) throws IOException {
+    public static void write(Path file, Body body) throws IOException {
         Path target = file.toAbsolutePath();
         Path dir = target.getParent();
+        if (dir != null) {
+            Files.createDirectories(dir);
+        }
         String name = target.getFileName().toString();
         Path tmp = dir.resolve("." + name + "." + Long.toHexString(ThreadLocalRandom.current().nextLong()) + ".tmp");
         try {
@@ -61,5 +67,14 @@ final class AtomicFiles {
             }
             throw t;
         }
+    }
+
+    /**
+     * @param file the target, replaced if it exists
+     * @param bytes the whole content
+     * @throws IOException if writing or moving fails (the target is then unchanged)
+     */
+    public static void write(Path file, byte[] bytes) throws IOException {
+        write(file, out -> out.write(bytes));
     }
 }
