@@ -58,7 +58,7 @@ import java.util.Objects;
  *
  * <pre>{@code
  * GPX gpx = new FitFileReader().read(Path.of("ride.fit"));
- * FitReadResult r = FitFileReader.lenient().readWithReport(Path.of("broken.fit"));
+ * FitReadResult r = FitFileReader.lenient().readDetailed(Path.of("broken.fit"));
  * }</pre>
  */
 public final class FitFileReader {
@@ -106,7 +106,7 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public GPX read(Path file) throws IOException {
-        return readWithReport(file).gpx();
+        return readDetailed(file).gpx();
     }
 
     /**
@@ -117,7 +117,7 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public GPX read(InputStream in, String sourceName) throws IOException {
-        return readWithReport(in, sourceName).gpx();
+        return readDetailed(in, sourceName).gpx();
     }
 
     /**
@@ -126,8 +126,10 @@ public final class FitFileReader {
      * @throws FitFormatException when the file is not a readable FIT file (strict mode)
      * @throws IOException when it cannot be read
      */
-    public FitReadResult readWithReport(Path file) throws IOException {
-        return readWithReport(Files.readAllBytes(file), file.toString());
+    public FitReadResult readDetailed(Path file) throws IOException {
+        try (InputStream in = Files.newInputStream(file)) {
+            return readDetailed(in, file.toString());
+        }
     }
 
     /**
@@ -137,11 +139,29 @@ public final class FitFileReader {
      * @throws FitFormatException when the stream is not readable FIT (strict mode)
      * @throws IOException when it cannot be read
      */
-    public FitReadResult readWithReport(InputStream in, String sourceName) throws IOException {
-        return readWithReport(in.readAllBytes(), sourceName);
+    public FitReadResult readDetailed(InputStream in, String sourceName) throws IOException {
+        return readDetailed(readFit(in, sourceName), sourceName);
     }
 
-    private FitReadResult readWithReport(byte[] data, String sourceName) throws FitFormatException {
+    /**
+     * Reads the whole input, after checking that it starts with a FIT header: a large file that is
+     * not FIT (a video, a GPX) is refused after 12 bytes instead of being loaded.
+     */
+    private static byte[] readFit(InputStream in, String sourceName) throws IOException {
+        byte[] head = in.readNBytes(FitContainer.MIN_HEADER_SIZE);
+        boolean fit = head.length == FitContainer.MIN_HEADER_SIZE
+                && head[8] == '.' && head[9] == 'F' && head[10] == 'I' && head[11] == 'T';
+        if (!fit) {
+            return head; // FitContainer reports what is wrong with it
+        }
+        byte[] rest = in.readAllBytes();
+        byte[] all = new byte[head.length + rest.length];
+        System.arraycopy(head, 0, all, 0, head.length);
+        System.arraycopy(rest, 0, all, head.length, rest.length);
+        return all;
+    }
+
+    private FitReadResult readDetailed(byte[] data, String sourceName) throws FitFormatException {
         List<String> warnings = new ArrayList<>();
         List<FitDecodedFile> files = decode(data, sourceName, warnings);
         GPX gpx = new GPX();

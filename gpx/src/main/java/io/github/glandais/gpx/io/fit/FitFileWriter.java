@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.io.fit;
 
+import io.github.glandais.gpx.io.AtomicFiles;
 import com.garmin.fit.Activity;
 import com.garmin.fit.ActivityMesg;
 import com.garmin.fit.BufferEncoder;
@@ -76,7 +77,7 @@ import java.util.Objects;
  * at its predecessor's; see {@link #makeAscending(long[])}. Nothing else about the point changes.
  *
  * <p>Misuse raises {@link IllegalArgumentException}: an empty path, a NaN position, a time outside
- * FIT's UTC range (1998-07 to 2126), an untimed point in an ACTIVITY. Stateless and thread-safe.
+ * FIT's UTC range (1998-07-03 to 2126-02-06), an untimed point in an ACTIVITY. Stateless and thread-safe.
  *
  * <pre>{@code
  * FitFileWriter writer = new FitFileWriter();
@@ -138,20 +139,7 @@ public final class FitFileWriter {
      * @throws IllegalArgumentException when the path cannot be written as {@code type}
      */
     public void write(GPXPath path, Path file, FitFileType type) throws IOException {
-        byte[] bytes = toBytes(path, type);
-        Path target = file.toAbsolutePath();
-        Path dir = target.getParent();
-        Path tmp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
-        try {
-            Files.write(tmp, bytes);
-            try {
-                Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFiles.write(file, toBytes(path, type));
     }
 
     /**
@@ -237,7 +225,7 @@ public final class FitFileWriter {
                 long t = FitUnits.unixToFitSeconds(time[i]);
                 if (!FitUnits.isRepresentable(t)) {
                     throw new IllegalArgumentException("point " + i + ": time " + GPXPath.toInstant(time[i])
-                            + " cannot be written to FIT (UTC timestamps from 1998-07-01 to 2126-02-06 only)");
+                            + " cannot be written to FIT (UTC timestamps from 1998-07-03T21:24:16Z to 2126-02-06T06:28:14Z only)");
                 }
                 fitTime[i] = t;
                 anyTime = true;
