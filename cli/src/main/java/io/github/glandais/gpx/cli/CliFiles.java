@@ -47,6 +47,61 @@ final class CliFiles {
         long apply(Path file) throws IOException;
     }
 
+    /** What a command of the form {@code IN OUT} does with one file in folder mode. */
+    @FunctionalInterface
+    interface IntoAction {
+        /**
+         * @param file the input file
+         * @param target the file to write (its folder exists)
+         * @return the number of points read (for the summary line)
+         * @throws IOException when the file is unreadable or malformed, or the output cannot be written
+         */
+        long apply(Path file, Path target) throws IOException;
+    }
+
+    /**
+     * @param input the command's IN
+     * @param output the command's OUT
+     * @return whether the command works folder to folder: IN is a folder, or OUT an existing folder
+     */
+    static boolean isFolderMode(Path input, Path output) {
+        return Files.isDirectory(input) || Files.isDirectory(output);
+    }
+
+    /**
+     * The folder mode of the commands {@code IN OUT}: every .gpx/.fit file under IN (or IN itself
+     * when it is a file) gives {@code OUT/<sub-folder>/<name><extension>}, in order, with progress and
+     * per-file errors as {@link #forEach}.
+     *
+     * @param input a file or folder
+     * @param outputDir the output folder (created when missing)
+     * @param extension the outputs' extension, e.g. {@code ".png"}
+     * @param err the command's stderr
+     * @param command the start of error lines
+     * @param action what to do with each file
+     * @return {@link #OK} or {@link #FAILED}
+     */
+    static int forEachInto(
+            Path input, Path outputDir, String extension, PrintWriter err, String command, IntoAction action) {
+        List<BatchInput> files;
+        try {
+            files = BatchInput.expand(List.of(input), outputDir);
+        } catch (IOException e) {
+            err.println(command + ": " + Cli.message(e));
+            err.flush();
+            return FAILED;
+        }
+        java.util.Map<Path, Path> targets = new java.util.HashMap<>();
+        for (BatchInput in : files) {
+            targets.put(in.file(), outputDir.resolve(in.outputBase() + extension));
+        }
+        return forEach(files.stream().map(BatchInput::file).toList(), true, err, command, file -> {
+            Path target = targets.get(file);
+            Files.createDirectories(target.toAbsolutePath().getParent());
+            return action.apply(file, target);
+        });
+    }
+
     /**
      * @param inputs the paths given on the command line
      * @return whether they are more than one file or include a folder (progress is shown then)
@@ -84,7 +139,10 @@ final class CliFiles {
             err.flush();
             return FAILED;
         }
-        boolean many = isMany(inputs);
+        return forEach(files, isMany(inputs), err, command, action);
+    }
+
+    private static int forEach(List<Path> files, boolean many, PrintWriter err, String command, FileAction action) {
         ProgressBar bar = ProgressBar.forStderr(err, command);
         BatchProgressListener listener = many ? bar : BatchProgressListener.NONE;
         long start = System.nanoTime();

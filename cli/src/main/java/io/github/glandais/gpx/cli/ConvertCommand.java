@@ -82,39 +82,31 @@ final class ConvertCommand implements Callable<Integer> {
             err.println("gpx2web convert: --csv-separator must be ',' or ';', got '" + csvSeparator + "'");
             return 2;
         }
-        List<Path[]> jobs = new ArrayList<>();
-        if (Files.isDirectory(input)) {
+        boolean folder = Files.isDirectory(input);
+        if (folder) {
             if (to == null) {
                 err.println("gpx2web convert: " + input + " is a folder: give the output format with --to");
                 return 2;
             }
-            for (Path file : TrackFiles.expand(List.of(input))) {
-                Path relative = input.relativize(file);
-                Path parent = relative.getParent();
+        } else if (formatOf(output) == null) {
+            err.println("gpx2web convert: " + output + ": unknown output extension (use .gpx, .fit, .json or .csv)");
+            return 2;
+        }
+        // folders recursively, a progress bar on stderr for several files, errors per file
+        int code = CliFiles.forEach(List.of(input), err, "gpx2web convert", file -> {
+            Path target = output;
+            if (folder) {
+                Path parent = input.relativize(file).getParent();
                 Path dir = parent == null ? output : output.resolve(parent.toString());
-                jobs.add(new Path[] {file, dir.resolve(TrackFiles.baseName(file) + "." + to.name())});
+                target = dir.resolve(TrackFiles.baseName(file) + "." + to.name());
             }
-        } else {
-            Format format = formatOf(output);
-            if (format == null) {
-                err.println("gpx2web convert: " + output + ": unknown output extension (use .gpx, .fit, .json or .csv)");
-                return 2;
-            }
-            jobs.add(new Path[] {input, output});
-        }
-        int failures = 0;
-        for (Path[] job : jobs) {
-            try {
-                GPX gpx = TrackFiles.read(job[0]);
-                List<Path> written = write(gpx, job[1]);
-                out.printf(Locale.ROOT, "%s -> %s%n", job[0], String.join(", ", written.stream().map(Path::toString).toList()));
-            } catch (IOException | RuntimeException e) {
-                failures++;
-                err.println("gpx2web convert: " + job[0] + ": " + Cli.message(e));
-            }
-        }
+            GPX gpx = TrackFiles.read(file);
+            List<Path> written = write(gpx, target);
+            out.printf(Locale.ROOT, "%s -> %s%n", file, String.join(", ", written.stream().map(Path::toString).toList()));
+            return gpx.getPointCount();
+        });
         out.flush();
-        return failures == 0 ? 0 : 1;
+        return code;
     }
 
     private List<Path> write(GPX gpx, Path target) throws IOException {

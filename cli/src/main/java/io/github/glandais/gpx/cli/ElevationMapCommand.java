@@ -33,10 +33,12 @@ final class ElevationMapCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.png", description = "the PNG file to write")
+    @Parameters(index = "1", paramLabel = "OUT.png",
+            description = "the PNG file to write; with a folder IN (or an existing folder OUT): the output folder,"
+                    + " one <name>.png per file")
     private Path output;
 
     @Mixin
@@ -50,15 +52,28 @@ final class ElevationMapCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         String cmd = "gpx2web elevation-map: ";
+        boolean folders = CliFiles.isFolderMode(input, output);
         ElevationMapProducer producer;
         Framing framing;
         try {
-            MapOutputs.checkPng(output);
+            if (!folders) {
+                MapOutputs.checkPng(output);
+            }
             framing = frame.framing();
             producer = new ElevationMapProducer(new MapterhornTileSource(tiles.config()));
         } catch (IllegalArgumentException | java.io.UncheckedIOException e) {
             err.println(cmd + Cli.message(e));
             return 2;
+        }
+        if (folders) {
+            return CliFiles.forEachInto(input, output, ".png", err, "gpx2web elevation-map", (file, target) -> {
+                GPX gpx = TrackFiles.read(file);
+                MapImage map = producer.produce(gpx, framing);
+                if (MapOutputs.write(map, file, target, cmd, out, err) != 0) {
+                    throw new IOException("cannot write " + target);
+                }
+                return gpx.getPointCount();
+            });
         }
         GPX gpx;
         try {

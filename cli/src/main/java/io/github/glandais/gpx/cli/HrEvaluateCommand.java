@@ -51,21 +51,16 @@ final class HrEvaluateCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         HRModel m = HrCommand.loadModel(model);
-        int failures = 0;
         List<HRModelTrainer.Ride> rides = new ArrayList<>();
-        for (Path file : RideFiles.expand(inputs)) {
-            err.println("reading " + file);
-            try {
-                RideFiles.Found found = new RideFiles().find(List.of(file), line -> {});
-                rides.addAll(found.rides());
-                for (String s : found.skipped()) {
-                    err.println("skipped " + s);
-                }
-            } catch (IOException | RuntimeException e) {
-                failures++;
-                err.println("gpx2web hr evaluate: " + file + ": " + Cli.message(e));
+        // folders recursively, a progress bar on stderr for several files, errors per file
+        int code = CliFiles.forEach(inputs, err, "gpx2web hr evaluate", file -> {
+            RideFiles.Found found = new RideFiles().find(List.of(file), line -> {});
+            rides.addAll(found.rides());
+            for (String s : found.skipped()) {
+                err.println("skipped " + s);
             }
-        }
+            return found.rides().stream().mapToLong(r -> r.path().size()).sum();
+        });
         if (rides.isEmpty()) {
             err.println("gpx2web hr evaluate: no ride with time, heart rate and power in " + inputs);
             return 1;
@@ -81,7 +76,7 @@ final class HrEvaluateCommand implements Callable<Integer> {
             out.print(HRTraining.table(summary));
         }
         out.flush();
-        return failures == 0 ? 0 : 1;
+        return code;
     }
 
     /** @return the summary as JSON-ready maps: rides (per ride) and overall */

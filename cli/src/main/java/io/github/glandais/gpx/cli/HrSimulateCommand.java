@@ -29,10 +29,12 @@ final class HrSimulateCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "GPX or FIT ride with time and power")
+    @Parameters(index = "0", paramLabel = "IN", description = "GPX or FIT ride with time and power, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.gpx", description = "GPX file to write")
+    @Parameters(index = "1", paramLabel = "OUT.gpx",
+            description = "GPX file to write; with a folder IN (or an existing folder OUT): the output folder, one"
+                    + " <name>.gpx per ride")
     private Path output;
 
     @Option(names = "--model", paramLabel = "M", description = "model file (default: the shipped model)")
@@ -46,6 +48,21 @@ final class HrSimulateCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         HRModel m = HrCommand.loadModel(model);
+        if (CliFiles.isFolderMode(input, output)) {
+            HRSimulator shared = new HRSimulator(m);
+            return CliFiles.forEachInto(input, output, ".gpx", err, "gpx2web hr simulate", (file, target) -> {
+                GPX gpx = TrackFiles.read(file);
+                if (gpx.getPaths().isEmpty()) {
+                    throw new IOException("no track");
+                }
+                for (GPXPath path : gpx.getPaths()) {
+                    shared.simulateHeartRate(path, startHrBpm != null ? startHrBpm : HRSimulator.startHr(path));
+                }
+                new GPXFileWriter().write(gpx, target);
+                out.println(file + " -> " + target);
+                return gpx.getPointCount();
+            });
+        }
         GPX gpx = TrackFiles.read(input);
         if (gpx.getPaths().isEmpty()) {
             err.println("gpx2web hr simulate: " + input + ": no track");

@@ -38,10 +38,12 @@ final class MapCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.png", description = "the PNG file to write")
+    @Parameters(index = "1", paramLabel = "OUT.png",
+            description = "the PNG file to write; with a folder IN (or an existing folder OUT): the output folder,"
+                    + " one <name>.png per file")
     private Path output;
 
     @Option(
@@ -94,11 +96,14 @@ final class MapCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         String cmd = "gpx2web map: ";
+        boolean folders = CliFiles.isFolderMode(input, output);
         TileMapProducer producer;
         Framing framing;
         TrackStyle style;
         try {
-            MapOutputs.checkPng(output);
+            if (!folders) {
+                MapOutputs.checkPng(output);
+            }
             framing = frame.framing();
             TileServerConfig config = TileServerConfig.openStreetMap()
                     .withCacheDir(cache == null ? MapterhornConfig.defaultCacheRoot() : cache);
@@ -122,6 +127,17 @@ final class MapCommand implements Callable<Integer> {
         } catch (IllegalArgumentException | java.io.UncheckedIOException e) {
             err.println(cmd + Cli.message(e));
             return 2;
+        }
+        if (folders) {
+            TrackStyle trackStyle = style;
+            return CliFiles.forEachInto(input, output, ".png", err, "gpx2web map", (file, target) -> {
+                GPX gpx = TrackFiles.read(file);
+                MapImage map = producer.produce(gpx, framing, trackStyle);
+                if (MapOutputs.write(map, file, target, cmd, out, err) != 0) {
+                    throw new IOException("cannot write " + target);
+                }
+                return gpx.getPointCount();
+            });
         }
         GPX gpx;
         try {

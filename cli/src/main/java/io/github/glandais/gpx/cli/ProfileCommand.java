@@ -27,10 +27,12 @@ final class ProfileCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.png", description = "the PNG file to write")
+    @Parameters(index = "1", paramLabel = "OUT.png",
+            description = "the PNG file to write; with a folder IN (or an existing folder OUT): the output folder,"
+                    + " one <name>.png per file")
     private Path output;
 
     @Option(names = "--width", paramLabel = "W", description = "image width, pixels (default: 1000)")
@@ -45,12 +47,23 @@ final class ProfileCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         String cmd = "gpx2web profile: ";
         ElevationProfileProducer producer;
+        boolean folders = CliFiles.isFolderMode(input, output);
         try {
-            MapOutputs.checkPng(output);
+            if (!folders) {
+                MapOutputs.checkPng(output);
+            }
             producer = new ElevationProfileProducer(widthPx, heightPx);
         } catch (IllegalArgumentException e) {
             err.println(cmd + e.getMessage());
             return 2;
+        }
+        if (folders) {
+            return CliFiles.forEachInto(input, output, ".png", err, "gpx2web profile", (file, target) -> {
+                GPX gpx = TrackFiles.read(file);
+                Png.write(producer.produce(gpx), target);
+                out.println(String.format(Locale.ROOT, "%s: %dx%d px -> %s", file, widthPx, heightPx, target));
+                return gpx.getPointCount();
+            });
         }
         GPX gpx;
         try {

@@ -152,29 +152,19 @@ final class VirtualizeCommand implements Callable<Integer> {
             err.println("gpx2web virtualize: " + Cli.message(e));
             return 2;
         }
-        List<Path> files = TrackFiles.expand(inputs);
-        boolean progress = files.size() > 1 || inputs.stream().anyMatch(Files::isDirectory);
         List<Map<String, Object>> rides = new ArrayList<>();
-        int failures = 0;
-        for (int f = 0; f < files.size(); f++) {
-            Path file = files.get(f);
-            if (progress) {
-                err.printf(Locale.ROOT, "virtualize [%d/%d] %s%n", f + 1, files.size(), file);
-                err.flush();
-            }
-            try {
-                rides.addAll(ride(file, settings, out));
-            } catch (IOException | RuntimeException e) {
-                failures++;
-                err.println("gpx2web virtualize: " + file + ": " + Cli.message(e));
-            }
-        }
+        // folders recursively, a progress bar on stderr for several files, errors per file
+        int code = CliFiles.forEach(inputs, err, "gpx2web virtualize", file -> {
+            long[] points = new long[1];
+            rides.addAll(ride(file, settings, out, points));
+            return points[0];
+        });
         if (json) {
             ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
             out.println(mapper.writeValueAsString(rides));
         }
         out.flush();
-        return failures == 0 ? 0 : 1;
+        return code;
     }
 
     /** Everything built from the options, once. */
@@ -246,7 +236,8 @@ final class VirtualizeCommand implements Callable<Integer> {
         }
     }
 
-    private List<Map<String, Object>> ride(Path file, Settings settings, PrintWriter out) throws IOException {
+    private List<Map<String, Object>> ride(Path file, Settings settings, PrintWriter out, long[] points)
+            throws IOException {
         GPX gpx = TrackFiles.read(file);
         int pathCount = gpx.getPaths().size();
         if (pathCount == 0 || gpx.getPaths().stream().allMatch(GPXPath::isEmpty)) {
@@ -263,6 +254,7 @@ final class VirtualizeCommand implements Callable<Integer> {
                 continue;
             }
             GPXPath ride = asTrack(path);
+            points[0] += ride.size();
             String name = pathCount == 1 ? base : base + "_" + (k + 1);
             Path gpxOut = dir.resolve(name + ".gpx");
             Path fitOut = dir.resolve(name + ".fit");

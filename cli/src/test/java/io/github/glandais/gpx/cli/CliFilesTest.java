@@ -156,4 +156,32 @@ class CliFilesTest {
         assertTrue(run.err().contains("3 files: 0 ok, 3 failed"), run.err());
         assertTrue(!Files.exists(out.resolve("a.gpx")));
     }
+
+    @Test
+    void profileOfAFolderGivesOnePngPerFile() throws IOException {
+        Path in = sampleTree();
+        Path out = dir.resolve("png");
+        CliRun run = CliRun.of("profile", in.toString(), out.toString());
+        assertEquals(1, run.exitCode(), run.err());
+        assertTrue(Files.size(out.resolve("a.png")) > 0);
+        assertTrue(Files.size(out.resolve("2024/b.png")) > 0);
+        assertFalse(Files.exists(out.resolve("2024/broken.png")));
+        assertTrue(run.err().contains("3 files: 2 ok, 1 failed"), run.err());
+    }
+
+    @Test
+    void convertAndVirtualizeShowProgressForFolders() throws IOException {
+        Path in = sampleTree();
+        CliRun convert = CliRun.of("convert", in.toString(), dir.resolve("fit").toString(), "--to", "fit");
+        assertEquals(1, convert.exitCode(), convert.err());
+        assertTrue(Files.exists(dir.resolve("fit/2024/b.fit")));
+        assertTrue(convert.err().contains("[1/3] ok ") && convert.err().contains("3 files: 2 ok, 1 failed"),
+                convert.err());
+        CliRun ride = CliRun.of("virtualize", in.toString(), "-o", dir.resolve("rides").toString(),
+                "--no-elevation-fix", "--no-hr", "--start", "2025-07-14T08:00:00Z");
+        assertEquals(1, ride.exitCode(), ride.err());
+        assertTrue(Files.exists(dir.resolve("rides/2024/b.fit")));
+        assertTrue(ride.err().contains("gpx2web virtualize: " + in.resolve("2024/broken.gpx")), ride.err());
+        assertTrue(ride.err().contains("3 files: 2 ok, 1 failed"), ride.err());
+    }
 }
