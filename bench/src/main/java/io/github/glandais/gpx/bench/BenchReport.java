@@ -67,7 +67,7 @@ public final class BenchReport {
             new Row("Climbs, 20 k-point path", Metric.MS, "ClimbBenchmark.climbs20k", null, null, "≤ 50 ms"),
             new Row("Smoothing 1 M points: kernel (150 m)", Metric.MS, "SmoothBenchmark.kernelEle150m", null, null,
                     "≤ 50 ms"),
-            new Row("Smoothing 1 M points: smoothEle (kernel + computeArrays)", Metric.MS,
+            new Row("Smoothing 1 M points: smoothEle (kernel + grades)", Metric.MS,
                     "SmoothBenchmark.smoothEle150m", null, null, ""),
             new Row("Smoothing 1 M points: smoothHr (10 s)", Metric.MS, "SmoothBenchmark.smoothHr", null, null, ""),
             new Row("Resampling BWR at 10 m", Metric.MS, "ResampleBenchmark.perDistance10m", null, null, "≤ 100 ms"),

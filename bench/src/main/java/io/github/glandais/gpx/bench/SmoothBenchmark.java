@@ -17,8 +17,8 @@ import org.openjdk.jmh.annotations.Warmup;
 
 /**
  * Triangular-kernel smoothing of 1 M points (target ≤ 50 ms): the elevation over distance with the
- * pipeline's 150 m half-width, through the path API (which then recomputes the derived columns,
- * distance and grade) and on bare arrays (the kernel alone); heart rate over time (10 s).
+ * pipeline's 150 m half-width, through the path API (which then updates the grades) and on bare
+ * arrays (the kernel alone); heart rate over time (10 s).
  *
  * <p>Smoothing in place an already smoothed profile costs the same (the kernel's work does not
  * depend on the values), so the path is not restored between calls.
@@ -45,7 +45,7 @@ public class SmoothBenchmark {
         ele = path.values(PropertyKeys.ele);
     }
 
-    /** {@code smoothEle(path, 150)}: kernel + computeArrays of 1 M points. */
+    /** {@code smoothEle(path, 150)}: kernel + grade update of 1 M points. */
     @Benchmark
     public GPXPath smoothEle150m() {
         smooth.smoothEle(path, 150.0);
