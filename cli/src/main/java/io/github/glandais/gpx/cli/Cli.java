@@ -1,9 +1,7 @@
 package io.github.glandais.gpx.cli;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.NoSuchFileException;
+import io.github.glandais.gpx.batch.BatchFailure;
+import java.nio.file.Path;
 
 /** Small helpers shared by the commands. */
 final class Cli {
@@ -17,19 +15,15 @@ final class Cli {
      * @return the text to print after the file name
      */
     static String message(Throwable e) {
-        Throwable t = e instanceof UncheckedIOException && e.getCause() != null ? e.getCause() : e;
-        if (t instanceof NoSuchFileException) {
-            return "no such file";
-        }
-        if (t instanceof AccessDeniedException) {
-            return "permission denied";
-        }
-        String m = t.getMessage();
-        if (m == null || m.isBlank()) {
-            m = t.getClass().getSimpleName();
-        } else if (!(t instanceof IOException) && !(t instanceof IllegalArgumentException)) {
-            m = t.getClass().getSimpleName() + ": " + m;
-        }
-        return m;
+        return BatchFailure.describe(e);
+    }
+
+    /**
+     * @param file the file the failure is about
+     * @param e the failure
+     * @return {@code "file: message"}, the file named once even when the message starts with it
+     */
+    static String failure(Path file, Throwable e) {
+        return BatchFailure.of(file, e).toString();
     }
 }

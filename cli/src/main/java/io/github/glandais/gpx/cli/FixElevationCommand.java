@@ -91,7 +91,7 @@ final class FixElevationCommand implements Callable<Integer> {
         try {
             gpx = TrackFiles.read(input);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + input + ": " + Cli.message(e));
+            err.println(cmd + Cli.failure(input, e));
             return 1;
         }
         GPXElevationFixer fixer = new GPXElevationFixer(config, options);
@@ -104,7 +104,7 @@ final class FixElevationCommand implements Callable<Integer> {
         try {
             new GPXFileWriter().write(gpx, output);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + output + ": " + Cli.message(e));
+            err.println(cmd + Cli.failure(output, e));
             return 1;
         }
         out.println(summary(gpx, fixer));

@@ -76,7 +76,7 @@ final class HrSimulateCommand implements Callable<Integer> {
                 out.printf(Locale.ROOT, "%s: %d points, heart rate simulated from %.0f bpm%n",
                         path.getName() == null ? "track" : path.getName(), path.size(), start);
             } catch (IllegalArgumentException e) {
-                err.println("gpx2web hr simulate: " + input + ": " + Cli.message(e));
+                err.println("gpx2web hr simulate: " + Cli.failure(input, e));
                 return 1;
             }
         }

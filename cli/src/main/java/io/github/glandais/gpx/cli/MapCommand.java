@@ -143,7 +143,7 @@ final class MapCommand implements Callable<Integer> {
         try {
             gpx = TrackFiles.read(input);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + input + ": " + Cli.message(e));
+            err.println(cmd + Cli.failure(input, e));
             return 1;
         }
         MapImage map;

@@ -28,7 +28,7 @@ final class MapOutputs {
         try {
             map.writePng(output);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + output + ": " + Cli.message(e));
+            err.println(cmd + Cli.failure(output, e));
             return 1;
         }
         for (FailedTile t : map.failedTiles()) {

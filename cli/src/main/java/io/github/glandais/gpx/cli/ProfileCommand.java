@@ -69,7 +69,7 @@ final class ProfileCommand implements Callable<Integer> {
         try {
             gpx = TrackFiles.read(input);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + input + ": " + Cli.message(e));
+            err.println(cmd + Cli.failure(input, e));
             return 1;
         }
         BufferedImage image;
@@ -82,7 +82,7 @@ final class ProfileCommand implements Callable<Integer> {
         try {
             Png.write(image, output);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + output + ": " + Cli.message(e));
+            err.println(cmd + Cli.failure(output, e));
             return 1;
         }
         out.println(String.format(Locale.ROOT, "%s: %dx%d px -> %s", input, widthPx, heightPx, output));

@@ -60,7 +60,7 @@ final class SimplifyCommand implements Callable<Integer> {
         try {
             gpx = TrackFiles.read(input);
         } catch (IOException | RuntimeException e) {
-            err.println("gpx2web simplify: " + input + ": " + Cli.message(e));
+            err.println("gpx2web simplify: " + Cli.failure(input, e));
             return 1;
         }
         long before = 0;
@@ -73,7 +73,7 @@ final class SimplifyCommand implements Callable<Integer> {
         try {
             new GPXFileWriter().write(gpx, output);
         } catch (IOException | RuntimeException e) {
-            err.println("gpx2web simplify: " + output + ": " + Cli.message(e));
+            err.println("gpx2web simplify: " + Cli.failure(output, e));
             return 1;
         }
         out.printf(Locale.ROOT, "%s: %d -> %d points (tolerance %s m) -> %s%n", input, before, after,

@@ -73,4 +73,25 @@ class InfoCommandTest {
         JsonNode files = new ObjectMapper().readTree(run.out());
         assertTrue(files.size() >= 20, "files described: " + files.size());
     }
+
+    @Test
+    void errorsNameTheFileOnce(@TempDir Path dir) throws IOException {
+        Path gpx = dir.resolve("broken.gpx");
+        Files.writeString(gpx, "<gpx version=\"1.1\">\n<trk><foo/></trk></gpx>", StandardCharsets.UTF_8);
+        Path fit = dir.resolve("broken.fit");
+        byte[] header = {14, 0x10, 0, 0, 100, 0, 0, 0, '.', 'F', 'I', 'T', 0, 0};
+        Files.write(fit, header);
+        CliRun run = CliRun.of("info", gpx.toString(), fit.toString());
+        assertEquals(1, run.exitCode());
+        for (String line : run.err().split("\n")) {
+            for (Path p : new Path[] {gpx, fit}) {
+                if (line.contains(p.getFileName().toString())) {
+                    assertEquals(line.indexOf(p.getFileName().toString()), line.lastIndexOf(p.getFileName().toString()),
+                            "named once: " + line);
+                }
+            }
+        }
+        assertTrue(run.err().contains("broken.gpx: line 2"), run.err());
+        assertTrue(run.err().contains("broken.fit: "), run.err());
+    }
 }

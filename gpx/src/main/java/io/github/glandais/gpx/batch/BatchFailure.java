@@ -35,27 +35,49 @@ public record BatchFailure(Path file, String message, String errorType) {
      * @return the failure
      */
     public static BatchFailure of(Path file, Throwable error) {
-        Throwable t = error instanceof java.io.UncheckedIOException && error.getCause() != null
-                ? error.getCause()
-                : error;
-        String message;
-        if (t != error && error.getMessage() != null && !error.getMessage().isBlank()
-                && !error.getMessage().equals(t.toString())) {
-            // an UncheckedIOException with its own message (e.g. naming the tile and URL that failed)
-            message = error.getMessage();
-        } else if (t instanceof java.nio.file.NoSuchFileException) {
-            message = "no such file";
-        } else if (t instanceof java.nio.file.AccessDeniedException) {
-            message = "permission denied";
-        } else {
-            message = t.getMessage();
-            if (message == null || message.isBlank()) {
-                message = t.getClass().getSimpleName();
-            } else if (!(t instanceof java.io.IOException) && !(t instanceof IllegalArgumentException)) {
-                message = t.getClass().getSimpleName() + ": " + message;
+        Throwable t = cause(error);
+        String message = describe(error);
+        // readers name their source first ("file: line 3, column 7: …"): do not say it twice
+        for (String prefix : new String[] {file + ": ", file.toAbsolutePath() + ": ", file.getFileName() + ": "}) {
+            if (message.startsWith(prefix) && message.length() > prefix.length()) {
+                message = message.substring(prefix.length());
+                break;
             }
         }
         return new BatchFailure(file, message, t.getClass().getSimpleName());
+    }
+
+    /**
+     * The one-line, user-facing text of a failure, never a stack trace (the rules of {@link #of}).
+     *
+     * @param error the failure
+     * @return its description
+     */
+    public static String describe(Throwable error) {
+        Throwable t = cause(error);
+        if (t != error && error.getMessage() != null && !error.getMessage().isBlank()
+                && !error.getMessage().equals(t.toString())) {
+            // an UncheckedIOException with its own message (e.g. naming the tile and URL that failed)
+            return error.getMessage();
+        }
+        if (t instanceof java.nio.file.NoSuchFileException) {
+            return "no such file";
+        }
+        if (t instanceof java.nio.file.AccessDeniedException) {
+            return "permission denied";
+        }
+        String message = t.getMessage();
+        if (message == null || message.isBlank()) {
+            return t.getClass().getSimpleName();
+        }
+        if (!(t instanceof java.io.IOException) && !(t instanceof IllegalArgumentException)) {
+            return t.getClass().getSimpleName() + ": " + message;
+        }
+        return message;
+    }
+
+    private static Throwable cause(Throwable error) {
+        return error instanceof java.io.UncheckedIOException && error.getCause() != null ? error.getCause() : error;
     }
 
     @Override
