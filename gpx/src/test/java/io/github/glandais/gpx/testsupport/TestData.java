@@ -60,13 +60,14 @@ public final class TestData {
     /**
      * @param relativeDir a folder inside the corpus
      * @param extension a file extension without the dot, matched case-insensitively
-     * @return the files under it (recursively), sorted; empty when the corpus is absent
+     * @return the files under it (recursively), sorted; skips the calling test (or the whole
+     *     parameterized test, from a {@code @MethodSource}) when the corpus or the folder is absent
      */
     public static List<Path> files(String relativeDir, String extension) {
         Optional<Path> root = root();
-        if (root.isEmpty() || !Files.isDirectory(root.get().resolve(relativeDir))) {
-            return List.of();
-        }
+        assumeTrue(root.isPresent(), "corpus ../shared/testdata not found: corpus test skipped");
+        assumeTrue(Files.isDirectory(root.get().resolve(relativeDir)),
+                "corpus folder " + relativeDir + " not found: test skipped");
         String suffix = "." + extension.toLowerCase(java.util.Locale.ROOT);
         try (Stream<Path> s = Files.walk(root.get().resolve(relativeDir))) {
             return s.filter(Files::isRegularFile)

@@ -70,7 +70,8 @@ class GPXFileReaderCorpusTest {
 
     @Test
     void jpxIssue49StrictFailsLenientReadsOneWaypointAnd26Points() throws IOException {
-        GPXParseException e = assertThrows(GPXParseException.class, () -> read("gpx/edge/jpx_ISSUE-49_invalid.gpx"));
+        Path file = TestData.file("gpx/edge/jpx_ISSUE-49_invalid.gpx");
+        GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader().read(file));
         assertTrue(e.getReason().contains("unexpected element <foo>"), e.getMessage());
         assertTrue(e.getLine() > 0 && e.getColumn() > 0);
         GPX gpx = readLenient("gpx/edge/jpx_ISSUE-49_invalid.gpx");
@@ -264,7 +265,8 @@ class GPXFileReaderCorpusTest {
     @Test
     void gpxStudioPowerExtensionWithUndeclaredPrefix() throws IOException {
         // the file never declares its gpxpx prefix: not namespace-well-formed XML
-        GPXParseException e = assertThrows(GPXParseException.class, () -> read("gpx/extensions/gpxstudio_with_power_2.gpx"));
+        Path file = TestData.file("gpx/extensions/gpxstudio_with_power_2.gpx");
+        GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader().read(file));
         assertTrue(e.getReason().contains("gpxpx"), e.getMessage());
         GPXReadResult r = GPXFileReader.lenient().readDetailed(TestData.file("gpx/extensions/gpxstudio_with_power_2.gpx"));
         GPXPath p = r.gpx().getPaths().get(0);

@@ -53,7 +53,9 @@ class VirtualizeFolderExampleTest {
         try (Stream<Path> s = Files.list(Path.of("../samples"))) {
             samples = s.filter(p -> p.toString().endsWith(".gpx")).sorted().toList().stream();
         }
-        return Stream.concat(samples, TestData.files("gpx/climbs", "gpx").stream());
+        // the bundled sample always; the corpus climbs when ../shared/testdata is there
+        List<Path> climbs = TestData.root().isPresent() ? TestData.files("gpx/climbs", "gpx") : List.of();
+        return Stream.concat(samples, climbs.stream());
     }
 
     @ParameterizedTest(name = "{0}")
