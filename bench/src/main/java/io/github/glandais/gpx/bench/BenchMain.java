@@ -14,7 +14,10 @@ public final class BenchMain {
 
     /** Benchmarks that read the BWR file of the shared corpus (JMH include/exclude regexps). */
     static final List<String> CORPUS_BENCHMARKS = List.of(
-            "GpxReadBenchmark", "GpxWriteBenchmark", "DouglasPeuckerBenchmark\\.bwr", "ResampleBenchmark",
+            "GpxReadBenchmark",
+            "GpxWriteBenchmark",
+            "DouglasPeuckerBenchmark\\.bwr",
+            "ResampleBenchmark",
             "FitBenchmark");
 
     /** Benchmarks that generate WebP tiles with cwebp. */
@@ -36,8 +39,8 @@ public final class BenchMain {
             excluded.addAll(CORPUS_BENCHMARKS);
         }
         if (!BenchData.hasCwebp()) {
-            System.err.println("gpx2web bench: cwebp not found on the PATH (apt-get install webp):"
-                    + " skipping " + WEBP_BENCHMARKS);
+            System.err.println("gpx2web bench: cwebp not found on the PATH (apt-get install webp):" + " skipping "
+                    + WEBP_BENCHMARKS);
             excluded.addAll(WEBP_BENCHMARKS);
         }
         List<String> all = new ArrayList<>(Arrays.asList(args));

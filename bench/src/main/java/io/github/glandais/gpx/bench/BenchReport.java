@@ -49,52 +49,146 @@ public final class BenchReport {
     private record Row(String work, Metric metric, String ours, String peer, String peerName, String target) {}
 
     private static final List<Row> ROWS = List.of(
-            new Row("Read BWR GPX (10.8 MB, 32 k points), 1 thread", Metric.MB_S, "GpxReadBenchmark.ours",
-                    "GpxReadBenchmark.jpx", "jpx 3.2.1", "≥ 100 MB/s"),
-            new Row("Read BWR GPX: against a bare JDK StAX scan (the ceiling)", Metric.MB_S, "GpxReadBenchmark.ours",
-                    "GpxReadBenchmark.staxScanJdk", "StAX scan, no work", ""),
-            new Row("Write BWR GPX", Metric.MB_S, "GpxWriteBenchmark.ours", "GpxWriteBenchmark.jpx", "jpx 3.2.1",
+            new Row(
+                    "Read BWR GPX (10.8 MB, 32 k points), 1 thread",
+                    Metric.MB_S,
+                    "GpxReadBenchmark.ours",
+                    "GpxReadBenchmark.jpx",
+                    "jpx 3.2.1",
+                    "≥ 100 MB/s"),
+            new Row(
+                    "Read BWR GPX: against a bare JDK StAX scan (the ceiling)",
+                    Metric.MB_S,
+                    "GpxReadBenchmark.ours",
+                    "GpxReadBenchmark.staxScanJdk",
+                    "StAX scan, no work",
+                    ""),
+            new Row(
+                    "Write BWR GPX",
+                    Metric.MB_S,
+                    "GpxWriteBenchmark.ours",
+                    "GpxWriteBenchmark.jpx",
+                    "jpx 3.2.1",
                     "≥ 50 MB/s"),
-            new Row("Douglas-Peucker BWR 32 k points, 2-D, 3 m", Metric.MS, "DouglasPeuckerBenchmark.bwrOurs2d",
-                    "DouglasPeuckerBenchmark.bwrJts", "JTS 1.20.0", ""),
-            new Row("Douglas-Peucker BWR 32 k points, 3-D ECEF (library default)", Metric.MS,
-                    "DouglasPeuckerBenchmark.bwrOurs3d", "DouglasPeuckerBenchmark.bwrJts", "JTS 1.20.0 (2-D)", ""),
-            new Row("Douglas-Peucker 1 M points, 2-D, 3 m", Metric.MS, "DouglasPeuckerBenchmark.synth1mOurs2d",
-                    "DouglasPeuckerBenchmark.synth1mJts", "JTS 1.20.0", "≤ 300 ms"),
-            new Row("Douglas-Peucker 1 M points, 3-D ECEF (library default)", Metric.MS,
-                    "DouglasPeuckerBenchmark.synth1mOurs3d", "DouglasPeuckerBenchmark.synth1mJts", "JTS 1.20.0 (2-D)",
+            new Row(
+                    "Douglas-Peucker BWR 32 k points, 2-D, 3 m",
+                    Metric.MS,
+                    "DouglasPeuckerBenchmark.bwrOurs2d",
+                    "DouglasPeuckerBenchmark.bwrJts",
+                    "JTS 1.20.0",
+                    ""),
+            new Row(
+                    "Douglas-Peucker BWR 32 k points, 3-D ECEF (library default)",
+                    Metric.MS,
+                    "DouglasPeuckerBenchmark.bwrOurs3d",
+                    "DouglasPeuckerBenchmark.bwrJts",
+                    "JTS 1.20.0 (2-D)",
+                    ""),
+            new Row(
+                    "Douglas-Peucker 1 M points, 2-D, 3 m",
+                    Metric.MS,
+                    "DouglasPeuckerBenchmark.synth1mOurs2d",
+                    "DouglasPeuckerBenchmark.synth1mJts",
+                    "JTS 1.20.0",
+                    "≤ 300 ms"),
+            new Row(
+                    "Douglas-Peucker 1 M points, 3-D ECEF (library default)",
+                    Metric.MS,
+                    "DouglasPeuckerBenchmark.synth1mOurs3d",
+                    "DouglasPeuckerBenchmark.synth1mJts",
+                    "JTS 1.20.0 (2-D)",
                     "≤ 300 ms"),
             new Row("Climbs, 20 k-point path", Metric.MS, "ClimbBenchmark.climbs20k", null, null, "≤ 50 ms"),
-            new Row("Smoothing 1 M points: kernel (150 m)", Metric.MS, "SmoothBenchmark.kernelEle150m", null, null,
+            new Row(
+                    "Smoothing 1 M points: kernel (150 m)",
+                    Metric.MS,
+                    "SmoothBenchmark.kernelEle150m",
+                    null,
+                    null,
                     "≤ 50 ms"),
-            new Row("Smoothing 1 M points: smoothEle (kernel + grades)", Metric.MS,
-                    "SmoothBenchmark.smoothEle150m", null, null, ""),
+            new Row(
+                    "Smoothing 1 M points: smoothEle (kernel + grades)",
+                    Metric.MS,
+                    "SmoothBenchmark.smoothEle150m",
+                    null,
+                    null,
+                    ""),
             new Row("Smoothing 1 M points: smoothHr (10 s)", Metric.MS, "SmoothBenchmark.smoothHr", null, null, ""),
             new Row("Resampling BWR at 10 m", Metric.MS, "ResampleBenchmark.perDistance10m", null, null, "≤ 100 ms"),
             new Row("Resampling BWR per second", Metric.MS, "ResampleBenchmark.perSecond", null, null, ""),
-            new Row("Elevation lookups, cached tiles, along a track", Metric.MPOINTS_S, "ElevationBenchmark.alongTrack",
-                    null, null, "≥ 10 M/s"),
-            new Row("Elevation lookups, cached tiles, random points", Metric.MPOINTS_S, "ElevationBenchmark.random",
-                    null, null, ""),
-            new Row("Decode a 512² lossless WebP tile (ImageIO, TwelveMonkeys)", Metric.MS,
-                    "WebpDecodeBenchmark.imageIoRead", null, null, "≤ 20 ms"),
-            new Row("Load a tile from the disk cache (decode + Terrarium)", Metric.MS, "WebpDecodeBenchmark.tileSource",
-                    null, null, ""),
-            new Row("Read BWR FIT (1.5 MB)", Metric.MB_S, "FitBenchmark.readOurs", "FitBenchmark.decodeGarminSdk",
-                    "Garmin SDK decode (floor)", ""),
+            new Row(
+                    "Elevation lookups, cached tiles, along a track",
+                    Metric.MPOINTS_S,
+                    "ElevationBenchmark.alongTrack",
+                    null,
+                    null,
+                    "≥ 10 M/s"),
+            new Row(
+                    "Elevation lookups, cached tiles, random points",
+                    Metric.MPOINTS_S,
+                    "ElevationBenchmark.random",
+                    null,
+                    null,
+                    ""),
+            new Row(
+                    "Decode a 512² lossless WebP tile (ImageIO, TwelveMonkeys)",
+                    Metric.MS,
+                    "WebpDecodeBenchmark.imageIoRead",
+                    null,
+                    null,
+                    "≤ 20 ms"),
+            new Row(
+                    "Load a tile from the disk cache (decode + Terrarium)",
+                    Metric.MS,
+                    "WebpDecodeBenchmark.tileSource",
+                    null,
+                    null,
+                    ""),
+            new Row(
+                    "Read BWR FIT (1.5 MB)",
+                    Metric.MB_S,
+                    "FitBenchmark.readOurs",
+                    "FitBenchmark.decodeGarminSdk",
+                    "Garmin SDK decode (floor)",
+                    ""),
             new Row("Write BWR FIT activity", Metric.MS_FROM_THRPT, "FitBenchmark.writeActivity", null, null, ""),
             new Row("Write BWR FIT course", Metric.MS_FROM_THRPT, "FitBenchmark.writeCourse", null, null, ""),
             new Row("Heart-rate simulation, 10 h ride", Metric.MS, "HrBenchmark.simulate10h", null, null, "≤ 50 ms"),
-            new Row("Virtual ride alone, 100 km", Metric.MPOINTS_S, "VirtualBenchmark.simulation100km", null, null,
+            new Row(
+                    "Virtual ride alone, 100 km",
+                    Metric.MPOINTS_S,
+                    "VirtualBenchmark.simulation100km",
+                    null,
+                    null,
                     "≥ 1 M points/s"),
-            new Row("Whole pipeline, 100 km route, tiles cached", Metric.MS, "PipelineBenchmark.pipeline100km", null,
-                    null, "≤ 200 ms"),
-            new Row("Heap of a loaded 1 M-point path (GPX read)", Metric.BYTES_PER_POINT, "MemoryBenchmark.loadedOurs",
-                    null, null, "≤ 200 B/point"),
-            new Row("Heap of a loaded 100 k-point path (GPX read)", Metric.BYTES_PER_POINT,
-                    "MemoryBenchmark.loadedOurs100k", "MemoryBenchmark.loadedJpx100k", "jpx 3.2.1", ""),
-            new Row("Heap of a built 1 M-point path, 8 recorded columns", Metric.BYTES_PER_POINT,
-                    "MemoryBenchmark.builtOurs", null, null, "≤ 200 B/point"));
+            new Row(
+                    "Whole pipeline, 100 km route, tiles cached",
+                    Metric.MS,
+                    "PipelineBenchmark.pipeline100km",
+                    null,
+                    null,
+                    "≤ 200 ms"),
+            new Row(
+                    "Heap of a loaded 1 M-point path (GPX read)",
+                    Metric.BYTES_PER_POINT,
+                    "MemoryBenchmark.loadedOurs",
+                    null,
+                    null,
+                    "≤ 200 B/point"),
+            new Row(
+                    "Heap of a loaded 100 k-point path (GPX read)",
+                    Metric.BYTES_PER_POINT,
+                    "MemoryBenchmark.loadedOurs100k",
+                    "MemoryBenchmark.loadedJpx100k",
+                    "jpx 3.2.1",
+                    ""),
+            new Row(
+                    "Heap of a built 1 M-point path, 8 recorded columns",
+                    Metric.BYTES_PER_POINT,
+                    "MemoryBenchmark.builtOurs",
+                    null,
+                    null,
+                    "≤ 200 B/point"));
 
     /**
      * @param args the JMH JSON result files (later files override earlier ones for the same
@@ -116,9 +210,15 @@ public final class BenchReport {
         }
         StringBuilder out = new StringBuilder();
         if (any != null) {
-            out.append(String.format(Locale.ROOT, "JVM: %s %s (%s), JMH %s; %d processors: %s%n%n",
-                    any.path("vmName").asText(), any.path("vmVersion").asText(), any.path("jdkVersion").asText(),
-                    any.path("jmhVersion").asText(), Runtime.getRuntime().availableProcessors(), cpuModel()));
+            out.append(String.format(
+                    Locale.ROOT,
+                    "JVM: %s %s (%s), JMH %s; %d processors: %s%n%n",
+                    any.path("vmName").asText(),
+                    any.path("vmVersion").asText(),
+                    any.path("jdkVersion").asText(),
+                    any.path("jmhVersion").asText(),
+                    Runtime.getRuntime().availableProcessors(),
+                    cpuModel()));
         }
         out.append("| work | ours | peer | ours vs peer | target |\n|---|---|---|---|---|\n");
         for (Row row : ROWS) {
@@ -128,29 +228,56 @@ public final class BenchReport {
             }
             Double peer = row.peer() == null ? null : value(results.get(row.peer()), row.metric());
             String ratio = "";
-            if (peer != null && peer > 0 && ours > 0 && (row.peerName().contains("scan") || row.peerName().contains("floor"))) {
+            if (peer != null
+                    && peer > 0
+                    && ours > 0
+                    && (row.peerName().contains("scan") || row.peerName().contains("floor"))) {
                 // a ceiling, not a competitor: how close ours comes to it
                 ratio = String.format(Locale.ROOT, "ours at %.0f %% of it", 100 * ours / peer);
             } else if (peer != null && peer > 0 && ours > 0) {
                 double r = row.metric().higherIsBetter ? ours / peer : peer / ours;
-                ratio = String.format(Locale.ROOT, "%.2f× %s", r,
+                ratio = String.format(
+                        Locale.ROOT,
+                        "%.2f× %s",
+                        r,
                         row.metric() == Metric.BYTES_PER_POINT ? "smaller" : (r >= 1 ? "faster" : "(slower)"));
             }
-            out.append("| ").append(row.work()).append(" | ").append(format(ours, row.metric())).append(" | ")
+            out.append("| ")
+                    .append(row.work())
+                    .append(" | ")
+                    .append(format(ours, row.metric()))
+                    .append(" | ")
                     .append(peer == null ? "" : format(peer, row.metric()) + " (" + row.peerName() + ")")
-                    .append(" | ").append(ratio).append(" | ").append(row.target()).append(" |\n");
+                    .append(" | ")
+                    .append(ratio)
+                    .append(" | ")
+                    .append(row.target())
+                    .append(" |\n");
         }
         out.append("\n| benchmark | mode | score | error | unit | counters |\n|---|---|---|---|---|---|\n");
         for (Map.Entry<String, JsonNode> e : results.entrySet()) {
             JsonNode pm = e.getValue().get("primaryMetric");
             List<String> counters = new ArrayList<>();
             JsonNode secondary = e.getValue().path("secondaryMetrics");
-            secondary.fieldNames().forEachRemaining(name -> counters.add(String.format(Locale.ROOT, "%s %s %s",
-                    name, sig(secondary.get(name).get("score").asDouble()), secondary.get(name).get("scoreUnit").asText())));
-            out.append(String.format(Locale.ROOT, "| %s | %s | %s | %s | %s | %s |%n", e.getKey(),
-                    e.getValue().get("mode").asText(), sig(pm.get("score").asDouble()),
-                    pm.get("scoreError").isNumber() ? "± " + sig(pm.get("scoreError").asDouble()) : "",
-                    pm.get("scoreUnit").asText(), String.join("; ", counters)));
+            secondary
+                    .fieldNames()
+                    .forEachRemaining(name -> counters.add(String.format(
+                            Locale.ROOT,
+                            "%s %s %s",
+                            name,
+                            sig(secondary.get(name).get("score").asDouble()),
+                            secondary.get(name).get("scoreUnit").asText())));
+            out.append(String.format(
+                    Locale.ROOT,
+                    "| %s | %s | %s | %s | %s | %s |%n",
+                    e.getKey(),
+                    e.getValue().get("mode").asText(),
+                    sig(pm.get("score").asDouble()),
+                    pm.get("scoreError").isNumber()
+                            ? "± " + sig(pm.get("scoreError").asDouble())
+                            : "",
+                    pm.get("scoreUnit").asText(),
+                    String.join("; ", counters)));
         }
         System.out.print(out);
     }
@@ -172,7 +299,9 @@ public final class BenchReport {
             case MPOINTS_S:
                 return (sec.has("points") ? sec.get("points").get("score").asDouble() : score) / 1e6;
             case BYTES_PER_POINT:
-                return sec.has("bytesPerPoint") ? sec.get("bytesPerPoint").get("score").asDouble() : null;
+                return sec.has("bytesPerPoint")
+                        ? sec.get("bytesPerPoint").get("score").asDouble()
+                        : null;
             default:
                 throw new AssertionError(m);
         }

@@ -128,12 +128,12 @@ final class BenchTiles {
         try {
             Files.createDirectories(file.getParent());
             Path png = Files.createTempFile("gpx2web-bench-tile", ".png");
-            Path part = file.resolveSibling("." + file.getFileName() + "." + ProcessHandle.current().pid() + ".part");
+            Path part = file.resolveSibling(
+                    "." + file.getFileName() + "." + ProcessHandle.current().pid() + ".part");
             try {
                 ImageIO.write(image(x, y), "png", png.toFile());
                 Process p = new ProcessBuilder(
-                                "cwebp", "-quiet", "-lossless", "-exact", png.toString(), "-o",
-                                part.toString())
+                                "cwebp", "-quiet", "-lossless", "-exact", png.toString(), "-o", part.toString())
                         .redirectErrorStream(true)
                         .redirectOutput(ProcessBuilder.Redirect.DISCARD)
                         .start();
@@ -141,7 +141,10 @@ final class BenchTiles {
                     throw new IOException("cwebp failed for tile " + x + "/" + y);
                 }
                 // atomic: a run interrupted here leaves no half tile in the shared cache
-                Files.move(part, file, java.nio.file.StandardCopyOption.ATOMIC_MOVE,
+                Files.move(
+                        part,
+                        file,
+                        java.nio.file.StandardCopyOption.ATOMIC_MOVE,
                         java.nio.file.StandardCopyOption.REPLACE_EXISTING);
             } finally {
                 Files.deleteIfExists(png);

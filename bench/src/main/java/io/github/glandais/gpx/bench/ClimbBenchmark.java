@@ -37,8 +37,12 @@ public class ClimbBenchmark {
     public void setup() {
         path = BenchData.syntheticRide(20_000, 10.0);
         new SmoothService().smoothEle(path, 150.0);
-        System.out.printf(java.util.Locale.ROOT, "%n%d points, %.0f km: %d climbs%n", path.size(),
-                path.getTotalDistanceM() / 1000, detector.getClimbs(path).size());
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "%n%d points, %.0f km: %d climbs%n",
+                path.size(),
+                path.getTotalDistanceM() / 1000,
+                detector.getClimbs(path).size());
     }
 
     @Benchmark

@@ -76,8 +76,12 @@ public class DouglasPeuckerBenchmark {
     }
 
     private static void report(String name, GPXPath path, double[] x, double[] y, LineString line) {
-        System.out.printf(java.util.Locale.ROOT, "%n%s: %d points; kept: ours 3-D %d, ours 2-D %d, JTS %d%n", name,
-                path.size(), count(GPXFilter.douglasPeucker(path, TOLERANCE_M)),
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "%n%s: %d points; kept: ours 3-D %d, ours 2-D %d, JTS %d%n",
+                name,
+                path.size(),
+                count(GPXFilter.douglasPeucker(path, TOLERANCE_M)),
                 count(DouglasPeucker.simplify(x, y, TOLERANCE_M)),
                 DouglasPeuckerSimplifier.simplify(line, TOLERANCE_M).getNumPoints());
     }

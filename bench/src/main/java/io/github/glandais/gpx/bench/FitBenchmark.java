@@ -43,8 +43,12 @@ public class FitBenchmark {
     public void setup() throws IOException {
         fit = BenchData.bytes(BenchData.bwrFit());
         path = reader.read(new ByteArrayInputStream(fit), "bwr.fit").getPaths().get(0);
-        System.out.printf(java.util.Locale.ROOT, "%nBWR FIT: %d bytes, %d points; written activity %d bytes%n",
-                fit.length, path.size(), writer.toBytes(path, FitFileType.ACTIVITY).length);
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "%nBWR FIT: %d bytes, %d points; written activity %d bytes%n",
+                fit.length,
+                path.size(),
+                writer.toBytes(path, FitFileType.ACTIVITY).length);
     }
 
     @Benchmark

@@ -47,7 +47,9 @@ import org.openjdk.jol.info.GraphLayout;
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
 @Warmup(iterations = 0)
 @Measurement(iterations = 1)
-@Fork(value = 1, jvmArgsAppend = {"-Xmx8g", "-Djdk.attach.allowAttachSelf=true"})
+@Fork(
+        value = 1,
+        jvmArgsAppend = {"-Xmx8g", "-Djdk.attach.allowAttachSelf=true"})
 public class MemoryBenchmark {
 
     /** 1 M points. */
@@ -94,7 +96,8 @@ public class MemoryBenchmark {
         }
         path.computeArrays();
         try {
-            Path part = file.resolveSibling(file.getFileName() + "." + ProcessHandle.current().pid() + ".part");
+            Path part = file.resolveSibling(
+                    file.getFileName() + "." + ProcessHandle.current().pid() + ".part");
             new GPXFileWriter().write(new GPX(points + " points", List.of(path), List.of()), part);
             Files.move(part, file, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
         } catch (IOException e) {
@@ -151,8 +154,10 @@ public class MemoryBenchmark {
     @Benchmark
     public long loadedJpx100k(File100k f, Footprint footprint) throws IOException {
         io.jenetics.jpx.GPX gpx = io.jenetics.jpx.GPX.Reader.DEFAULT.read(f.file);
-        long points = gpx.tracks().flatMap(io.jenetics.jpx.Track::segments)
-                .mapToLong(s -> s.getPoints().size()).sum();
+        long points = gpx.tracks()
+                .flatMap(io.jenetics.jpx.Track::segments)
+                .mapToLong(s -> s.getPoints().size())
+                .sum();
         return footprint.set(gpx, points);
     }
 

@@ -68,8 +68,13 @@ public class PipelineBenchmark {
         GPX once = new GPX(null, List.of(route.copy()), List.of());
         enhancer.virtualize(once, START, Course::getDefault, false);
         GPXPath ride = once.getPaths().get(0);
-        System.out.printf(java.util.Locale.ROOT, "%n100 km route: %d points, %d tiles; ride %d points, %.0f s%n",
-                route.size(), tiles, ride.size(), ride.get(PropertyKeys.elapsed, ride.size() - 1));
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "%n100 km route: %d points, %d tiles; ride %d points, %.0f s%n",
+                route.size(),
+                tiles,
+                ride.size(),
+                ride.get(PropertyKeys.elapsed, ride.size() - 1));
     }
 
     @Setup(Level.Invocation)

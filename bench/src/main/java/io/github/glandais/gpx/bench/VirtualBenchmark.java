@@ -49,9 +49,12 @@ public class VirtualBenchmark {
         new MaxSpeedComputer().computeMaxSpeeds(Course.getDefault(prepared, START));
         Course c = Course.getDefault(prepared.copy(), START);
         service.virtualizeTrack(c);
-        System.out.printf(java.util.Locale.ROOT, "%n100 km route: %d points in, %d points out, %d s ridden%n",
-                prepared.size(), c.getPath().size(), c.getPath().getEndTime().orElseThrow().getEpochSecond()
-                        - START.getEpochSecond());
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "%n100 km route: %d points in, %d points out, %d s ridden%n",
+                prepared.size(),
+                c.getPath().size(),
+                c.getPath().getEndTime().orElseThrow().getEpochSecond() - START.getEpochSecond());
     }
 
     @Setup(Level.Invocation)

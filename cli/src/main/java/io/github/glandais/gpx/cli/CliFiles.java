@@ -167,14 +167,21 @@ final class CliFiles {
                 failed.add(failure);
                 if (many) {
                     listener.onProgress(new BatchProgress(
-                            BatchProgress.Stage.FAILED, file, done, failed.size(), files.size(), since(start), failure));
+                            BatchProgress.Stage.FAILED,
+                            file,
+                            done,
+                            failed.size(),
+                            files.size(),
+                            since(start),
+                            failure));
                 } else {
                     err.println(command + ": " + file + ": " + failure.message());
                 }
             }
         }
         if (many) {
-            bar.finish(new BatchSummary(files.size(), ok.size(), failed.size(), 0, points, since(start), false, ok, failed));
+            bar.finish(new BatchSummary(
+                    files.size(), ok.size(), failed.size(), 0, points, since(start), false, ok, failed));
         }
         err.flush();
         return failed.isEmpty() ? OK : FAILED;
@@ -210,11 +217,14 @@ final class CliFiles {
             List<Path> inputs, Path outputDir, BatchOperation operation, int threads, PrintWriter err, String command) {
         boolean many = isMany(inputs);
         ProgressBar bar = ProgressBar.forStderr(err, command);
-        BatchProgressListener listener = many ? bar : p -> {
-            if (p.stage() == BatchProgress.Stage.FAILED) {
-                err.println(command + ": " + p.file() + ": " + p.failure().message());
-            }
-        };
+        BatchProgressListener listener = many
+                ? bar
+                : p -> {
+                    if (p.stage() == BatchProgress.Stage.FAILED) {
+                        err.println(
+                                command + ": " + p.file() + ": " + p.failure().message());
+                    }
+                };
         try {
             BatchSummary summary = new BatchRunner(threads, listener).run(inputs, outputDir, operation);
             if (many) {

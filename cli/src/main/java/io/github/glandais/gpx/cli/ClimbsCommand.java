@@ -166,18 +166,38 @@ final class ClimbsCommand implements Callable<Integer> {
                 out.printf(Locale.ROOT, "  %s \"%s\": no elevation, no climb detected%n", type, p.get("name"));
                 continue;
             }
-            out.printf(Locale.ROOT, "  %s \"%s\": %d climb%s%n", type, p.get("name"), climbs.size(),
+            out.printf(
+                    Locale.ROOT,
+                    "  %s \"%s\": %d climb%s%n",
+                    type,
+                    p.get("name"),
+                    climbs.size(),
                     climbs.size() == 1 ? "" : "s");
             int k = 1;
             for (Climb c : climbs) {
-                out.printf(Locale.ROOT,
+                out.printf(
+                        Locale.ROOT,
                         "    %d. km %.2f -> %.2f: %.2f km, %.0f m -> %.0f m, +%.0f m at %.1f %% (climbing grade %.1f %%),"
                                 + " category %s, FIETS %.2f%n",
-                        k++, c.startDistM() / 1000, c.endDistM() / 1000, c.lengthM() / 1000, c.startEleM(), c.endEleM(),
-                        c.netGainM(), c.gradePct(), c.climbingGradePct(), c.category().label(), c.fietsIndex());
+                        k++,
+                        c.startDistM() / 1000,
+                        c.endDistM() / 1000,
+                        c.lengthM() / 1000,
+                        c.startEleM(),
+                        c.endEleM(),
+                        c.netGainM(),
+                        c.gradePct(),
+                        c.climbingGradePct(),
+                        c.category().label(),
+                        c.fietsIndex());
                 for (ClimbPart part : c.parts()) {
-                    out.printf(Locale.ROOT, "         part km %.2f -> %.2f: %.2f km at %.1f %% (%+.0f m)%n",
-                            part.startDistM() / 1000, part.endDistM() / 1000, part.lengthM() / 1000, part.gradePct(),
+                    out.printf(
+                            Locale.ROOT,
+                            "         part km %.2f -> %.2f: %.2f km at %.1f %% (%+.0f m)%n",
+                            part.startDistM() / 1000,
+                            part.endDistM() / 1000,
+                            part.lengthM() / 1000,
+                            part.gradePct(),
                             part.gainM());
                 }
             }

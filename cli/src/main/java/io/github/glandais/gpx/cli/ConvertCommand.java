@@ -58,20 +58,31 @@ final class ConvertCommand implements Callable<Integer> {
     @Parameters(index = "1", paramLabel = "OUT", description = "the file (or folder) to write")
     private Path output;
 
-    @Option(names = "--to", paramLabel = "FORMAT", description = "output format when IN is a folder: ${COMPLETION-CANDIDATES}")
+    @Option(
+            names = "--to",
+            paramLabel = "FORMAT",
+            description = "output format when IN is a folder: ${COMPLETION-CANDIDATES}")
     private Format to;
 
-    @Option(names = "--fit-type", paramLabel = "TYPE",
-            description = "FIT file type: ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}: activity when the path is"
-                    + " timed, course otherwise)")
+    @Option(
+            names = "--fit-type",
+            paramLabel = "TYPE",
+            description =
+                    "FIT file type: ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}: activity when the path is"
+                            + " timed, course otherwise)")
     private FitType fitType = FitType.auto;
 
-    @Option(names = "--strava-power",
-            description = "GPX: write power as the bare <power> element Strava reads (outside the GPX schema) instead of"
-                    + " Garmin's PowerExtension PowerInWatts")
+    @Option(
+            names = "--strava-power",
+            description =
+                    "GPX: write power as the bare <power> element Strava reads (outside the GPX schema) instead of"
+                            + " Garmin's PowerExtension PowerInWatts")
     private boolean stravaPower;
 
-    @Option(names = "--csv-separator", paramLabel = "CHAR", description = "CSV separator: ',' or ';' (default: ${DEFAULT-VALUE})")
+    @Option(
+            names = "--csv-separator",
+            paramLabel = "CHAR",
+            description = "CSV separator: ',' or ';' (default: ${DEFAULT-VALUE})")
     private char csvSeparator = ',';
 
     @Override
@@ -102,7 +113,11 @@ final class ConvertCommand implements Callable<Integer> {
             }
             GPX gpx = TrackFiles.read(file);
             List<Path> written = write(gpx, target);
-            out.printf(Locale.ROOT, "%s -> %s%n", file, String.join(", ", written.stream().map(Path::toString).toList()));
+            out.printf(
+                    Locale.ROOT,
+                    "%s -> %s%n",
+                    file,
+                    String.join(", ", written.stream().map(Path::toString).toList()));
             return gpx.getPointCount();
         });
         out.flush();
@@ -117,8 +132,9 @@ final class ConvertCommand implements Callable<Integer> {
         Format format = formatOf(target);
         List<Path> written = new ArrayList<>();
         switch (format) {
-            case gpx -> new GPXFileWriter(stravaPower ? PowerEncoding.STRAVA_POWER : PowerEncoding.GARMIN_POWER_EXTENSION)
-                    .write(gpx, target);
+            case gpx ->
+                new GPXFileWriter(stravaPower ? PowerEncoding.STRAVA_POWER : PowerEncoding.GARMIN_POWER_EXTENSION)
+                        .write(gpx, target);
             case json -> new PathJsonWriter().write(gpx, target);
             case csv -> new PathCsvWriter(csvSeparator).write(gpx, target);
             case fit -> {
@@ -128,7 +144,8 @@ final class ConvertCommand implements Callable<Integer> {
                 FitFileWriter writer = new FitFileWriter();
                 for (int i = 0; i < gpx.getPaths().size(); i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    Path file = i == 0 ? target
+                    Path file = i == 0
+                            ? target
                             : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit");
                     writer.write(path, file, fitTypeFor(path));
                     written.add(file);
@@ -145,9 +162,10 @@ final class ConvertCommand implements Callable<Integer> {
         return switch (fitType) {
             case course -> FitFileType.COURSE;
             case activity -> FitFileType.ACTIVITY;
-            case auto -> path.count(PropertyKeys.time) == path.size() && !path.isEmpty()
-                    ? FitFileType.ACTIVITY
-                    : FitFileType.COURSE;
+            case auto ->
+                path.count(PropertyKeys.time) == path.size() && !path.isEmpty()
+                        ? FitFileType.ACTIVITY
+                        : FitFileType.COURSE;
         };
     }
 

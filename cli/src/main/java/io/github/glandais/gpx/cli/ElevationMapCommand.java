@@ -36,7 +36,9 @@ final class ElevationMapCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.png",
+    @Parameters(
+            index = "1",
+            paramLabel = "OUT.png",
             description = "the PNG file to write; with a folder IN (or an existing folder OUT): the output folder,"
                     + " one <name>.png per file")
     private Path output;

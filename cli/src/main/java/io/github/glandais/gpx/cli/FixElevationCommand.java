@@ -69,7 +69,8 @@ final class FixElevationCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         String cmd = "gpx2web fix-elevation: ";
         boolean folders = Files.isDirectory(input) || Files.isDirectory(output);
-        if (!folders && !output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
+        if (!folders
+                && !output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
             err.println(cmd + output + ": the output must be a .gpx file");
             return 2;
         }
@@ -84,8 +85,8 @@ final class FixElevationCommand implements Callable<Integer> {
         }
         if (folders) {
             GPXElevationFixer shared = new GPXElevationFixer(config, options);
-            return CliFiles.convert(List.of(input), output, BatchOperations.fixElevation(shared), err,
-                    "gpx2web fix-elevation");
+            return CliFiles.convert(
+                    List.of(input), output, BatchOperations.fixElevation(shared), err, "gpx2web fix-elevation");
         }
         GPX gpx;
         try {
@@ -128,7 +129,9 @@ final class FixElevationCommand implements Callable<Integer> {
                 ascent += SmoothService.sumOfDeltas(p.values(PropertyKeys.ele)).ascentM();
             }
         }
-        String range = Double.isNaN(min) ? "no point" : String.format(Locale.ROOT, "elevation %.1f .. %.1f m, ascent %.0f m", min, max, ascent);
+        String range = Double.isNaN(min)
+                ? "no point"
+                : String.format(Locale.ROOT, "elevation %.1f .. %.1f m, ascent %.0f m", min, max, ascent);
         return String.format(
                 Locale.ROOT,
                 "%s: %d path%s, %d points, %s, %d tile%s downloaded -> %s",

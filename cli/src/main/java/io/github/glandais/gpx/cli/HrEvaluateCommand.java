@@ -70,7 +70,9 @@ final class HrEvaluateCommand implements Callable<Integer> {
             Map<String, Object> doc = new LinkedHashMap<>();
             doc.put("model", model == null ? "shipped:" + m.name() : model.toString());
             doc.putAll(toJson(summary));
-            out.println(new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(doc));
+            out.println(new ObjectMapper()
+                    .enable(SerializationFeature.INDENT_OUTPUT)
+                    .writeValueAsString(doc));
         } else {
             out.println("model " + (model == null ? "shipped " + m.name() : model + " (" + m.name() + ")"));
             out.print(HRTraining.table(summary));

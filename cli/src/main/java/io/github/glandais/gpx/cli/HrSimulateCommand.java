@@ -32,7 +32,9 @@ final class HrSimulateCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "IN", description = "GPX or FIT ride with time and power, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.gpx",
+    @Parameters(
+            index = "1",
+            paramLabel = "OUT.gpx",
             description = "GPX file to write; with a folder IN (or an existing folder OUT): the output folder, one"
                     + " <name>.gpx per ride")
     private Path output;
@@ -73,8 +75,12 @@ final class HrSimulateCommand implements Callable<Integer> {
             try {
                 double start = startHrBpm != null ? startHrBpm : HRSimulator.startHr(path);
                 simulator.simulateHeartRate(path, start);
-                out.printf(Locale.ROOT, "%s: %d points, heart rate simulated from %.0f bpm%n",
-                        path.getName() == null ? "track" : path.getName(), path.size(), start);
+                out.printf(
+                        Locale.ROOT,
+                        "%s: %d points, heart rate simulated from %.0f bpm%n",
+                        path.getName() == null ? "track" : path.getName(),
+                        path.size(),
+                        start);
             } catch (IllegalArgumentException e) {
                 err.println("gpx2web hr simulate: " + Cli.failure(input, e));
                 return 1;

@@ -39,10 +39,17 @@ final class HrTrainCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT rides, or folders")
     private List<Path> inputs;
 
-    @Option(names = {"-o", "--output"}, required = true, paramLabel = "MODEL", description = "model file to write")
+    @Option(
+            names = {"-o", "--output"},
+            required = true,
+            paramLabel = "MODEL",
+            description = "model file to write")
     private Path output;
 
-    @Option(names = "--variant", paramLabel = "NAME", defaultValue = "ols-power-history",
+    @Option(
+            names = "--variant",
+            paramLabel = "NAME",
+            defaultValue = "ols-power-history",
             description = "model variant: ols-power-history (default, shipped), ols-spec (the specification's"
                     + " features), ols-first-order")
     private String variant;
@@ -79,20 +86,33 @@ final class HrTrainCommand implements Callable<Integer> {
             if (report.randomForest() != null) {
                 doc.put("randomForestCrossValidation", HrEvaluateCommand.toJson(report.randomForest()));
             }
-            out.println(new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(doc));
+            out.println(new ObjectMapper()
+                    .enable(SerializationFeature.INDENT_OUTPUT)
+                    .writeValueAsString(doc));
         } else {
-            out.printf(Locale.ROOT, "%s: %d samples of %d rides%n", model.name(), model.training().samples(),
+            out.printf(
+                    Locale.ROOT,
+                    "%s: %d samples of %d rides%n",
+                    model.name(),
+                    model.training().samples(),
                     model.training().rides().size());
             out.printf(Locale.ROOT, "  hr = %.4f", model.intercept());
             double[] c = model.coefficients();
             for (int k = 0; k < c.length; k++) {
-                out.printf(Locale.ROOT, " %+.6f·%s", c[k], model.features().get(k).name());
+                out.printf(
+                        Locale.ROOT, " %+.6f·%s", c[k], model.features().get(k).name());
             }
             out.println();
             for (Map.Entry<String, ErrorMetrics> e : model.metrics().entrySet()) {
                 ErrorMetrics m = e.getValue();
-                out.printf(Locale.ROOT, "  %-28s MAE %6.2f  RMSE %6.2f  bias %+6.2f bpm (%d samples)%n", e.getKey(),
-                        m.maeBpm(), m.rmseBpm(), m.biasBpm(), m.samples());
+                out.printf(
+                        Locale.ROOT,
+                        "  %-28s MAE %6.2f  RMSE %6.2f  bias %+6.2f bpm (%d samples)%n",
+                        e.getKey(),
+                        m.maeBpm(),
+                        m.rmseBpm(),
+                        m.biasBpm(),
+                        m.samples());
             }
             if (report.crossValidation() != null) {
                 out.println("leave-one-ride-out cross-validation of " + model.name() + ":");

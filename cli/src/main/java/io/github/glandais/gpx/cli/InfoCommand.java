@@ -88,7 +88,9 @@ final class InfoCommand implements Callable<Integer> {
         Instant end = path.getEndTime().orElse(null);
         p.put("start", start == null ? null : start.toString());
         p.put("end", end == null ? null : end.toString());
-        p.put("durationS", start == null ? null : round1(Duration.between(start, end).toMillis() / 1000.0));
+        p.put(
+                "durationS",
+                start == null ? null : round1(Duration.between(start, end).toMillis() / 1000.0));
         Map<String, Object> has = new LinkedHashMap<>();
         has.put("hr", path.has(PropertyKeys.heartRate));
         has.put("cadence", path.has(PropertyKeys.cadence));

@@ -41,7 +41,9 @@ final class MapCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
     private Path input;
 
-    @Parameters(index = "1", paramLabel = "OUT.png",
+    @Parameters(
+            index = "1",
+            paramLabel = "OUT.png",
             description = "the PNG file to write; with a folder IN (or an existing folder OUT): the output folder,"
                     + " one <name>.png per file")
     private Path output;
@@ -79,7 +81,8 @@ final class MapCommand implements Callable<Integer> {
     @Option(
             names = "--attribution",
             paramLabel = "TEXT",
-            description = "credit drawn on the map (default: \"" + TileServerConfig.OSM_ATTRIBUTION + "\"; \"\" for none)")
+            description =
+                    "credit drawn on the map (default: \"" + TileServerConfig.OSM_ATTRIBUTION + "\"; \"\" for none)")
     private String attribution;
 
     @Option(names = "--color", paramLabel = "#RRGGBB", description = "track colour (default: #DC143C)")

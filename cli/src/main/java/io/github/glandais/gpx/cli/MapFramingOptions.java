@@ -37,7 +37,8 @@ final class MapFramingOptions {
     @Option(
             names = "--margin",
             paramLabel = "PX",
-            description = "space between the track and the image edge, pixels (default: " + Framing.DEFAULT_MARGIN_PX + ")")
+            description =
+                    "space between the track and the image edge, pixels (default: " + Framing.DEFAULT_MARGIN_PX + ")")
     Integer marginPx;
 
     /**

@@ -34,9 +34,15 @@ final class MapOutputs {
         for (FailedTile t : map.failedTiles()) {
             err.println(cmd + "warning: tile " + t + " (drawn as background)");
         }
-        out.println(String.format(Locale.ROOT, "%s: zoom %d, %dx%d px%s -> %s", input, map.frame().zoom(),
-                map.frame().widthPx(), map.frame().heightPx(),
-                map.isComplete() ? "" : ", " + map.failedTiles().size() + " tile(s) missing", output));
+        out.println(String.format(
+                Locale.ROOT,
+                "%s: zoom %d, %dx%d px%s -> %s",
+                input,
+                map.frame().zoom(),
+                map.frame().widthPx(),
+                map.frame().heightPx(),
+                map.isComplete() ? "" : ", " + map.failedTiles().size() + " tile(s) missing",
+                output));
         out.flush();
         return 0;
     }

@@ -66,7 +66,9 @@ final class ProgressBar implements BatchProgressListener {
             draw(p);
         } else if (p.stage() == BatchProgress.Stage.SUCCEEDED) {
             String eta = p.filesDone() < p.filesTotal()
-                    ? p.estimatedRemaining().map(d -> " (ETA " + format(d) + ")").orElse("")
+                    ? p.estimatedRemaining()
+                            .map(d -> " (ETA " + format(d) + ")")
+                            .orElse("")
                     : "";
             err.println(counter(p) + " ok " + p.file() + eta);
         }
@@ -95,7 +97,8 @@ final class ProgressBar implements BatchProgressListener {
         line.append("#".repeat(filled)).append(" ".repeat(BAR_WIDTH - filled)).append("] ");
         line.append(p.filesDone()).append('/').append(p.filesTotal());
         line.append(String.format(Locale.ROOT, " %3d%%", 100L * p.filesDone() / total));
-        line.append("  ETA ").append(p.estimatedRemaining().map(ProgressBar::format).orElse("--:--"));
+        line.append("  ETA ")
+                .append(p.estimatedRemaining().map(ProgressBar::format).orElse("--:--"));
         line.append("  ").append(p.file());
         String s = line.length() > width ? line.substring(0, width) : line.toString();
         StringBuilder out = new StringBuilder("\r").append(s);

@@ -50,10 +50,12 @@ final class SimplifyCommand implements Callable<Integer> {
             return 2;
         }
         if (Files.isDirectory(input) || Files.isDirectory(output)) {
-            return CliFiles.convert(List.of(input), output, BatchOperations.simplify(toleranceM), err, "gpx2web simplify");
+            return CliFiles.convert(
+                    List.of(input), output, BatchOperations.simplify(toleranceM), err, "gpx2web simplify");
         }
         if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
-            err.println("gpx2web simplify: " + output + ": the output must be a .gpx file (use convert for other formats)");
+            err.println(
+                    "gpx2web simplify: " + output + ": the output must be a .gpx file (use convert for other formats)");
             return 2;
         }
         GPX gpx;
@@ -76,8 +78,14 @@ final class SimplifyCommand implements Callable<Integer> {
             err.println("gpx2web simplify: " + Cli.failure(output, e));
             return 1;
         }
-        out.printf(Locale.ROOT, "%s: %d -> %d points (tolerance %s m) -> %s%n", input, before, after,
-                Double.toString(toleranceM), output);
+        out.printf(
+                Locale.ROOT,
+                "%s: %d -> %d points (tolerance %s m) -> %s%n",
+                input,
+                before,
+                after,
+                Double.toString(toleranceM),
+                output);
         out.flush();
         return 0;
     }

@@ -77,13 +77,23 @@ final class VirtualizeCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "IN", description = "GPX or FIT files, or folders (read recursively)")
     private List<Path> inputs;
 
-    @Option(names = {"-o", "--output"}, required = true, paramLabel = "DIR", description = "output folder (created)")
+    @Option(
+            names = {"-o", "--output"},
+            required = true,
+            paramLabel = "DIR",
+            description = "output folder (created)")
     private Path outputDir;
 
-    @Option(names = "--power", paramLabel = "W", description = "optimal power at the pedals, W (default: ${DEFAULT-VALUE})")
+    @Option(
+            names = "--power",
+            paramLabel = "W",
+            description = "optimal power at the pedals, W (default: ${DEFAULT-VALUE})")
     private double powerW = Constants.DEFAULT_CYCLIST_POWER_W;
 
-    @Option(names = "--mass", paramLabel = "KG", description = "total mass, rider and bike, kg (default: ${DEFAULT-VALUE})")
+    @Option(
+            names = "--mass",
+            paramLabel = "KG",
+            description = "total mass, rider and bike, kg (default: ${DEFAULT-VALUE})")
     private double massKg = Constants.DEFAULT_CYCLIST_MASS_KG;
 
     @Option(names = "--cd", description = "drag coefficient (default: ${DEFAULT-VALUE})")
@@ -98,38 +108,61 @@ final class VirtualizeCommand implements Callable<Integer> {
     @Option(names = "--efficiency", description = "drivetrain efficiency, (0, 1] (default: ${DEFAULT-VALUE})")
     private double efficiency = Constants.DEFAULT_DRIVETRAIN_EFFICIENCY;
 
-    @Option(names = "--max-brake-g", paramLabel = "G", description = "maximum braking deceleration, g (default: ${DEFAULT-VALUE})")
+    @Option(
+            names = "--max-brake-g",
+            paramLabel = "G",
+            description = "maximum braking deceleration, g (default: ${DEFAULT-VALUE})")
     private double maxBrakeG = Constants.DEFAULT_MAX_BRAKE_G;
 
-    @Option(names = "--max-lean-deg", paramLabel = "DEG", description = "maximum lean angle in corners, degrees (default: ${DEFAULT-VALUE})")
+    @Option(
+            names = "--max-lean-deg",
+            paramLabel = "DEG",
+            description = "maximum lean angle in corners, degrees (default: ${DEFAULT-VALUE})")
     private double maxLeanDeg = Constants.DEFAULT_MAX_LEAN_ANGLE_DEG;
 
-    @Option(names = "--max-speed-kmh", paramLabel = "KMH", description = "maximum speed, km/h (default: ${DEFAULT-VALUE})")
+    @Option(
+            names = "--max-speed-kmh",
+            paramLabel = "KMH",
+            description = "maximum speed, km/h (default: ${DEFAULT-VALUE})")
     private double maxSpeedKmh = Constants.DEFAULT_MAX_SPEED_KMH;
 
-    @Option(names = "--wheel-radius", paramLabel = "M", description = "wheel radius, m (default: ${DEFAULT-VALUE}, the specification's value)")
+    @Option(
+            names = "--wheel-radius",
+            paramLabel = "M",
+            description = "wheel radius, m (default: ${DEFAULT-VALUE}, the specification's value)")
     private double wheelRadiusM = Constants.DEFAULT_WHEEL_RADIUS;
 
     @Option(names = "--wind-speed", paramLabel = "MS", description = "wind speed, m/s (default: 0)")
     private double windSpeedMs;
 
-    @Option(names = "--wind-direction", paramLabel = "DEG", description = "where the wind comes from, degrees clockwise from north (default: 0)")
+    @Option(
+            names = "--wind-direction",
+            paramLabel = "DEG",
+            description = "where the wind comes from, degrees clockwise from north (default: 0)")
     private double windDirectionDeg;
 
-    @Option(names = "--start", paramLabel = "ISO-8601", description = "start of the first path: 2025-07-14T08:00:00Z, an offset date-time, a"
-            + " local date-time (UTC) or a date (08:00 UTC); default: today 08:00 UTC")
+    @Option(
+            names = "--start",
+            paramLabel = "ISO-8601",
+            description = "start of the first path: 2025-07-14T08:00:00Z, an offset date-time, a"
+                    + " local date-time (UTC) or a date (08:00 UTC); default: today 08:00 UTC")
     private String start;
 
     @Option(names = "--no-elevation-fix", description = "keep the file's elevations (still smoothed over 150 m)")
     private boolean noElevationFix;
 
-    @Option(names = "--power-from-data", description = "ride with the file's recorded power instead of the constant power")
+    @Option(
+            names = "--power-from-data",
+            description = "ride with the file's recorded power instead of the constant power")
     private boolean powerFromData;
 
     @Option(names = "--no-hr", description = "do not simulate heart rate")
     private boolean noHr;
 
-    @Option(names = "--hr-model", paramLabel = "MODEL", description = "heart-rate model file (JSON, from `hr train`) instead of the shipped one")
+    @Option(
+            names = "--hr-model",
+            paramLabel = "MODEL",
+            description = "heart-rate model file (JSON, from `hr train`) instead of the shipped one")
     private Path hrModel;
 
     @Option(names = "--simplify", description = "simplify the ride with Douglas-Peucker (3 m)")
@@ -172,7 +205,8 @@ final class VirtualizeCommand implements Callable<Integer> {
 
     private Settings settings() throws IOException {
         Cyclist cyclist = new Cyclist(massKg, powerW, maxBrakeG, cd, areaM2, maxLeanDeg, maxSpeedKmh);
-        Bike bike = new Bike(crr, Constants.DEFAULT_INERTIA_FRONT, Constants.DEFAULT_INERTIA_REAR, wheelRadiusM, efficiency);
+        Bike bike = new Bike(
+                crr, Constants.DEFAULT_INERTIA_FRONT, Constants.DEFAULT_INERTIA_REAR, wheelRadiusM, efficiency);
         PowerProvider power = powerFromData ? new PowerProviderFromData() : new PowerProviderConstant();
         if (!(Double.isFinite(windDirectionDeg))) {
             throw new IllegalArgumentException("--wind-direction must be finite, got " + windDirectionDeg);
@@ -204,7 +238,8 @@ final class VirtualizeCommand implements Callable<Integer> {
             try {
                 simulator = HRSimulator.withDefaultModel();
             } catch (IllegalStateException e) {
-                throw new IllegalStateException("no heart-rate model (" + e.getMessage() + "); use --no-hr or --hr-model", e);
+                throw new IllegalStateException(
+                        "no heart-rate model (" + e.getMessage() + "); use --no-hr or --hr-model", e);
             }
         }
         return simulator::simulateHeartRate;
@@ -258,7 +293,8 @@ final class VirtualizeCommand implements Callable<Integer> {
             String name = pathCount == 1 ? base : base + "_" + (k + 1);
             Path gpxOut = dir.resolve(name + ".gpx");
             Path fitOut = dir.resolve(name + ".fit");
-            GPX doc = new GPX(gpx.getName() == null ? ride.getName() : gpx.getName(), List.of(ride), gpx.getWaypoints());
+            GPX doc =
+                    new GPX(gpx.getName() == null ? ride.getName() : gpx.getName(), List.of(ride), gpx.getWaypoints());
             new GPXFileWriter().write(doc, gpxOut);
             new FitFileWriter().writeActivity(ride, fitOut);
             RideSummary s = RideSummary.of(ride);
@@ -276,10 +312,18 @@ final class VirtualizeCommand implements Callable<Integer> {
             r.put("avgHrBpm", round(s.avgHrBpm(), 1));
             rides.add(r);
             if (!json) {
-                out.printf(Locale.ROOT, "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s%n", gpxOut, s.distanceM() / 1000,
-                        hms(s.totalTimeS()), s.avgSpeedMs() * 3.6, s.maxSpeedMs() * 3.6,
+                out.printf(
+                        Locale.ROOT,
+                        "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s%n",
+                        gpxOut,
+                        s.distanceM() / 1000,
+                        hms(s.totalTimeS()),
+                        s.avgSpeedMs() * 3.6,
+                        s.maxSpeedMs() * 3.6,
                         Double.isNaN(s.avgPowerW()) ? "no power" : String.format(Locale.ROOT, "%.0f W", s.avgPowerW()),
-                        Double.isNaN(s.avgHrBpm()) ? "no heart rate" : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm()));
+                        Double.isNaN(s.avgHrBpm())
+                                ? "no heart rate"
+                                : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm()));
             }
         }
         return rides;

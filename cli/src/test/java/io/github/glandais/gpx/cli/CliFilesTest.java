@@ -91,10 +91,16 @@ class CliFilesTest {
     void missingInputIsReportedByName() {
         StringWriter err = new StringWriter();
         Path missing = dir.resolve("missing.gpx");
-        int code = CliFiles.convert(List.of(missing), dir.resolve("out"), (i, o) -> {
-            Files.readString(i);
-            return 0;
-        }, 1, new PrintWriter(err), "gpx2web t");
+        int code = CliFiles.convert(
+                List.of(missing),
+                dir.resolve("out"),
+                (i, o) -> {
+                    Files.readString(i);
+                    return 0;
+                },
+                1,
+                new PrintWriter(err),
+                "gpx2web t");
         assertEquals(CliFiles.FAILED, code);
         assertEquals("gpx2web t: " + missing + ": no such file", err.toString().trim());
     }
@@ -138,7 +144,8 @@ class CliFilesTest {
         Path in = sampleTree();
         CliRun run = CliRun.of("climbs", "--json", in.toString());
         assertEquals(1, run.exitCode(), run.err());
-        com.fasterxml.jackson.databind.JsonNode docs = new com.fasterxml.jackson.databind.ObjectMapper().readTree(run.out());
+        com.fasterxml.jackson.databind.JsonNode docs =
+                new com.fasterxml.jackson.databind.ObjectMapper().readTree(run.out());
         assertEquals(2, docs.size());
         assertTrue(docs.get(0).get("file").asText().endsWith("b.gpx"), run.out()); // sorted: 2024/b.gpx first
         assertTrue(docs.get(0).get("paths").get(0).get("climbs").size() >= 1, run.out());
@@ -150,9 +157,12 @@ class CliFilesTest {
         Path in = sampleTree();
         Path out = dir.resolve("out");
         Path cache = Files.createDirectories(dir.resolve("cache"));
-        CliRun run = CliRun.of("fix-elevation", in.toString(), out.toString(), "--offline", "--cache", cache.toString());
+        CliRun run =
+                CliRun.of("fix-elevation", in.toString(), out.toString(), "--offline", "--cache", cache.toString());
         assertEquals(1, run.exitCode(), run.err());
-        assertTrue(run.err().contains("gpx2web fix-elevation: " + in.resolve("a.gpx") + ": Mapterhorn tile 12/"), run.err());
+        assertTrue(
+                run.err().contains("gpx2web fix-elevation: " + in.resolve("a.gpx") + ": Mapterhorn tile 12/"),
+                run.err());
         assertTrue(run.err().contains("3 files: 0 ok, 3 failed"), run.err());
         assertTrue(!Files.exists(out.resolve("a.gpx")));
     }
@@ -175,10 +185,18 @@ class CliFilesTest {
         CliRun convert = CliRun.of("convert", in.toString(), dir.resolve("fit").toString(), "--to", "fit");
         assertEquals(1, convert.exitCode(), convert.err());
         assertTrue(Files.exists(dir.resolve("fit/2024/b.fit")));
-        assertTrue(convert.err().contains("[1/3] ok ") && convert.err().contains("3 files: 2 ok, 1 failed"),
+        assertTrue(
+                convert.err().contains("[1/3] ok ") && convert.err().contains("3 files: 2 ok, 1 failed"),
                 convert.err());
-        CliRun ride = CliRun.of("virtualize", in.toString(), "-o", dir.resolve("rides").toString(),
-                "--no-elevation-fix", "--no-hr", "--start", "2025-07-14T08:00:00Z");
+        CliRun ride = CliRun.of(
+                "virtualize",
+                in.toString(),
+                "-o",
+                dir.resolve("rides").toString(),
+                "--no-elevation-fix",
+                "--no-hr",
+                "--start",
+                "2025-07-14T08:00:00Z");
         assertEquals(1, ride.exitCode(), ride.err());
         assertTrue(Files.exists(dir.resolve("rides/2024/b.fit")));
         assertTrue(ride.err().contains("gpx2web virtualize: " + in.resolve("2024/broken.gpx")), ride.err());

@@ -48,14 +48,16 @@ class ClimbsCommandTest {
         assertTrue(run.out().contains("category "), run.out());
         assertTrue(run.out().contains("FIETS "), run.out());
         assertTrue(run.out().contains(" part km "), run.out());
-        assertFalse(run.out().contains(","+ "0 km"), "numbers use Locale.ROOT: " + run.out());
+        assertFalse(run.out().contains("," + "0 km"), "numbers use Locale.ROOT: " + run.out());
     }
 
     @Test
     void pathsWithoutElevationAreReported(@TempDir Path dir) throws IOException {
         Path flat = dir.resolve("noele.gpx");
-        Files.writeString(flat, "<gpx version=\"1.1\" creator=\"t\" xmlns=\"http://www.topografix.com/GPX/1/1\"><trk>"
-                + "<name>n</name><trkseg><trkpt lat=\"45\" lon=\"6\"/><trkpt lat=\"45.01\" lon=\"6\"/></trkseg></trk></gpx>",
+        Files.writeString(
+                flat,
+                "<gpx version=\"1.1\" creator=\"t\" xmlns=\"http://www.topografix.com/GPX/1/1\"><trk>"
+                        + "<name>n</name><trkseg><trkpt lat=\"45\" lon=\"6\"/><trkpt lat=\"45.01\" lon=\"6\"/></trkseg></trk></gpx>",
                 StandardCharsets.UTF_8);
         CliRun run = CliRun.of("climbs", flat.toString());
         assertEquals(0, run.exitCode(), run.err());

@@ -69,12 +69,17 @@ class ConvertCommandTest {
         Path garmin = dir.resolve("garmin.gpx");
         Path strava = dir.resolve("strava.gpx");
         assertEquals(0, CliRun.of("convert", ride.toString(), garmin.toString()).exitCode());
-        assertEquals(0, CliRun.of("convert", "--strava-power", ride.toString(), strava.toString()).exitCode());
+        assertEquals(
+                0,
+                CliRun.of("convert", "--strava-power", ride.toString(), strava.toString())
+                        .exitCode());
         assertTrue(Files.readString(garmin).contains("PowerInWatts>"));
         assertTrue(Files.readString(strava).contains("<power>"));
         GPX a = TrackFiles.read(garmin);
         GPX b = TrackFiles.read(strava);
-        assertEquals(a.getPaths().get(0).count(PropertyKeys.power), b.getPaths().get(0).count(PropertyKeys.power));
+        assertEquals(
+                a.getPaths().get(0).count(PropertyKeys.power),
+                b.getPaths().get(0).count(PropertyKeys.power));
     }
 
     @Test
@@ -84,8 +89,12 @@ class ConvertCommandTest {
         Files.copy(InfoCommandTest.SAMPLE, in.resolve("one.gpx"));
         Files.copy(InfoCommandTest.SAMPLE, in.resolve("nested/two.gpx"));
         Files.writeString(in.resolve("broken.gpx"), "<gpx><trk>", StandardCharsets.UTF_8);
-        assertEquals(2, CliRun.of("convert", in.toString(), dir.resolve("out").toString()).exitCode());
-        CliRun run = CliRun.of("convert", "--to", "fit", in.toString(), dir.resolve("out").toString());
+        assertEquals(
+                2,
+                CliRun.of("convert", in.toString(), dir.resolve("out").toString())
+                        .exitCode());
+        CliRun run = CliRun.of(
+                "convert", "--to", "fit", in.toString(), dir.resolve("out").toString());
         assertEquals(1, run.exitCode(), "the broken file fails the run");
         assertTrue(run.err().contains("broken.gpx"), run.err());
         assertTrue(Files.exists(dir.resolve("out/one.fit")));
@@ -94,7 +103,10 @@ class ConvertCommandTest {
 
     @Test
     void unknownExtensionIsAUsageError(@TempDir Path dir) {
-        CliRun run = CliRun.of("convert", InfoCommandTest.SAMPLE.toString(), dir.resolve("x.kml").toString());
+        CliRun run = CliRun.of(
+                "convert",
+                InfoCommandTest.SAMPLE.toString(),
+                dir.resolve("x.kml").toString());
         assertEquals(2, run.exitCode());
         assertTrue(run.err().contains("unknown output extension"), run.err());
     }

@@ -36,8 +36,17 @@ class ElevationMapCommandTest {
     void drawsTheTerrainAndKeepsItsTilesInTheSharedCache() throws IOException {
         Path gpx = MapCommandsFixtures.climbGpx(dir);
         Path png = dir.resolve("ele.png");
-        String[] args = {"elevation-map", gpx.toString(), png.toString(), "--tiles",
-            server.url("/terrain/{z}/{x}/{y}.webp"), "--cache", dir.resolve("cache").toString(), "--max-size", "500"};
+        String[] args = {
+            "elevation-map",
+            gpx.toString(),
+            png.toString(),
+            "--tiles",
+            server.url("/terrain/{z}/{x}/{y}.webp"),
+            "--cache",
+            dir.resolve("cache").toString(),
+            "--max-size",
+            "500"
+        };
         CliRun r = CliRun.of(args);
         assertEquals(0, r.exitCode(), r.err());
         BufferedImage img = ImageIO.read(png.toFile());
@@ -56,16 +65,28 @@ class ElevationMapCommandTest {
     void failingTerrainTilesAreReported() throws IOException {
         server.setDefaultFault(LocalTileServer.Fault.status(500));
         Path png = dir.resolve("ele.png");
-        CliRun r = CliRun.of("elevation-map", MapCommandsFixtures.climbGpx(dir).toString(), png.toString(), "--tiles",
-                server.url("/terrain/{z}/{x}/{y}.webp"), "--cache", dir.resolve("cache").toString());
+        CliRun r = CliRun.of(
+                "elevation-map",
+                MapCommandsFixtures.climbGpx(dir).toString(),
+                png.toString(),
+                "--tiles",
+                server.url("/terrain/{z}/{x}/{y}.webp"),
+                "--cache",
+                dir.resolve("cache").toString());
         assertEquals(0, r.exitCode(), r.err());
         assertTrue(r.err().contains("warning: tile"), r.err());
     }
 
     @Test
     void anEmptyTrackIsAClearError() throws IOException {
-        CliRun r = CliRun.of("elevation-map", MapCommandsFixtures.emptyGpx(dir).toString(),
-                dir.resolve("e.png").toString(), "--tiles", server.url("/t/{z}/{x}/{y}.webp"), "--cache", dir.toString());
+        CliRun r = CliRun.of(
+                "elevation-map",
+                MapCommandsFixtures.emptyGpx(dir).toString(),
+                dir.resolve("e.png").toString(),
+                "--tiles",
+                server.url("/t/{z}/{x}/{y}.webp"),
+                "--cache",
+                dir.toString());
         assertEquals(1, r.exitCode());
         assertTrue(r.err().contains("no point"), r.err());
     }

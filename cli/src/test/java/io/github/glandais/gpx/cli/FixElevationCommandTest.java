@@ -63,7 +63,10 @@ class FixElevationCommandTest {
                 + "<wpt lat=\"" + fmt(lat(J0 + 40.5)) + "\" lon=\"" + fmt(lon(I0 + 30.5)) + "\"><name>w</name></wpt>"
                 + "<trk><name>t</name><trkseg>\n");
         for (double[] p : pixels) {
-            sb.append("<trkpt lat=\"").append(fmt(lat(p[1]))).append("\" lon=\"").append(fmt(lon(p[0])))
+            sb.append("<trkpt lat=\"")
+                    .append(fmt(lat(p[1])))
+                    .append("\" lon=\"")
+                    .append(fmt(lon(p[0])))
                     .append("\"><ele>100</ele></trkpt>\n");
         }
         sb.append("</trkseg></trk></gpx>\n");
@@ -93,8 +96,15 @@ class FixElevationCommandTest {
     void fixesEveryPointWithoutSmoothing() throws IOException {
         Path in = gpx("in.gpx", line(I0 + 100, J0 + 100, I0 + 900, J0 + 800, 200));
         Path out = dir.resolve("out.gpx");
-        CliRun run = CliRun.of("fix-elevation", in.toString(), out.toString(), "--tiles", tiles(Surface.PLANE),
-                "--cache", dir.resolve("cache").toString(), "--no-smooth");
+        CliRun run = CliRun.of(
+                "fix-elevation",
+                in.toString(),
+                out.toString(),
+                "--tiles",
+                tiles(Surface.PLANE),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--no-smooth");
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.out().contains("200 points") && run.out().contains("3 tiles downloaded"), run.out());
         GPX gpx = new GPXFileReader().read(out);
@@ -118,16 +128,42 @@ class FixElevationCommandTest {
         Path cache = dir.resolve("cache");
         Path online = dir.resolve("online.gpx");
         Path raw = dir.resolve("raw.gpx");
-        assertEquals(0, CliRun.of("fix-elevation", in.toString(), online.toString(), "--tiles", tiles(Surface.RIDGE),
-                "--cache", cache.toString()).exitCode());
-        assertEquals(0, CliRun.of("fix-elevation", in.toString(), raw.toString(), "--tiles", tiles(Surface.RIDGE),
-                "--cache", cache.toString(), "--no-smooth").exitCode());
+        assertEquals(
+                0,
+                CliRun.of(
+                                "fix-elevation",
+                                in.toString(),
+                                online.toString(),
+                                "--tiles",
+                                tiles(Surface.RIDGE),
+                                "--cache",
+                                cache.toString())
+                        .exitCode());
+        assertEquals(
+                0,
+                CliRun.of(
+                                "fix-elevation",
+                                in.toString(),
+                                raw.toString(),
+                                "--tiles",
+                                tiles(Surface.RIDGE),
+                                "--cache",
+                                cache.toString(),
+                                "--no-smooth")
+                        .exitCode());
         int requests = server.totalRequests();
         assertEquals(2, requests, "two ridge tiles, downloaded once");
         server.close();
         Path offline = dir.resolve("offline.gpx");
-        CliRun run = CliRun.of("fix-elevation", in.toString(), offline.toString(), "--tiles", tiles(Surface.RIDGE),
-                "--cache", cache.toString(), "--offline");
+        CliRun run = CliRun.of(
+                "fix-elevation",
+                in.toString(),
+                offline.toString(),
+                "--tiles",
+                tiles(Surface.RIDGE),
+                "--cache",
+                cache.toString(),
+                "--offline");
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.out().contains("0 tiles downloaded"), run.out());
         assertEquals(Files.readString(online), Files.readString(offline));
@@ -140,8 +176,17 @@ class FixElevationCommandTest {
     void densifies() throws IOException {
         Path in = gpx("in.gpx", new double[][] {{I0 + 362, J0 + 250}, {I0 + 662, J0 + 250}});
         Path out = dir.resolve("out.gpx");
-        CliRun run = CliRun.of("fix-elevation", in.toString(), out.toString(), "--tiles", tiles(Surface.RIDGE),
-                "--cache", dir.resolve("cache").toString(), "--no-smooth", "--densify", "10");
+        CliRun run = CliRun.of(
+                "fix-elevation",
+                in.toString(),
+                out.toString(),
+                "--tiles",
+                tiles(Surface.RIDGE),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--no-smooth",
+                "--densify",
+                "10");
         assertEquals(0, run.exitCode(), run.err());
         GPXPath p = new GPXFileReader().read(out).getPaths().get(0);
         assertTrue(p.size() > 300, "points " + p.size());
@@ -152,10 +197,19 @@ class FixElevationCommandTest {
     void aMissingTileIsAClearErrorAndNothingIsWritten() throws IOException {
         Path in = gpx("in.gpx", line(I0 - 300, J0 + 100, I0 + 100, J0 + 100, 20));
         Path out = dir.resolve("out.gpx");
-        CliRun run = CliRun.of("fix-elevation", in.toString(), out.toString(), "--tiles", tiles(Surface.PLANE),
-                "--cache", dir.resolve("cache").toString());
+        CliRun run = CliRun.of(
+                "fix-elevation",
+                in.toString(),
+                out.toString(),
+                "--tiles",
+                tiles(Surface.PLANE),
+                "--cache",
+                dir.resolve("cache").toString());
         assertEquals(1, run.exitCode());
-        assertTrue(run.err().contains("in.gpx") && run.err().contains("12/2099/1460") && run.err().contains("404"),
+        assertTrue(
+                run.err().contains("in.gpx")
+                        && run.err().contains("12/2099/1460")
+                        && run.err().contains("404"),
                 run.err());
         assertFalse(run.err().contains("\tat "), run.err());
         assertFalse(Files.exists(out));
@@ -164,8 +218,15 @@ class FixElevationCommandTest {
     @Test
     void offlineWithAnEmptyCacheNamesTheTile() throws IOException {
         Path in = gpx("in.gpx", line(I0 + 100, J0 + 100, I0 + 110, J0 + 100, 5));
-        CliRun run = CliRun.of("fix-elevation", in.toString(), dir.resolve("out.gpx").toString(), "--tiles",
-                tiles(Surface.PLANE), "--cache", dir.resolve("empty").toString(), "--offline");
+        CliRun run = CliRun.of(
+                "fix-elevation",
+                in.toString(),
+                dir.resolve("out.gpx").toString(),
+                "--tiles",
+                tiles(Surface.PLANE),
+                "--cache",
+                dir.resolve("empty").toString(),
+                "--offline");
         assertEquals(1, run.exitCode());
         assertTrue(run.err().contains("12/2100/1460") && run.err().contains("offline"), run.err());
         assertEquals(0, server.totalRequests());
@@ -174,14 +235,20 @@ class FixElevationCommandTest {
     @Test
     void badArguments() throws IOException {
         Path in = gpx("in.gpx", line(I0 + 100, J0 + 100, I0 + 110, J0 + 100, 5));
-        CliRun run = CliRun.of("fix-elevation", in.toString(), dir.resolve("o.gpx").toString(), "--tiles", "http://x/{z}/{x}.webp");
+        CliRun run = CliRun.of(
+                "fix-elevation", in.toString(), dir.resolve("o.gpx").toString(), "--tiles", "http://x/{z}/{x}.webp");
         assertEquals(2, run.exitCode());
         assertTrue(run.err().contains("{y}"), run.err());
         run = CliRun.of("fix-elevation", in.toString(), dir.resolve("o.fit").toString());
         assertEquals(2, run.exitCode());
         assertTrue(run.err().contains(".gpx"), run.err());
-        run = CliRun.of("fix-elevation", dir.resolve("none.gpx").toString(), dir.resolve("o.gpx").toString(),
-                "--offline", "--cache", dir.toString());
+        run = CliRun.of(
+                "fix-elevation",
+                dir.resolve("none.gpx").toString(),
+                dir.resolve("o.gpx").toString(),
+                "--offline",
+                "--cache",
+                dir.toString());
         assertEquals(1, run.exitCode());
         assertTrue(run.err().contains("none.gpx"), run.err());
         run = CliRun.of("fix-elevation", in.toString(), dir.resolve("o.gpx").toString(), "--densify", "-3");
@@ -195,19 +262,40 @@ class FixElevationCommandTest {
         Path in = gpx("ridge.gpx", line(I0 + 362, J0 + 250, I0 + 512, J0 + 250, 150));
         CliRun flat = CliRun.of("climbs", "--json", in.toString());
         assertEquals(0, flat.exitCode(), flat.err());
-        assertEquals(0, new ObjectMapper().readTree(flat.out()).get("paths").get(0).get("climbs").size());
-        CliRun fixed = CliRun.of("climbs", "--json", "--fix-elevation", "--tiles", tiles(Surface.RIDGE), "--cache",
-                dir.resolve("cache").toString(), in.toString());
+        assertEquals(
+                0,
+                new ObjectMapper()
+                        .readTree(flat.out())
+                        .get("paths")
+                        .get(0)
+                        .get("climbs")
+                        .size());
+        CliRun fixed = CliRun.of(
+                "climbs",
+                "--json",
+                "--fix-elevation",
+                "--tiles",
+                tiles(Surface.RIDGE),
+                "--cache",
+                dir.resolve("cache").toString(),
+                in.toString());
         assertEquals(0, fixed.exitCode(), fixed.err());
-        JsonNode climbs = new ObjectMapper().readTree(fixed.out()).get("paths").get(0).get("climbs");
+        JsonNode climbs =
+                new ObjectMapper().readTree(fixed.out()).get("paths").get(0).get("climbs");
         assertEquals(1, climbs.size(), fixed.out());
         assertTrue(climbs.get(0).get("netGainM").asDouble() > 150, fixed.out());
         CliRun misuse = CliRun.of("climbs", "--offline", in.toString());
         assertEquals(2, misuse.exitCode());
         assertTrue(misuse.err().contains("--fix-elevation"), misuse.err());
         server.close();
-        CliRun gone = CliRun.of("climbs", "--fix-elevation", "--tiles", tiles(Surface.RIDGE), "--cache",
-                dir.resolve("other").toString(), in.toString());
+        CliRun gone = CliRun.of(
+                "climbs",
+                "--fix-elevation",
+                "--tiles",
+                tiles(Surface.RIDGE),
+                "--cache",
+                dir.resolve("other").toString(),
+                in.toString());
         assertEquals(1, gone.exitCode());
         assertTrue(gone.err().contains("ridge.gpx") && gone.err().contains("12/2100/1460"), gone.err());
     }

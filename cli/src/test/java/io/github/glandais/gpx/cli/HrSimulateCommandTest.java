@@ -50,11 +50,16 @@ class HrSimulateCommandTest {
     @Test
     void anUntimedRideIsAClearError(@TempDir Path dir) throws IOException {
         Path in = HrFixtures.write(dir.resolve("untimed.gpx"), HrFixtures.ride("ride", 100, 3, 100, false, false));
-        CliRun run = CliRun.of("hr", "simulate", in.toString(), dir.resolve("out.gpx").toString());
+        CliRun run = CliRun.of(
+                "hr", "simulate", in.toString(), dir.resolve("out.gpx").toString());
         assertNotEquals(0, run.exitCode());
         assertTrue(run.err().contains("untimed.gpx") && run.err().contains("no time"), run.err());
         assertFalse(Files.exists(dir.resolve("out.gpx")));
-        CliRun missing = CliRun.of("hr", "simulate", dir.resolve("absent.gpx").toString(), dir.resolve("o.gpx").toString());
+        CliRun missing = CliRun.of(
+                "hr",
+                "simulate",
+                dir.resolve("absent.gpx").toString(),
+                dir.resolve("o.gpx").toString());
         assertNotEquals(0, missing.exitCode());
         assertTrue(missing.err().contains("no such file"), missing.err());
     }

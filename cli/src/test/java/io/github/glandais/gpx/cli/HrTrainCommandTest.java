@@ -29,7 +29,9 @@ class HrTrainCommandTest {
         assertEquals(3, m.training().rides().size());
         assertTrue(m.metrics().containsKey("crossValidationFreeRunning"));
         // the fixtures share one physiology: unseen rides are simulated well
-        assertTrue(m.metrics().get("crossValidationFreeRunning").maeBpm() < 5, m.metrics().toString());
+        assertTrue(
+                m.metrics().get("crossValidationFreeRunning").maeBpm() < 5,
+                m.metrics().toString());
 
         CliRun eval = CliRun.of("hr", "evaluate", "--model", model.toString(), "--json", rides.toString());
         assertEquals(0, eval.exitCode(), eval.err());
@@ -51,7 +53,8 @@ class HrTrainCommandTest {
         io.github.glandais.gpx.data.GPXPath p = HrFixtures.ride("x", 600, 11, 100, true, true);
         p.clear(io.github.glandais.gpx.data.PropertyKeys.power);
         HrFixtures.write(noPower, p);
-        CliRun bad = CliRun.of("hr", "train", noPower.toString(), "-o", dir.resolve("n.json").toString());
+        CliRun bad = CliRun.of(
+                "hr", "train", noPower.toString(), "-o", dir.resolve("n.json").toString());
         assertNotEquals(0, bad.exitCode());
         assertTrue(bad.err().contains("skipped nopower.gpx [x]: no power"), bad.err());
         assertTrue(bad.err().contains("no ride with time, heart rate and power"), bad.err());

@@ -54,7 +54,9 @@ class InfoCommandTest {
     @Test
     void badFileIsReportedWithItsNameAndLocation(@TempDir Path dir) throws IOException {
         Path bad = dir.resolve("bad.gpx");
-        Files.writeString(bad, "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"95\" lon=\"1\"/></trkseg></trk></gpx>",
+        Files.writeString(
+                bad,
+                "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"95\" lon=\"1\"/></trkseg></trk></gpx>",
                 StandardCharsets.UTF_8);
         CliRun run = CliRun.of("info", bad.toString(), SAMPLE.toString());
         assertEquals(1, run.exitCode());
@@ -67,7 +69,10 @@ class InfoCommandTest {
     @Test
     void everyCorpusFileIsDescribed() throws IOException {
         Path corpus = TestData.corpus();
-        CliRun run = CliRun.of("info", "--json", corpus.resolve("gpx/climbs").toString(),
+        CliRun run = CliRun.of(
+                "info",
+                "--json",
+                corpus.resolve("gpx/climbs").toString(),
                 corpus.resolve("fit/hr_power").toString());
         assertEquals(0, run.exitCode(), run.err());
         JsonNode files = new ObjectMapper().readTree(run.out());
@@ -86,7 +91,9 @@ class InfoCommandTest {
         for (String line : run.err().split("\n")) {
             for (Path p : new Path[] {gpx, fit}) {
                 if (line.contains(p.getFileName().toString())) {
-                    assertEquals(line.indexOf(p.getFileName().toString()), line.lastIndexOf(p.getFileName().toString()),
+                    assertEquals(
+                            line.indexOf(p.getFileName().toString()),
+                            line.lastIndexOf(p.getFileName().toString()),
                             "named once: " + line);
                 }
             }

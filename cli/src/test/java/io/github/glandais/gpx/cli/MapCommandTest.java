@@ -42,8 +42,20 @@ class MapCommandTest {
     void drawsTheTrackOverTheTilesAtTheAskedSize() throws IOException {
         Path gpx = MapCommandsFixtures.climbGpx(dir);
         Path png = dir.resolve("out.png");
-        CliRun r = CliRun.of("map", gpx.toString(), png.toString(), "--tiles", template(), "--cache",
-                dir.resolve("cache").toString(), "--width", "400", "--height", "300", "--user-agent", "cli-test/1");
+        CliRun r = CliRun.of(
+                "map",
+                gpx.toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--width",
+                "400",
+                "--height",
+                "300",
+                "--user-agent",
+                "cli-test/1");
         assertEquals(0, r.exitCode(), r.err());
         assertTrue(r.out().contains("400x300 px"), r.out());
         BufferedImage img = ImageIO.read(png.toFile());
@@ -51,12 +63,25 @@ class MapCommandTest {
         assertEquals(300, img.getHeight());
         assertEquals(0x33AA55, img.getRGB(5, 5) & 0xFFFFFF);
         assertTrue(server.totalRequests() > 0);
-        assertTrue(server.userAgents().stream().allMatch("cli-test/1"::equals), server.userAgents().toString());
+        assertTrue(
+                server.userAgents().stream().allMatch("cli-test/1"::equals),
+                server.userAgents().toString());
 
         // the cache serves a second run offline
         int requests = server.totalRequests();
-        CliRun offline = CliRun.of("map", gpx.toString(), png.toString(), "--tiles", template(), "--cache",
-                dir.resolve("cache").toString(), "--width", "400", "--height", "300", "--offline");
+        CliRun offline = CliRun.of(
+                "map",
+                gpx.toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--width",
+                "400",
+                "--height",
+                "300",
+                "--offline");
         assertEquals(0, offline.exitCode(), offline.err());
         assertEquals(requests, server.totalRequests());
         assertEquals("", offline.err());
@@ -66,12 +91,28 @@ class MapCommandTest {
     void fixedZoomAndMaximumSize() throws IOException {
         Path gpx = MapCommandsFixtures.climbGpx(dir);
         Path png = dir.resolve("z.png");
-        CliRun r = CliRun.of("map", gpx.toString(), png.toString(), "--tiles", template(), "--cache",
-                dir.resolve("cache").toString(), "--zoom", "12");
+        CliRun r = CliRun.of(
+                "map",
+                gpx.toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--zoom",
+                "12");
         assertEquals(0, r.exitCode(), r.err());
         assertTrue(r.out().contains("zoom 12"), r.out());
-        CliRun small = CliRun.of("map", gpx.toString(), png.toString(), "--tiles", template(), "--cache",
-                dir.resolve("cache").toString(), "--max-size", "300");
+        CliRun small = CliRun.of(
+                "map",
+                gpx.toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--max-size",
+                "300");
         assertEquals(0, small.exitCode(), small.err());
         BufferedImage img = ImageIO.read(png.toFile());
         assertTrue(img.getWidth() <= 300 && img.getHeight() <= 300);
@@ -81,8 +122,14 @@ class MapCommandTest {
     void missingTilesAreWarnedAboutAndTheMapIsStillWritten() throws IOException {
         server.setDefaultFault(LocalTileServer.Fault.status(404));
         Path png = dir.resolve("gaps.png");
-        CliRun r = CliRun.of("map", MapCommandsFixtures.climbGpx(dir).toString(), png.toString(), "--tiles", template(),
-                "--cache", dir.resolve("cache").toString());
+        CliRun r = CliRun.of(
+                "map",
+                MapCommandsFixtures.climbGpx(dir).toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString());
         assertEquals(0, r.exitCode(), r.err());
         assertTrue(r.err().contains("warning: tile") && r.err().contains("HTTP 404"), r.err());
         assertTrue(r.out().contains("missing"), r.out());
@@ -92,23 +139,47 @@ class MapCommandTest {
     @Test
     void errorsNameTheFileWithoutAStackTrace() throws IOException {
         Path png = dir.resolve("x.png");
-        CliRun missing = CliRun.of("map", dir.resolve("nope.gpx").toString(), png.toString(), "--tiles", template(),
-                "--cache", dir.toString());
+        CliRun missing = CliRun.of(
+                "map",
+                dir.resolve("nope.gpx").toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.toString());
         assertEquals(1, missing.exitCode());
         assertTrue(missing.err().contains("nope.gpx"), missing.err());
         assertFalse(missing.err().contains("\tat "), missing.err());
 
-        CliRun empty = CliRun.of("map", MapCommandsFixtures.emptyGpx(dir).toString(), png.toString(), "--tiles",
-                template(), "--cache", dir.toString());
+        CliRun empty = CliRun.of(
+                "map",
+                MapCommandsFixtures.emptyGpx(dir).toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.toString());
         assertEquals(1, empty.exitCode());
         assertTrue(empty.err().contains("empty.gpx") && empty.err().contains("no point"), empty.err());
         assertFalse(Files.exists(png));
 
         Path gpx = MapCommandsFixtures.climbGpx(dir);
-        assertEquals(2, CliRun.of("map", gpx.toString(), png.toString(), "--width", "300").exitCode());
-        assertEquals(2, CliRun.of("map", gpx.toString(), dir.resolve("x.jpg").toString()).exitCode());
-        assertEquals(2, CliRun.of("map", gpx.toString(), png.toString(), "--tiles", "http://x/{z}/{x}.png").exitCode());
-        assertEquals(2, CliRun.of("map", gpx.toString(), png.toString(), "--color", "red").exitCode());
+        assertEquals(
+                2,
+                CliRun.of("map", gpx.toString(), png.toString(), "--width", "300")
+                        .exitCode());
+        assertEquals(
+                2,
+                CliRun.of("map", gpx.toString(), dir.resolve("x.jpg").toString())
+                        .exitCode());
+        assertEquals(
+                2,
+                CliRun.of("map", gpx.toString(), png.toString(), "--tiles", "http://x/{z}/{x}.png")
+                        .exitCode());
+        assertEquals(
+                2,
+                CliRun.of("map", gpx.toString(), png.toString(), "--color", "red")
+                        .exitCode());
         assertEquals(0, server.totalRequests());
     }
 }

@@ -23,8 +23,12 @@ final class MapCommandsFixtures {
                 .append("<wpt lat=\"44.125\" lon=\"5.18\"><name>Bédoin</name></wpt>\n")
                 .append("<trk><name>climb</name><trkseg>\n");
         for (int i = 0; i <= 40; i++) {
-            sb.append(String.format(Locale.ROOT, "<trkpt lat=\"%.6f\" lon=\"%.6f\"><ele>%.1f</ele></trkpt>%n",
-                    44.12 + 0.05 * i / 40, 5.18 + 0.10 * i / 40, 300 + 1600.0 * i / 40));
+            sb.append(String.format(
+                    Locale.ROOT,
+                    "<trkpt lat=\"%.6f\" lon=\"%.6f\"><ele>%.1f</ele></trkpt>%n",
+                    44.12 + 0.05 * i / 40,
+                    5.18 + 0.10 * i / 40,
+                    300 + 1600.0 * i / 40));
         }
         sb.append("</trkseg></trk>\n</gpx>\n");
         Path f = dir.resolve("climb.gpx");
@@ -35,8 +39,11 @@ final class MapCommandsFixtures {
     /** A GPX with a track but no point. */
     static Path emptyGpx(Path dir) throws IOException {
         Path f = dir.resolve("empty.gpx");
-        Files.writeString(f, "<?xml version=\"1.0\"?><gpx version=\"1.1\" creator=\"t\""
-                + " xmlns=\"http://www.topografix.com/GPX/1/1\"><trk><trkseg/></trk></gpx>", StandardCharsets.UTF_8);
+        Files.writeString(
+                f,
+                "<?xml version=\"1.0\"?><gpx version=\"1.1\" creator=\"t\""
+                        + " xmlns=\"http://www.topografix.com/GPX/1/1\"><trk><trkseg/></trk></gpx>",
+                StandardCharsets.UTF_8);
         return f;
     }
 

@@ -18,8 +18,14 @@ class ProfileCommandTest {
     @Test
     void writesTheProfileChart() throws IOException {
         Path png = dir.resolve("profile.png");
-        CliRun r = CliRun.of("profile", MapCommandsFixtures.climbGpx(dir).toString(), png.toString(), "--width", "640",
-                "--height", "240");
+        CliRun r = CliRun.of(
+                "profile",
+                MapCommandsFixtures.climbGpx(dir).toString(),
+                png.toString(),
+                "--width",
+                "640",
+                "--height",
+                "240");
         assertEquals(0, r.exitCode(), r.err());
         BufferedImage img = ImageIO.read(png.toFile());
         assertEquals(640, img.getWidth());
@@ -28,7 +34,10 @@ class ProfileCommandTest {
 
     @Test
     void aTrackWithoutElevationIsAClearError() throws IOException {
-        CliRun r = CliRun.of("profile", MapCommandsFixtures.emptyGpx(dir).toString(), dir.resolve("p.png").toString());
+        CliRun r = CliRun.of(
+                "profile",
+                MapCommandsFixtures.emptyGpx(dir).toString(),
+                dir.resolve("p.png").toString());
         assertEquals(1, r.exitCode());
         assertTrue(r.err().contains("empty.gpx") && r.err().contains("elevation"), r.err());
         assertEquals(2, CliRun.of("profile", "a.gpx", "b.svg").exitCode());

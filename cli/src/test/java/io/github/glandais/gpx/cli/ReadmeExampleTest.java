@@ -50,7 +50,11 @@ class ReadmeExampleTest {
             new GPXPerDistance().computeOnePointPerDistance(profile, 10.0);
             new SmoothService().smoothEle(profile, 150.0);
             for (Climb c : new ClimbDetector().getClimbs(profile)) {
-                printed.add(String.format(Locale.ROOT, "%.1f km at %.1f %% (%s)", c.lengthM() / 1000, c.gradePct(),
+                printed.add(String.format(
+                        Locale.ROOT,
+                        "%.1f km at %.1f %% (%s)",
+                        c.lengthM() / 1000,
+                        c.gradePct(),
                         c.category().label()));
             }
 

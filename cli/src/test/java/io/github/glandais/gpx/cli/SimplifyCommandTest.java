@@ -32,7 +32,8 @@ class SimplifyCommandTest {
         assertEquals(expected.size(), b.size());
         assertTrue(b.size() < a.size() && b.size() >= 2, a.size() + " -> " + b.size());
         assertEquals(a.getPoint(0).getLatDeg(), b.getPoint(0).getLatDeg(), 1e-7);
-        assertEquals(a.getPoint(a.size() - 1).getLonDeg(), b.getPoint(b.size() - 1).getLonDeg(), 1e-7);
+        assertEquals(
+                a.getPoint(a.size() - 1).getLonDeg(), b.getPoint(b.size() - 1).getLonDeg(), 1e-7);
         assertTrue(run.out().contains(a.size() + " -> " + b.size() + " points"), run.out());
     }
 
@@ -50,14 +51,24 @@ class SimplifyCommandTest {
 
     @Test
     void badArgumentsAndFilesAreReported(@TempDir Path dir) throws IOException {
-        CliRun negative = CliRun.of("simplify", InfoCommandTest.SAMPLE.toString(), dir.resolve("o.gpx").toString(),
-                "--tolerance", "-1");
+        CliRun negative = CliRun.of(
+                "simplify",
+                InfoCommandTest.SAMPLE.toString(),
+                dir.resolve("o.gpx").toString(),
+                "--tolerance",
+                "-1");
         assertEquals(2, negative.exitCode());
         assertTrue(negative.err().contains("--tolerance"), negative.err());
-        CliRun fit = CliRun.of("simplify", InfoCommandTest.SAMPLE.toString(), dir.resolve("o.fit").toString());
+        CliRun fit = CliRun.of(
+                "simplify",
+                InfoCommandTest.SAMPLE.toString(),
+                dir.resolve("o.fit").toString());
         assertEquals(2, fit.exitCode());
         assertTrue(fit.err().contains("o.fit"), fit.err());
-        CliRun missing = CliRun.of("simplify", dir.resolve("nope.gpx").toString(), dir.resolve("o.gpx").toString());
+        CliRun missing = CliRun.of(
+                "simplify",
+                dir.resolve("nope.gpx").toString(),
+                dir.resolve("o.gpx").toString());
         assertEquals(1, missing.exitCode());
         assertTrue(missing.err().contains("nope.gpx"), missing.err());
         assertFalse(missing.err().contains("\tat "), missing.err());

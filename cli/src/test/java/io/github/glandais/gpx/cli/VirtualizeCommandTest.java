@@ -43,7 +43,8 @@ class VirtualizeCommandTest {
         assertEquals(PathType.TRACK, ride.getType());
         assertEquals(START_INSTANT, ride.getStartTime().orElseThrow());
         double duration = ride.get(PropertyKeys.elapsed, ride.size() - 1);
-        assertTrue(duration >= minS && duration <= maxS, "ride time " + duration + " s in [" + minS + ", " + maxS + "]");
+        assertTrue(
+                duration >= minS && duration <= maxS, "ride time " + duration + " s in [" + minS + ", " + maxS + "]");
         for (int i = 1; i < ride.size(); i++) {
             double dt = ride.get(PropertyKeys.time, i) - ride.get(PropertyKeys.time, i - 1);
             assertTrue(dt > 0 && dt <= 1.0 + 1e-3, "one point per second, got " + dt + " s at " + i);
@@ -55,8 +56,10 @@ class VirtualizeCommandTest {
         assertEquals(ride.size(), fitRide.size(), "FIT records");
         assertEquals(START_INSTANT, fitRide.getStartTime().orElseThrow());
         // FIT timestamps are whole seconds: the arrival (the last point) is rounded
-        assertEquals(GPXPath.toEpochSeconds(ride.getEndTime().orElseThrow()),
-                GPXPath.toEpochSeconds(fitRide.getEndTime().orElseThrow()), 1.0);
+        assertEquals(
+                GPXPath.toEpochSeconds(ride.getEndTime().orElseThrow()),
+                GPXPath.toEpochSeconds(fitRide.getEndTime().orElseThrow()),
+                1.0);
         assertEquals(ride.getTotalDistanceM(), fitRide.getTotalDistanceM(), 0.001 * ride.getTotalDistanceM());
         assertTrue(fitRide.has(PropertyKeys.power));
         return ride;
@@ -64,8 +67,15 @@ class VirtualizeCommandTest {
 
     @Test
     void bundledSampleOffline(@TempDir Path dir) throws IOException {
-        CliRun run = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(),
-                "--no-elevation-fix", "--no-hr", "--start", START);
+        CliRun run = CliRun.of(
+                "virtualize",
+                InfoCommandTest.SAMPLE.toString(),
+                "-o",
+                dir.toString(),
+                "--no-elevation-fix",
+                "--no-hr",
+                "--start",
+                START);
         assertEquals(0, run.exitCode(), run.err());
         Path gpx = dir.resolve("col-de-l-exemple.gpx");
         Path fit = dir.resolve("col-de-l-exemple.fit");
@@ -78,8 +88,20 @@ class VirtualizeCommandTest {
 
     @Test
     void jsonSummaryPerPath(@TempDir Path dir) throws IOException {
-        CliRun run = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(),
-                "--no-elevation-fix", "--no-hr", "--start", START, "--json", "--power", "200", "--mass", "70");
+        CliRun run = CliRun.of(
+                "virtualize",
+                InfoCommandTest.SAMPLE.toString(),
+                "-o",
+                dir.toString(),
+                "--no-elevation-fix",
+                "--no-hr",
+                "--start",
+                START,
+                "--json",
+                "--power",
+                "200",
+                "--mass",
+                "70");
         assertEquals(0, run.exitCode(), run.err());
         JsonNode doc = new ObjectMapper().readTree(run.out());
         assertEquals(1, doc.size());
@@ -88,22 +110,42 @@ class VirtualizeCommandTest {
             assertTrue(r.has(field), field);
         }
         assertTrue(r.get("avgHrBpm").isNull());
-        GPXPath ride = new GPXFileReader().read(dir.resolve("col-de-l-exemple.gpx")).getPaths().get(0);
-        assertEquals(ride.get(PropertyKeys.elapsed, ride.size() - 1), r.get("totalTimeS").asDouble(), 0.1);
-        assertEquals(r.get("distanceM").asDouble() / r.get("totalTimeS").asDouble(), r.get("avgSpeedMs").asDouble(), 1e-3);
+        GPXPath ride = new GPXFileReader()
+                .read(dir.resolve("col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
+        assertEquals(
+                ride.get(PropertyKeys.elapsed, ride.size() - 1),
+                r.get("totalTimeS").asDouble(),
+                0.1);
+        assertEquals(
+                r.get("distanceM").asDouble() / r.get("totalTimeS").asDouble(),
+                r.get("avgSpeedMs").asDouble(),
+                1e-3);
         assertEquals(200, r.get("avgPowerW").asDouble(), 25);
     }
 
     @Test
     void realClimbWithFileElevations(@TempDir Path dir) throws IOException {
         Path climb = TestData.file("gpx/climbs/cols_mont-ventoux-depuis-bedoin.gpx");
-        CliRun run = CliRun.of("virtualize", climb.toString(), "-o", dir.toString(), "--no-elevation-fix", "--no-hr",
-                "--start", START, "--json");
+        CliRun run = CliRun.of(
+                "virtualize",
+                climb.toString(),
+                "-o",
+                dir.toString(),
+                "--no-elevation-fix",
+                "--no-hr",
+                "--start",
+                START,
+                "--json");
         assertEquals(0, run.exitCode(), run.err());
         // 20.9 km and 1 600 m at 280 W for 80 kg: about 1 h 25 (the virtual module checks the exact
         // steady-state time); a real 3.5 W/kg rider takes 1 h 20 - 1 h 30
-        checkOutputs(dir.resolve("cols_mont-ventoux-depuis-bedoin.gpx"), dir.resolve("cols_mont-ventoux-depuis-bedoin.fit"),
-                4800, 5400);
+        checkOutputs(
+                dir.resolve("cols_mont-ventoux-depuis-bedoin.gpx"),
+                dir.resolve("cols_mont-ventoux-depuis-bedoin.fit"),
+                4800,
+                5400);
         JsonNode r = new ObjectMapper().readTree(run.out()).get(0);
         assertEquals(14.7, r.get("avgSpeedMs").asDouble() * 3.6, 0.5);
     }
@@ -127,8 +169,18 @@ class VirtualizeCommandTest {
         Path out = dir.resolve("out");
         try (LocalTileServer server = LocalTileServer.start()) {
             server.serveResources("/plane", TerrariumFixtures.RESOURCE_ROOT + "/plane");
-            CliRun run = CliRun.of("virtualize", in.toString(), "-o", out.toString(), "--no-hr", "--start", START,
-                    "--tiles", server.url(TerrariumFixtures.Surface.PLANE.pathTemplate()), "--cache", dir.resolve("cache").toString());
+            CliRun run = CliRun.of(
+                    "virtualize",
+                    in.toString(),
+                    "-o",
+                    out.toString(),
+                    "--no-hr",
+                    "--start",
+                    START,
+                    "--tiles",
+                    server.url(TerrariumFixtures.Surface.PLANE.pathTemplate()),
+                    "--cache",
+                    dir.resolve("cache").toString());
             assertEquals(0, run.exitCode(), run.err());
             assertTrue(server.totalRequests() >= 2, "tiles fetched");
         }
@@ -146,10 +198,31 @@ class VirtualizeCommandTest {
     void headwindOptionSlowsTheRide(@TempDir Path dir) throws IOException {
         Path noWind = dir.resolve("calm");
         Path wind = dir.resolve("windy");
-        assertEquals(0, CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", noWind.toString(),
-                "--no-elevation-fix", "--no-hr", "--start", START).exitCode());
-        CliRun run = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", wind.toString(),
-                "--no-elevation-fix", "--no-hr", "--start", START, "--wind-speed", "6", "--wind-direction", "90");
+        assertEquals(
+                0,
+                CliRun.of(
+                                "virtualize",
+                                InfoCommandTest.SAMPLE.toString(),
+                                "-o",
+                                noWind.toString(),
+                                "--no-elevation-fix",
+                                "--no-hr",
+                                "--start",
+                                START)
+                        .exitCode());
+        CliRun run = CliRun.of(
+                "virtualize",
+                InfoCommandTest.SAMPLE.toString(),
+                "-o",
+                wind.toString(),
+                "--no-elevation-fix",
+                "--no-hr",
+                "--start",
+                START,
+                "--wind-speed",
+                "6",
+                "--wind-direction",
+                "90");
         assertEquals(0, run.exitCode(), run.err());
         double calm = duration(noWind.resolve("col-de-l-exemple.gpx"));
         double windy = duration(wind.resolve("col-de-l-exemple.gpx"));
@@ -163,15 +236,26 @@ class VirtualizeCommandTest {
 
     @Test
     void shippedHeartRateModelByDefault(@TempDir Path dir) throws IOException {
-        CliRun run = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(),
-                "--no-elevation-fix", "--start", START, "--json");
+        CliRun run = CliRun.of(
+                "virtualize",
+                InfoCommandTest.SAMPLE.toString(),
+                "-o",
+                dir.toString(),
+                "--no-elevation-fix",
+                "--start",
+                START,
+                "--json");
         assertEquals(0, run.exitCode(), run.err());
         JsonNode r = new ObjectMapper().readTree(run.out()).get(0);
         double hr = r.get("avgHrBpm").asDouble();
         assertTrue(hr >= 60 && hr <= 220, "average HR " + hr);
-        GPXPath ride = checkOutputs(dir.resolve("col-de-l-exemple.gpx"), dir.resolve("col-de-l-exemple.fit"), 3600, 6000);
+        GPXPath ride =
+                checkOutputs(dir.resolve("col-de-l-exemple.gpx"), dir.resolve("col-de-l-exemple.fit"), 3600, 6000);
         assertEquals(ride.size(), ride.count(PropertyKeys.heartRate));
-        GPXPath fitRide = new FitFileReader().read(dir.resolve("col-de-l-exemple.fit")).getPaths().get(0);
+        GPXPath fitRide = new FitFileReader()
+                .read(dir.resolve("col-de-l-exemple.fit"))
+                .getPaths()
+                .get(0);
         assertTrue(fitRide.has(PropertyKeys.heartRate));
     }
 
@@ -186,13 +270,25 @@ class VirtualizeCommandTest {
         HRModel model = new HRModel("test", null, DataPoint.FEATURES, coefficients, 13, null, Map.of());
         Path modelFile = dir.resolve("model.json");
         model.write(modelFile);
-        CliRun run = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(),
-                "--no-elevation-fix", "--hr-model", modelFile.toString(), "--start", START, "--json");
+        CliRun run = CliRun.of(
+                "virtualize",
+                InfoCommandTest.SAMPLE.toString(),
+                "-o",
+                dir.toString(),
+                "--no-elevation-fix",
+                "--hr-model",
+                modelFile.toString(),
+                "--start",
+                START,
+                "--json");
         assertEquals(0, run.exitCode(), run.err());
         JsonNode r = new ObjectMapper().readTree(run.out()).get(0);
         double hr = r.get("avgHrBpm").asDouble();
         assertTrue(hr > 110 && hr < 150, "average HR " + hr);
-        GPXPath ride = new GPXFileReader().read(dir.resolve("col-de-l-exemple.gpx")).getPaths().get(0);
+        GPXPath ride = new GPXFileReader()
+                .read(dir.resolve("col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
         assertTrue(ride.count(PropertyKeys.heartRate) > ride.size() - 10);
     }
 
@@ -203,27 +299,42 @@ class VirtualizeCommandTest {
         Files.copy(InfoCommandTest.SAMPLE, in.resolve("a.gpx"));
         Files.copy(InfoCommandTest.SAMPLE, in.resolve("sub/b.gpx"));
         Path out = dir.resolve("out");
-        CliRun run = CliRun.of("virtualize", in.toString(), "-o", out.toString(), "--no-elevation-fix", "--no-hr",
-                "--start", START, "--simplify");
+        CliRun run = CliRun.of(
+                "virtualize",
+                in.toString(),
+                "-o",
+                out.toString(),
+                "--no-elevation-fix",
+                "--no-hr",
+                "--start",
+                START,
+                "--simplify");
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(Files.exists(out.resolve("a.gpx")) && Files.exists(out.resolve("a.fit")));
         assertTrue(Files.exists(out.resolve("sub/b.gpx")) && Files.exists(out.resolve("sub/b.fit")));
         assertTrue(run.err().contains("[1/2]") && run.err().contains("[2/2]"), run.err());
-        GPXPath simplified = new GPXFileReader().read(out.resolve("a.gpx")).getPaths().get(0);
+        GPXPath simplified =
+                new GPXFileReader().read(out.resolve("a.gpx")).getPaths().get(0);
         assertTrue(simplified.size() < 1000, "simplified: " + simplified.size());
     }
 
     @Test
     void errorsNameTheFileOrTheOption(@TempDir Path dir) {
-        CliRun missing = CliRun.of("virtualize", dir.resolve("nope.gpx").toString(), "-o", dir.toString(), "--no-hr",
+        CliRun missing = CliRun.of(
+                "virtualize",
+                dir.resolve("nope.gpx").toString(),
+                "-o",
+                dir.toString(),
+                "--no-hr",
                 "--no-elevation-fix");
         assertEquals(1, missing.exitCode());
         assertTrue(missing.err().contains("nope.gpx") && !missing.err().contains("\tat "), missing.err());
-        CliRun badMass = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(), "--mass", "-3");
+        CliRun badMass =
+                CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(), "--mass", "-3");
         assertEquals(2, badMass.exitCode());
         assertTrue(badMass.err().contains("massKg") && badMass.err().contains("-3"), badMass.err());
-        CliRun badStart = CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(), "--start", "soon",
-                "--no-hr");
+        CliRun badStart = CliRun.of(
+                "virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(), "--start", "soon", "--no-hr");
         assertEquals(2, badStart.exitCode());
         assertTrue(badStart.err().contains("--start"), badStart.err());
     }

@@ -157,8 +157,18 @@ public final class GPXPathAnalysis {
      *
      * @return the number of cells visited
      */
-    private static int visitCells(double[] x, double[] y, int k, double minX, double minY, double cell, int gx, int gy,
-            int[] counts, int[] fill, int[] entries) {
+    private static int visitCells(
+            double[] x,
+            double[] y,
+            int k,
+            double minX,
+            double minY,
+            double cell,
+            int gx,
+            int gy,
+            int[] counts,
+            int[] fill,
+            int[] entries) {
         double x0 = (x[k] - minX) / cell;
         double y0 = (y[k] - minY) / cell;
         double x1 = (x[k + 1] - minX) / cell;

@@ -55,7 +55,9 @@ public record BatchFailure(Path file, String message, String errorType) {
      */
     public static String describe(Throwable error) {
         Throwable t = cause(error);
-        if (t != error && error.getMessage() != null && !error.getMessage().isBlank()
+        if (t != error
+                && error.getMessage() != null
+                && !error.getMessage().isBlank()
                 && !error.getMessage().equals(t.toString())) {
             // an UncheckedIOException with its own message (e.g. naming the tile and URL that failed)
             return error.getMessage();

@@ -72,13 +72,14 @@ public final class BatchJob {
             return t;
         };
         this.startNanos = System.nanoTime();
-        this.executor = new ThreadPoolExecutor(
-                poolSize, poolSize, 0, TimeUnit.MILLISECONDS, new LinkedBlockingQueue<>(), factory) {
-            @Override
-            protected void terminated() {
-                endNanos = System.nanoTime();
-            }
-        };
+        this.executor =
+                new ThreadPoolExecutor(
+                        poolSize, poolSize, 0, TimeUnit.MILLISECONDS, new LinkedBlockingQueue<>(), factory) {
+                    @Override
+                    protected void terminated() {
+                        endNanos = System.nanoTime();
+                    }
+                };
     }
 
     static BatchJob start(
@@ -208,7 +209,8 @@ public final class BatchJob {
                 return;
             }
             List<Path> written = outputs.commit();
-            results[index] = new BatchFileResult(input.file(), written, points, Duration.ofNanos(System.nanoTime() - t0));
+            results[index] =
+                    new BatchFileResult(input.file(), written, points, Duration.ofNanos(System.nanoTime() - t0));
             progress(BatchProgress.Stage.SUCCEEDED, input.file(), null);
         } catch (VirtualMachineError e) {
             if (e instanceof StackOverflowError) {

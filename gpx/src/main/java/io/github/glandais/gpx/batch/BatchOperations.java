@@ -78,11 +78,14 @@ public final class BatchOperations {
         if (!(toleranceM >= 0) || Double.isInfinite(toleranceM)) {
             throw new IllegalArgumentException("toleranceM must be a finite number >= 0, got " + toleranceM);
         }
-        return of(STRICT, gpx -> {
-            for (GPXPath path : gpx.getPaths()) {
-                GPXFilter.filterPointsDouglasPeucker(path, toleranceM);
-            }
-        }, OutputFormat.GPX);
+        return of(
+                STRICT,
+                gpx -> {
+                    for (GPXPath path : gpx.getPaths()) {
+                        GPXFilter.filterPointsDouglasPeucker(path, toleranceM);
+                    }
+                },
+                OutputFormat.GPX);
     }
 
     /**

@@ -41,8 +41,8 @@ public record BatchProgress(
         Objects.requireNonNull(file, "file");
         Objects.requireNonNull(elapsed, "elapsed");
         if (filesDone < 0 || filesFailed < 0 || filesFailed > filesDone || filesDone > filesTotal) {
-            throw new IllegalArgumentException("inconsistent counts: done " + filesDone + ", failed " + filesFailed
-                    + ", total " + filesTotal);
+            throw new IllegalArgumentException(
+                    "inconsistent counts: done " + filesDone + ", failed " + filesFailed + ", total " + filesTotal);
         }
         if ((stage == Stage.FAILED) != (failure != null)) {
             throw new IllegalArgumentException("a failure is given exactly for the FAILED stage");

@@ -118,8 +118,7 @@ public final class BatchRunner {
      * @return the running batch
      * @throws IOException when the output folder cannot be created
      */
-    public BatchJob submitInputs(List<BatchInput> inputs, Path outputDir, BatchOperation operation)
-            throws IOException {
+    public BatchJob submitInputs(List<BatchInput> inputs, Path outputDir, BatchOperation operation) throws IOException {
         Objects.requireNonNull(outputDir, "outputDir");
         Objects.requireNonNull(operation, "operation");
         return BatchJob.start(List.copyOf(inputs), outputDir, operation, threads, listener);

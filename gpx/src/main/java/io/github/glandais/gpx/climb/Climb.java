@@ -55,7 +55,8 @@ public record Climb(
         checkFinite("climbingGradePct", climbingGradePct);
         checkFinite("fietsIndex", fietsIndex);
         if (!(endDistM > startDistM)) {
-            throw new IllegalArgumentException("a climb must end (" + endDistM + " m) after it starts (" + startDistM + " m)");
+            throw new IllegalArgumentException(
+                    "a climb must end (" + endDistM + " m) after it starts (" + startDistM + " m)");
         }
         if (positiveGainM < 0 || negativeGainM > 0) {
             throw new IllegalArgumentException(
@@ -89,8 +90,20 @@ public record Climb(
         for (ClimbPart p : parts) {
             shifted.add(p.shiftDist(dxM));
         }
-        return new Climb(startDistM + dxM, startEleM, endDistM + dxM, endEleM, lengthM, netGainM, positiveGainM,
-                negativeGainM, gradePct, climbingGradePct, shifted, category, fietsIndex);
+        return new Climb(
+                startDistM + dxM,
+                startEleM,
+                endDistM + dxM,
+                endEleM,
+                lengthM,
+                netGainM,
+                positiveGainM,
+                negativeGainM,
+                gradePct,
+                climbingGradePct,
+                shifted,
+                category,
+                fietsIndex);
     }
 
     static void checkFinite(String name, double value) {

@@ -180,6 +180,7 @@ public final class ClimbDetector {
         final double[] pos;
         /** Prefix sums of the distance of the steps that go up. */
         final double[] up;
+
         final double required;
         final ClimbParameters parameters;
 
@@ -275,8 +276,20 @@ public final class ClimbDetector {
                 int b = kept[k];
                 parts.add(ClimbPart.of(pd[a], pe[a], pd[b], pe[b]));
             }
-            return new Climb(d[i], e[i], d[j], e[j], length, net, positive, negative, grade, climbingGrade, parts,
-                    parameters.categories().categorize(length, grade), Climb.fiets(net, length, e[j]));
+            return new Climb(
+                    d[i],
+                    e[i],
+                    d[j],
+                    e[j],
+                    length,
+                    net,
+                    positive,
+                    negative,
+                    grade,
+                    climbingGrade,
+                    parts,
+                    parameters.categories().categorize(length, grade),
+                    Climb.fiets(net, length, e[j]));
         }
     }
 

@@ -92,8 +92,16 @@ public record ClimbParameters(
      * @return a copy with other category thresholds
      */
     public ClimbParameters withCategories(CategoryThresholds categories) {
-        return new ClimbParameters(minGrade, requiredGainFactor, minRequiredGainM, maxRequiredGainM,
-                maxClimbingGradeRatio, scoreExponent, partToleranceFactor, minPartToleranceM, maxPartToleranceM,
+        return new ClimbParameters(
+                minGrade,
+                requiredGainFactor,
+                minRequiredGainM,
+                maxRequiredGainM,
+                maxClimbingGradeRatio,
+                scoreExponent,
+                partToleranceFactor,
+                minPartToleranceM,
+                maxPartToleranceM,
                 categories);
     }
 }

@@ -13,7 +13,12 @@ package io.github.glandais.gpx.climb;
  * @param gradePct {@code 100 × gainM / lengthM}, percent (0 for a zero-length part)
  */
 public record ClimbPart(
-        double startDistM, double startEleM, double endDistM, double endEleM, double lengthM, double gainM,
+        double startDistM,
+        double startEleM,
+        double endDistM,
+        double endEleM,
+        double lengthM,
+        double gainM,
         double gradePct) {
 
     /**
@@ -28,7 +33,8 @@ public record ClimbPart(
         Climb.checkFinite("gainM", gainM);
         Climb.checkFinite("gradePct", gradePct);
         if (endDistM < startDistM) {
-            throw new IllegalArgumentException("part ends (" + endDistM + " m) before it starts (" + startDistM + " m)");
+            throw new IllegalArgumentException(
+                    "part ends (" + endDistM + " m) before it starts (" + startDistM + " m)");
         }
     }
 
@@ -42,7 +48,8 @@ public record ClimbPart(
     public static ClimbPart of(double startDistM, double startEleM, double endDistM, double endEleM) {
         double length = endDistM - startDistM;
         double gain = endEleM - startEleM;
-        return new ClimbPart(startDistM, startEleM, endDistM, endEleM, length, gain, length > 0 ? 100 * gain / length : 0);
+        return new ClimbPart(
+                startDistM, startEleM, endDistM, endEleM, length, gain, length > 0 ? 100 * gain / length : 0);
     }
 
     /**

@@ -73,6 +73,7 @@ public record GainPreset(String name, double thresholdM, double smoothingM) {
                 return p;
             }
         }
-        throw new IllegalArgumentException("unknown elevation gain preset '" + name + "', expected raw, barometric, dem or gps");
+        throw new IllegalArgumentException(
+                "unknown elevation gain preset '" + name + "', expected raw, barometric, dem or gps");
     }
 }

@@ -166,8 +166,7 @@ public final class SmoothService {
         if (n == 0 || values == null || !path.has(key)) {
             return;
         }
-        if ((position == PropertyKeys.dist || position == PropertyKeys.elapsed)
-                && path.rawColumn(position) == null) {
+        if ((position == PropertyKeys.dist || position == PropertyKeys.elapsed) && path.rawColumn(position) == null) {
             path.computeArrays();
         }
         double[] pos = path.rawColumn(position);
@@ -216,16 +215,15 @@ public final class SmoothService {
         checkHalfWidth(halfWidth);
         int n = positions.length;
         if (values.length != n) {
-            throw new IllegalArgumentException(
-                    "positions and values differ in length: " + n + " vs " + values.length);
+            throw new IllegalArgumentException("positions and values differ in length: " + n + " vs " + values.length);
         }
         for (int i = 0; i < n; i++) {
             if (Double.isNaN(positions[i]) || Double.isNaN(values[i])) {
                 throw new IllegalArgumentException("NaN at index " + i);
             }
             if (i > 0 && positions[i] < positions[i - 1]) {
-                throw new IllegalArgumentException("positions decrease at index " + i + ": "
-                        + positions[i - 1] + " then " + positions[i]);
+                throw new IllegalArgumentException(
+                        "positions decrease at index " + i + ": " + positions[i - 1] + " then " + positions[i]);
             }
         }
         double[] out = new double[n];

@@ -55,8 +55,8 @@ public final class GPXPerSecond {
             }
         }
         if (m == 0) {
-            throw new IllegalArgumentException("computeOnePointPerSecond: path '" + path.getName()
-                    + "' has " + n + " points and none has a time; one point per second needs timed points");
+            throw new IllegalArgumentException("computeOnePointPerSecond: path '" + path.getName() + "' has " + n
+                    + " points and none has a time; one point per second needs timed points");
         }
         double t0 = time[valid[0]];
         double tN = time[valid[m - 1]];

@@ -87,7 +87,10 @@ public final class TrackFiles {
         for (Path input : inputs) {
             if (Files.isDirectory(input)) {
                 try (Stream<Path> s = Files.walk(input)) {
-                    s.filter(Files::isRegularFile).filter(TrackFiles::isTrackFileName).sorted().forEach(files::add);
+                    s.filter(Files::isRegularFile)
+                            .filter(TrackFiles::isTrackFileName)
+                            .sorted()
+                            .forEach(files::add);
                 }
             } else {
                 files.add(input);

@@ -19,7 +19,8 @@ class GPXPathAnalysisTest {
     private static GPXPath planar(double[] xy) {
         GPXPath path = new GPXPath("planar", PathType.TRACK);
         for (int i = 0; i < xy.length; i += 2) {
-            path.addPoint(45 + xy[i + 1] / SyntheticPaths.M_PER_DEG,
+            path.addPoint(
+                    45 + xy[i + 1] / SyntheticPaths.M_PER_DEG,
                     6 + xy[i] / (SyntheticPaths.M_PER_DEG * Math.cos(Math.toRadians(45))));
         }
         path.computeArrays();
@@ -61,10 +62,12 @@ class GPXPathAnalysisTest {
         assertTrue(analysis.isCrossing(planar(new double[] {0, 0, 100, 100, 100, 0, 0, 100})), "figure of eight");
         assertFalse(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 100, 0, 100})), "U");
         assertFalse(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 100, 0, 100, 0, 0})), "closed square");
-        assertTrue(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 100, 0, 100, 0, 0, 50, -50})),
+        assertTrue(
+                analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 100, 0, 100, 0, 0, 50, -50})),
                 "a loop that goes on past its start");
         assertTrue(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 200, 0, 150, 0, 50, 0})), "out and back");
-        assertTrue(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 100, 50, 0, 50, -100})),
+        assertTrue(
+                analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 100, 50, 0, 50, -100})),
                 "touches an earlier segment at one point");
         assertFalse(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 100, 0, 100, 0, 200, 50})), "duplicates");
         assertFalse(analysis.isCrossing(planar(new double[] {0, 0, 100, 0, 200, 0})), "too few points");

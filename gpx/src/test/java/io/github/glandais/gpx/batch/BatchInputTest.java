@@ -44,7 +44,9 @@ class BatchInputTest {
         Path a = touch("x/track.txt");
         Path missing = dir.resolve("nope.gpx");
         List<BatchInput> inputs = BatchInput.expand(List.of(a, missing), null);
-        assertEquals(List.of("track", "nope"), inputs.stream().map(BatchInput::outputBase).toList());
+        assertEquals(
+                List.of("track", "nope"),
+                inputs.stream().map(BatchInput::outputBase).toList());
     }
 
     @Test

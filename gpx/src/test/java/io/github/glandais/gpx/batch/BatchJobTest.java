@@ -28,7 +28,8 @@ class BatchJobTest {
     /** The expected content of a file's output: CHUNKS chunks of one byte derived from the name. */
     private static byte[] expected(Path input) {
         byte[] b = new byte[CHUNKS * CHUNK];
-        java.util.Arrays.fill(b, (byte) ('a' + Math.floorMod(input.getFileName().toString().hashCode(), 26)));
+        java.util.Arrays.fill(
+                b, (byte) ('a' + Math.floorMod(input.getFileName().toString().hashCode(), 26)));
         return b;
     }
 
@@ -132,7 +133,8 @@ class BatchJobTest {
         for (Path f : files) {
             assertFalse(f.getFileName().toString().endsWith(".part"), "temporary file left: " + f);
             if (f.getFileName().toString().endsWith(".out")) {
-                Path input = dir.resolve("in").resolve(f.getFileName().toString().replace(".out", ".gpx"));
+                Path input =
+                        dir.resolve("in").resolve(f.getFileName().toString().replace(".out", ".gpx"));
                 assertArrayEquals(expected(input), Files.readAllBytes(f));
             }
         }
@@ -176,7 +178,8 @@ class BatchJobTest {
         BatchOperation op = (input, outputs) -> {
             throw new OutOfMemoryError("simulated");
         };
-        BatchJob job = new BatchRunner(1, BatchProgressListener.NONE).submit(List.of(dir.resolve("in")), dir.resolve("out"), op);
+        BatchJob job = new BatchRunner(1, BatchProgressListener.NONE)
+                .submit(List.of(dir.resolve("in")), dir.resolve("out"), op);
         OutOfMemoryError e = assertThrows(OutOfMemoryError.class, job::await);
         assertEquals("simulated", e.getMessage());
         assertTrue(job.isCancelled());

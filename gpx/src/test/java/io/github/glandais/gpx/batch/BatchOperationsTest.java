@@ -85,7 +85,8 @@ class BatchOperationsTest {
             } else {
                 // readable, but FIT cannot hold it (no point, times going backwards): the writer says why
                 assertEquals("IllegalArgumentException", failure.errorType(), failure.toString());
-                assertTrue(failure.message().contains("FIT") || failure.message().contains("no point"),
+                assertTrue(
+                        failure.message().contains("FIT") || failure.message().contains("no point"),
                         failure.toString());
             }
         }
@@ -140,8 +141,16 @@ class BatchOperationsTest {
     @Test
     void fixElevationUsesTheSharedFixerAndReportsMissingTiles() throws Exception {
         // tiles from a fetcher that knows none: every file fails, naming the tile, nothing is written
-        MapterhornConfig config = new MapterhornConfig("http://tiles.invalid/{z}/{x}/{y}.webp", 12, 512, 4, null,
-                "test", Duration.ofSeconds(1), Duration.ofSeconds(1), false);
+        MapterhornConfig config = new MapterhornConfig(
+                "http://tiles.invalid/{z}/{x}/{y}.webp",
+                12,
+                512,
+                4,
+                null,
+                "test",
+                Duration.ofSeconds(1),
+                Duration.ofSeconds(1),
+                false);
         MapterhornTileSource source = new MapterhornTileSource(config, url -> {
             throw new IOException("HTTP 404 for " + url);
         });
@@ -151,7 +160,9 @@ class BatchOperationsTest {
         new GPXFileWriter().write(new GPX(null, List.of(OutputFormatTest.ride("r", 10)), List.of()), in);
         BatchSummary s = RUNNER.run(List.of(in), dir.resolve("out"), BatchOperations.fixElevation(fixer));
         assertEquals(1, s.filesFailed());
-        assertTrue(s.failures().get(0).message().contains("12/"), s.failures().get(0).message());
+        assertTrue(
+                s.failures().get(0).message().contains("12/"),
+                s.failures().get(0).message());
         assertFalse(Files.exists(dir.resolve("out/ride.gpx")));
     }
 
@@ -159,9 +170,11 @@ class BatchOperationsTest {
     void lenientReaderSkipsBadPointsWhereStrictFails() throws Exception {
         Path bad = dir.resolve("in/bad.gpx");
         Files.createDirectories(bad.getParent());
-        Files.writeString(bad, "<gpx version=\"1.1\" xmlns=\"http://www.topografix.com/GPX/1/1\"><trk><trkseg>"
-                + "<trkpt lat=\"45\" lon=\"6\"/><trkpt lat=\"95\" lon=\"6\"/><trkpt lat=\"45.1\" lon=\"6\"/>"
-                + "</trkseg></trk></gpx>");
+        Files.writeString(
+                bad,
+                "<gpx version=\"1.1\" xmlns=\"http://www.topografix.com/GPX/1/1\"><trk><trkseg>"
+                        + "<trkpt lat=\"45\" lon=\"6\"/><trkpt lat=\"95\" lon=\"6\"/><trkpt lat=\"45.1\" lon=\"6\"/>"
+                        + "</trkseg></trk></gpx>");
         BatchSummary strict = RUNNER.run(List.of(bad), dir.resolve("s"), BatchOperations.convert(OutputFormat.GPX));
         assertEquals(1, strict.filesFailed());
         BatchSummary lenient = RUNNER.run(
@@ -175,20 +188,23 @@ class BatchOperationsTest {
         Path in = dir.resolve("in/ride.gpx");
         Files.createDirectories(in.getParent());
         new GPXFileWriter().write(new GPX(null, List.of(OutputFormatTest.ride("r", 10)), List.of()), in);
-        BatchOperation renamed = BatchOperations.of(BatchOperations.STRICT, gpx -> gpx.getPaths().get(0).setName("renamed"),
-                OutputFormat.GPX);
+        BatchOperation renamed = BatchOperations.of(
+                BatchOperations.STRICT, gpx -> gpx.getPaths().get(0).setName("renamed"), OutputFormat.GPX);
         BatchSummary s = RUNNER.run(List.of(in), dir.resolve("out"), renamed);
         assertTrue(s.allOk());
         GPX back = TrackFiles.read(dir.resolve("out/ride.gpx"));
         assertEquals("renamed", back.getPaths().get(0).getName());
         assertNotNull(back.getPaths().get(0));
-        assertThrows(NullPointerException.class, () -> BatchOperations.of(null, BatchOperations.Transform.NONE, OutputFormat.GPX));
+        assertThrows(
+                NullPointerException.class,
+                () -> BatchOperations.of(null, BatchOperations.Transform.NONE, OutputFormat.GPX));
         assertEquals(PathType.TRACK, back.getPaths().get(0).getType());
     }
 
     private static void assertNoTemporaryFiles(Path root) throws IOException {
         try (var s = Files.walk(root)) {
-            List<Path> temps = s.filter(p -> p.getFileName().toString().endsWith(".part")).toList();
+            List<Path> temps =
+                    s.filter(p -> p.getFileName().toString().endsWith(".part")).toList();
             assertEquals(List.of(), temps);
         }
     }

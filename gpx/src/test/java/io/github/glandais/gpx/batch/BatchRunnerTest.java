@@ -24,7 +24,8 @@ class BatchRunnerTest {
     /** Upper-cases the input into {@code <name>.out}; its "points" are its line count. */
     private static final BatchOperation UPPER = (input, outputs) -> {
         String text = Files.readString(input, StandardCharsets.UTF_8);
-        outputs.write(".out", out -> out.write(text.toUpperCase(java.util.Locale.ROOT).getBytes(StandardCharsets.UTF_8)));
+        outputs.write(
+                ".out", out -> out.write(text.toUpperCase(java.util.Locale.ROOT).getBytes(StandardCharsets.UTF_8)));
         return text.lines().count();
     };
 
@@ -97,7 +98,9 @@ class BatchRunnerTest {
         assertEquals(5, s.filesFailed());
         assertEquals(good, s.results().get(0).file());
         List<BatchFailure> f = s.failures();
-        assertEquals(List.of(io, npe, deep, half, missing), f.stream().map(BatchFailure::file).toList());
+        assertEquals(
+                List.of(io, npe, deep, half, missing),
+                f.stream().map(BatchFailure::file).toList());
         assertEquals("line 3, column 7: broken", f.get(0).message());
         assertEquals("IOException", f.get(0).errorType());
         assertEquals("NullPointerException", f.get(1).message());
@@ -142,8 +145,16 @@ class BatchRunnerTest {
         assertEquals(9, s.filesOk());
         assertEquals(3, s.filesFailed());
         assertEquals(24, events.size());
-        assertEquals(12, events.stream().filter(e -> e.stage() == BatchProgress.Stage.STARTED).count());
-        assertEquals(3, events.stream().filter(e -> e.stage() == BatchProgress.Stage.FAILED).count());
+        assertEquals(
+                12,
+                events.stream()
+                        .filter(e -> e.stage() == BatchProgress.Stage.STARTED)
+                        .count());
+        assertEquals(
+                3,
+                events.stream()
+                        .filter(e -> e.stage() == BatchProgress.Stage.FAILED)
+                        .count());
         int previous = 0;
         for (BatchProgress e : events) {
             assertEquals(12, e.filesTotal());
@@ -177,7 +188,8 @@ class BatchRunnerTest {
             running.decrementAndGet();
             return UPPER.process(input, outputs);
         };
-        BatchSummary s = new BatchRunner(2, BatchProgressListener.NONE).run(List.of(dir.resolve("in")), dir.resolve("out"), op);
+        BatchSummary s =
+                new BatchRunner(2, BatchProgressListener.NONE).run(List.of(dir.resolve("in")), dir.resolve("out"), op);
         assertEquals(10, s.filesOk());
         assertTrue(max.get() <= 2, "max concurrency " + max.get());
     }

@@ -66,7 +66,9 @@ class OutputFormatTest {
         assertTrue(s.allOk(), s.failures().toString());
         Path out = dir.resolve("out");
         assertEquals(List.of(out.resolve("one.fit")), s.results().get(0).outputs());
-        assertEquals(List.of(out.resolve("two-1.fit"), out.resolve("two-2.fit")), s.results().get(1).outputs());
+        assertEquals(
+                List.of(out.resolve("two-1.fit"), out.resolve("two-2.fit")),
+                s.results().get(1).outputs());
         for (Path f : List.of(out.resolve("one.fit"), out.resolve("two-1.fit"), out.resolve("two-2.fit"))) {
             byte[] bytes = Files.readAllBytes(f);
             assertNull(FitValidator.validationError(bytes), f.toString());
@@ -80,7 +82,9 @@ class OutputFormatTest {
         Path empty = gpxFile("empty.gpx", new GPXPath("nothing", PathType.TRACK));
         BatchSummary fit = run(OutputFormat.FIT_COURSE, empty);
         assertEquals(1, fit.filesFailed());
-        assertTrue(fit.failures().get(0).message().contains("no point"), fit.failures().get(0).message());
+        assertTrue(
+                fit.failures().get(0).message().contains("no point"),
+                fit.failures().get(0).message());
         BatchSummary gpx = run(OutputFormat.GPX, empty);
         assertTrue(gpx.allOk());
     }

@@ -23,7 +23,8 @@ final class BruteForceClimbDetector {
             up[i] = up[i - 1] + (delta > 0 ? d[i] - d[i - 1] : 0);
         }
         double totalGain = n == 0 ? 0 : pos[n - 1];
-        double required = Math.max(p.minRequiredGainM(), Math.min(p.maxRequiredGainM(), totalGain * p.requiredGainFactor()));
+        double required =
+                Math.max(p.minRequiredGainM(), Math.min(p.maxRequiredGainM(), totalGain * p.requiredGainFactor()));
 
         record Candidate(int start, int end, double score) {}
         List<Candidate> candidates = new ArrayList<>();

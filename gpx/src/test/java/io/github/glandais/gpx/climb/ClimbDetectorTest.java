@@ -77,8 +77,8 @@ class ClimbDetectorTest {
 
     @Test
     void shiftDistMovesTheClimbAndItsParts() {
-        Climb c = ClimbDetector.getClimbs(new double[] {0, 1000, 2000}, new double[] {100, 180, 250},
-                        ClimbParameters.defaults())
+        Climb c = ClimbDetector.getClimbs(
+                        new double[] {0, 1000, 2000}, new double[] {100, 180, 250}, ClimbParameters.defaults())
                 .get(0);
         Climb s = c.shiftDist(100.0);
         assertEquals(c.startDistM() + 100, s.startDistM());
@@ -146,17 +146,31 @@ class ClimbDetectorTest {
     void edgeCasesGiveNoClimb() {
         assertTrue(detector.getClimbs(new GPXPath("empty", PathType.TRACK)).isEmpty());
         assertTrue(detector.getClimbs(SyntheticPaths.regular(1, 10, d -> 100)).isEmpty(), "one point");
-        assertTrue(detector.getClimbs(SyntheticPaths.alongMeridian(new double[] {0, 0, 0, 0}, d -> 100)).isEmpty(),
+        assertTrue(
+                detector.getClimbs(SyntheticPaths.alongMeridian(new double[] {0, 0, 0, 0}, d -> 100))
+                        .isEmpty(),
                 "identical points");
-        assertTrue(detector.getClimbs(SyntheticPaths.regular(1000, 10, d -> 250)).isEmpty(), "flat");
-        assertTrue(detector.getClimbs(SyntheticPaths.regular(1000, 10, d -> 2000 - 0.08 * d)).isEmpty(), "descent");
-        assertTrue(detector.getClimbs(SyntheticPaths.regular(100, 10, d -> Double.NaN)).isEmpty(), "no elevation");
+        assertTrue(
+                detector.getClimbs(SyntheticPaths.regular(1000, 10, d -> 250)).isEmpty(), "flat");
+        assertTrue(
+                detector.getClimbs(SyntheticPaths.regular(1000, 10, d -> 2000 - 0.08 * d))
+                        .isEmpty(),
+                "descent");
+        assertTrue(
+                detector.getClimbs(SyntheticPaths.regular(100, 10, d -> Double.NaN))
+                        .isEmpty(),
+                "no elevation");
         // the same column of points at the same distance but rising: no distance, no climb
-        assertTrue(ClimbDetector.getClimbs(new double[] {5, 5, 5}, new double[] {0, 50, 100}, ClimbParameters.defaults())
-                .isEmpty());
+        assertTrue(
+                ClimbDetector.getClimbs(new double[] {5, 5, 5}, new double[] {0, 50, 100}, ClimbParameters.defaults())
+                        .isEmpty());
         // too small: 9 m at 9 % is below the 10 m required gain
-        assertTrue(detector.getClimbs(SyntheticPaths.regular(11, 10, d -> 0.09 * d)).isEmpty());
-        assertEquals(1, detector.getClimbs(SyntheticPaths.regular(13, 10, d -> 0.09 * d)).size());
+        assertTrue(detector.getClimbs(SyntheticPaths.regular(11, 10, d -> 0.09 * d))
+                .isEmpty());
+        assertEquals(
+                1,
+                detector.getClimbs(SyntheticPaths.regular(13, 10, d -> 0.09 * d))
+                        .size());
     }
 
     @Test
@@ -182,16 +196,22 @@ class ClimbDetectorTest {
         assertEquals(ClimbCategory.HC, t.categorize(10000, 8));
         assertThrows(IllegalArgumentException.class, () -> new CategoryThresholds(10, 5, 20, 30, 40));
         assertThrows(IllegalArgumentException.class, () -> new CategoryThresholds(Double.NaN, 5, 20, 30, 40));
-        ClimbParameters lenient = ClimbParameters.defaults().withCategories(new CategoryThresholds(1000, 2000, 3000, 4000, 10_000));
-        Climb c = ClimbDetector.getClimbs(new double[] {0, 1000}, new double[] {0, 50}, lenient).get(0);
+        ClimbParameters lenient =
+                ClimbParameters.defaults().withCategories(new CategoryThresholds(1000, 2000, 3000, 4000, 10_000));
+        Climb c = ClimbDetector.getClimbs(new double[] {0, 1000}, new double[] {0, 50}, lenient)
+                .get(0);
         assertEquals(ClimbCategory.CAT_1, c.category()); // 1000 × 5 = 5 000: between 4 000 and 10 000
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> new ClimbParameters(0.03, 0.01, 0, 35, 1.3, 1.3, 0.02, 10, 50, CategoryThresholds.STRAVA));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> new ClimbParameters(0.03, 0.01, 10, 35, 1.3, -1, 0.02, 10, 50, CategoryThresholds.STRAVA));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> ClimbDetector.getClimbs(new double[] {0, 1}, new double[] {0}, ClimbParameters.defaults()));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> ClimbDetector.getClimbs(new double[] {1, 0}, new double[] {0, 0}, ClimbParameters.defaults()));
         assertEquals(10, ClimbParameters.defaults().requiredGainM(300));
         assertEquals(20, ClimbParameters.defaults().requiredGainM(2000));
@@ -214,12 +234,13 @@ class ClimbDetectorTest {
             if (random.nextInt(40) == 0) {
                 grade = random.nextGaussian() * 0.07;
             }
-            double delta = switch (shape) {
-                case 0 -> grade * step + random.nextGaussian() * 0.5;
-                case 1 -> Math.round(grade * step + random.nextGaussian());
-                case 2 -> random.nextGaussian() * 3;
-                default -> grade * step;
-            };
+            double delta =
+                    switch (shape) {
+                        case 0 -> grade * step + random.nextGaussian() * 0.5;
+                        case 1 -> Math.round(grade * step + random.nextGaussian());
+                        case 2 -> random.nextGaussian() * 3;
+                        default -> grade * step;
+                    };
             e[i] = e[i - 1] + delta;
         }
         return new double[][] {d, e};

@@ -195,7 +195,8 @@ class SmoothServiceTest {
         assertEquals(7, same.get(PropertyKeys.ele, 1));
         assertThrows(IllegalArgumentException.class, () -> smooth.smoothEle(one, -1));
         assertThrows(IllegalArgumentException.class, () -> smooth.smoothEle(one, Double.NaN));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> SmoothService.smooth(new double[] {1, 0}, new double[] {0, 0}, 1));
     }
 
@@ -254,7 +255,8 @@ class SmoothServiceTest {
         assertEquals(afterSmoothing.descentM(), original.descentM(), 1e-9);
         assertEquals(original.ascentM(), smooth.getTotalAscentM(path));
         assertEquals(original.descentM(), smooth.getTotalDescentM(path));
-        assertTrue(SmoothService.sumOfDeltas(path.values(PropertyKeys.ele)).ascentM() > original.ascentM() + 1000,
+        assertTrue(
+                SmoothService.sumOfDeltas(path.values(PropertyKeys.ele)).ascentM() > original.ascentM() + 1000,
                 "the 4 m noise is smoothed away");
         GPXPath descent = SyntheticPaths.regular(100, 10, d -> 1000 - d / 10);
         ElevationGain down = smooth.getTotalElevation(descent);

@@ -22,8 +22,10 @@ class DouglasPeuckerTest {
         for (int i = 1; i < n; i++) {
             if (keep[i]) {
                 for (int k = a + 1; k < i; k++) {
-                    double dist = DouglasPeucker.distanceToSegment(x[k], y[k], z[k], x[a], y[a], z[a], x[i], y[i], z[i]);
-                    assertTrue(dist <= tolerance * (1 + 1e-12), "dropped point " + k + " is " + dist + " > " + tolerance);
+                    double dist =
+                            DouglasPeucker.distanceToSegment(x[k], y[k], z[k], x[a], y[a], z[a], x[i], y[i], z[i]);
+                    assertTrue(
+                            dist <= tolerance * (1 + 1e-12), "dropped point " + k + " is " + dist + " > " + tolerance);
                 }
                 a = i;
             }
@@ -105,11 +107,13 @@ class DouglasPeuckerTest {
     void edgeCases() {
         assertEquals(0, DouglasPeucker.simplify(new double[0], new double[0], 1).length);
         assertArrayEquals(new boolean[] {true}, DouglasPeucker.simplify(new double[] {1}, new double[] {2}, 1));
-        assertArrayEquals(new boolean[] {true, false, false, true},
+        assertArrayEquals(
+                new boolean[] {true, false, false, true},
                 DouglasPeucker.simplify(new double[] {1, 1, 1, 1}, new double[] {2, 2, 2, 2}, 0));
         assertThrows(IllegalArgumentException.class, () -> DouglasPeucker.simplify(new double[1], new double[2], 1));
         assertThrows(IllegalArgumentException.class, () -> DouglasPeucker.simplify(new double[1], new double[1], -1));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> DouglasPeucker.simplify(new double[1], new double[1], Double.NaN));
     }
 }

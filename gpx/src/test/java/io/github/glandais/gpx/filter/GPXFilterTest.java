@@ -66,8 +66,10 @@ class GPXFilterTest {
             double[][] c = GPXFilter.ecef(path);
             DouglasPeuckerTest.assertValidSimplification(c[0], c[1], c[2], keep, tol);
             for (int i = 0; i < path.size(); i++) {
-                boolean segmentEnd = i == 0 || i == path.size() - 1
-                        || path.getSegment(i) != path.getSegment(i - 1) || path.getSegment(i) != path.getSegment(i + 1);
+                boolean segmentEnd = i == 0
+                        || i == path.size() - 1
+                        || path.getSegment(i) != path.getSegment(i - 1)
+                        || path.getSegment(i) != path.getSegment(i + 1);
                 assertTrue(!segmentEnd || keep[i], "segment ends are kept");
             }
             GPXPath simplified = path.copy();
@@ -139,7 +141,8 @@ class GPXFilterTest {
         // library's default elevation weight (×3) the elevation noise keeps 472. GPSBabel's "length" mode
         // (error = change of path length, 20.34 m -> 333 points) bounds another quantity and has no
         // Douglas-Peucker counterpart; our 20.34 m cross-track run keeps ~106 points.
-        GPXPath path = read(TestData.file("gpx/cycling/gpsbabel_garmin-edge-800-output.gpx")).get(0);
+        GPXPath path = read(TestData.file("gpx/cycling/gpsbabel_garmin-edge-800-output.gpx"))
+                .get(0);
         assertEquals(1286, path.size());
         assertEquals(8, path.getSegmentCount());
         int horizontal = count(GPXFilter.douglasPeucker(path, 2.0, 0.0));

@@ -17,8 +17,11 @@ class GPXPerDistanceTest {
     private final GPXPerDistance perDistance = new GPXPerDistance();
 
     private static double spacing(GPXPath p, int i) {
-        return Geo.distanceM(p.get(PropertyKeys.lat, i - 1), p.get(PropertyKeys.lon, i - 1),
-                p.get(PropertyKeys.lat, i), p.get(PropertyKeys.lon, i));
+        return Geo.distanceM(
+                p.get(PropertyKeys.lat, i - 1),
+                p.get(PropertyKeys.lon, i - 1),
+                p.get(PropertyKeys.lat, i),
+                p.get(PropertyKeys.lon, i));
     }
 
     @Test
@@ -152,7 +155,8 @@ class GPXPerDistanceTest {
 
         assertThrows(IllegalArgumentException.class, () -> perDistance.computeOnePointPerDistance(one, 0));
         assertThrows(IllegalArgumentException.class, () -> perDistance.computeOnePointPerDistance(one, Double.NaN));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> perDistance.computeOnePointPerDistance(one, Double.POSITIVE_INFINITY));
     }
 }

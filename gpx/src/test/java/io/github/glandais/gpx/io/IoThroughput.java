@@ -74,7 +74,11 @@ public final class IoThroughput {
     }
 
     private static void report(String what, long bytes, long cpuNs, long wallNs) {
-        System.out.println(String.format(Locale.ROOT, "%s %7.1f MB/s CPU  %7.1f MB/s wall", what,
-                bytes / 1e6 / (cpuNs / 1e9), bytes / 1e6 / (wallNs / 1e9)));
+        System.out.println(String.format(
+                Locale.ROOT,
+                "%s %7.1f MB/s CPU  %7.1f MB/s wall",
+                what,
+                bytes / 1e6 / (cpuNs / 1e9),
+                bytes / 1e6 / (wallNs / 1e9)));
     }
 }

@@ -50,8 +50,8 @@ public final class GpxSchemas {
     private static Schema build() {
         Path xsd = TestData.file("xsd/gpx11.xsd").getParent();
         List<Source> sources = new ArrayList<>();
-        for (String name : List.of("gpx11.xsd", "TrackPointExtensionv1.xsd", "TrackPointExtensionv2.xsd",
-                "GpxExtensionsv3.xsd")) {
+        for (String name :
+                List.of("gpx11.xsd", "TrackPointExtensionv1.xsd", "TrackPointExtensionv2.xsd", "GpxExtensionsv3.xsd")) {
             Path p = xsd.resolve(name);
             sources.add(new StreamSource(p.toFile()));
         }

@@ -229,7 +229,9 @@ public final class LocalTileServer implements AutoCloseable {
         }
         for (Map.Entry<String, Path> e : directories.entrySet()) {
             if (path.startsWith(e.getKey() + "/")) {
-                Path f = e.getValue().resolve(path.substring(e.getKey().length() + 1)).normalize();
+                Path f = e.getValue()
+                        .resolve(path.substring(e.getKey().length() + 1))
+                        .normalize();
                 if (f.startsWith(e.getValue()) && Files.isRegularFile(f)) {
                     return Files.readAllBytes(f);
                 }

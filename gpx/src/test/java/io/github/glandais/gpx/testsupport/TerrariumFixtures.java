@@ -185,7 +185,8 @@ public final class TerrariumFixtures {
     public static byte[] webp(Surface s, int x, int y) {
         try (InputStream in = TerrariumFixtures.class.getClassLoader().getResourceAsStream(s.resource(x, y))) {
             if (in == null) {
-                throw new IllegalStateException("missing fixture " + s.resource(x, y) + ": run regenerate-terrain-tiles.sh");
+                throw new IllegalStateException(
+                        "missing fixture " + s.resource(x, y) + ": run regenerate-terrain-tiles.sh");
             }
             return in.readAllBytes();
         } catch (IOException e) {
@@ -196,7 +197,9 @@ public final class TerrariumFixtures {
     /** @return whether {@code cwebp} can be run */
     public static boolean cwebpAvailable() {
         try {
-            Process p = new ProcessBuilder("cwebp", "-version").redirectErrorStream(true).start();
+            Process p = new ProcessBuilder("cwebp", "-version")
+                    .redirectErrorStream(true)
+                    .start();
             p.getInputStream().readAllBytes();
             return p.waitFor(30, TimeUnit.SECONDS) && p.exitValue() == 0;
         } catch (IOException e) {
@@ -216,8 +219,17 @@ public final class TerrariumFixtures {
      */
     public static void cwebp(Path png, Path webp) throws IOException {
         Process p = new ProcessBuilder(
-                        "cwebp", "-quiet", "-lossless", "-exact", "-z", "9", "-metadata", "none",
-                        png.toString(), "-o", webp.toString())
+                        "cwebp",
+                        "-quiet",
+                        "-lossless",
+                        "-exact",
+                        "-z",
+                        "9",
+                        "-metadata",
+                        "none",
+                        png.toString(),
+                        "-o",
+                        webp.toString())
                 .redirectErrorStream(true)
                 .start();
         String out = new String(p.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
@@ -245,7 +257,9 @@ public final class TerrariumFixtures {
                 for (int[] t : s.tiles()) {
                     Path png = tmp.resolve(s.dir() + "_" + t[0] + "_" + t[1] + ".png");
                     ImageIO.write(image(s, t[0], t[1]), "png", png.toFile());
-                    Path webp = out.resolve(s.dir()).resolve(Integer.toString(ZOOM)).resolve(Integer.toString(t[0]))
+                    Path webp = out.resolve(s.dir())
+                            .resolve(Integer.toString(ZOOM))
+                            .resolve(Integer.toString(t[0]))
                             .resolve(t[1] + ".webp");
                     Files.createDirectories(webp.getParent());
                     cwebp(png, webp);

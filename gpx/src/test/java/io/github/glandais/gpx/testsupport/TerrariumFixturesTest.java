@@ -69,7 +69,10 @@ class TerrariumFixturesTest {
         assumeTrue(TerrariumFixtures.cwebpAvailable(), "cwebp not installed (Debian package webp): test skipped");
         Path png = dir.resolve("t.png");
         Path webp = dir.resolve("t.webp");
-        ImageIO.write(TerrariumFixtures.image(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0), "png", png.toFile());
+        ImageIO.write(
+                TerrariumFixtures.image(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0),
+                "png",
+                png.toFile());
         TerrariumFixtures.cwebp(png, webp);
         BufferedImage regenerated = ImageIO.read(webp.toFile());
         BufferedImage committed = ImageIO.read(new ByteArrayInputStream(

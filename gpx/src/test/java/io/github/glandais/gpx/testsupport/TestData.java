@@ -66,12 +66,16 @@ public final class TestData {
     public static List<Path> files(String relativeDir, String extension) {
         Optional<Path> root = root();
         assumeTrue(root.isPresent(), "corpus ../shared/testdata not found: corpus test skipped");
-        assumeTrue(Files.isDirectory(root.get().resolve(relativeDir)),
+        assumeTrue(
+                Files.isDirectory(root.get().resolve(relativeDir)),
                 "corpus folder " + relativeDir + " not found: test skipped");
         String suffix = "." + extension.toLowerCase(java.util.Locale.ROOT);
         try (Stream<Path> s = Files.walk(root.get().resolve(relativeDir))) {
             return s.filter(Files::isRegularFile)
-                    .filter(p -> p.getFileName().toString().toLowerCase(java.util.Locale.ROOT).endsWith(suffix))
+                    .filter(p -> p.getFileName()
+                            .toString()
+                            .toLowerCase(java.util.Locale.ROOT)
+                            .endsWith(suffix))
                     .sorted()
                     .collect(Collectors.toList());
         } catch (IOException e) {

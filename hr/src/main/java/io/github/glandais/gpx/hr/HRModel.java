@@ -1,6 +1,5 @@
 package io.github.glandais.gpx.hr;
 
-import io.github.glandais.gpx.io.AtomicFiles;
 import com.fasterxml.jackson.annotation.JsonInclude;
 import com.fasterxml.jackson.annotation.JsonPropertyOrder;
 import com.fasterxml.jackson.core.JsonGenerator;
@@ -11,13 +10,13 @@ import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
@@ -131,8 +130,8 @@ public final class HRModel {
             throw new IllegalArgumentException("a model needs at least one feature");
         }
         if (this.coefficients.length != this.features.size()) {
-            throw new IllegalArgumentException("expected " + this.features.size() + " coefficients, got "
-                    + this.coefficients.length);
+            throw new IllegalArgumentException(
+                    "expected " + this.features.size() + " coefficients, got " + this.coefficients.length);
         }
         if (!Double.isFinite(intercept)) {
             throw new IllegalArgumentException("intercept must be finite, got " + intercept);
@@ -192,7 +191,8 @@ public final class HRModel {
     public static HRModel readResource(String resource) {
         try (InputStream in = HRModel.class.getResourceAsStream(resource)) {
             if (in == null) {
-                throw new IllegalStateException("heart-rate model resource " + resource + " not found on the class path");
+                throw new IllegalStateException(
+                        "heart-rate model resource " + resource + " not found on the class path");
             }
             return read(in, "resource " + resource);
         } catch (IOException e) {
@@ -227,7 +227,8 @@ public final class HRModel {
         } catch (JsonProcessingException e) {
             JsonLocation loc = e.getLocation();
             String where = loc == null ? "" : " at line " + loc.getLineNr() + ", column " + loc.getColumnNr();
-            throw new HRModelFormatException(sourceName, "not a valid model file" + where + ": " + e.getOriginalMessage(), e);
+            throw new HRModelFormatException(
+                    sourceName, "not a valid model file" + where + ": " + e.getOriginalMessage(), e);
         }
         if (mf == null) {
             throw new HRModelFormatException(sourceName, "empty model file", null);
@@ -377,23 +378,37 @@ public final class HRModel {
      * @return a copy of this model with this description
      */
     public HRModel withDescription(String newDescription) {
-        return new HRModel(
-                name, newDescription, features, coefficients, intercept, startTransientS, training, metrics);
+        return new HRModel(name, newDescription, features, coefficients, intercept, startTransientS, training, metrics);
     }
 
     @Override
     public String toString() {
-        StringBuilder sb = new StringBuilder("HRModel{").append(name).append(": hr = ").append(intercept);
+        StringBuilder sb =
+                new StringBuilder("HRModel{").append(name).append(": hr = ").append(intercept);
         for (int k = 0; k < features.size(); k++) {
-            sb.append(" + ").append(coefficients[k]).append('·').append(features.get(k).name());
+            sb.append(" + ")
+                    .append(coefficients[k])
+                    .append('·')
+                    .append(features.get(k).name());
         }
         return sb.append('}').toString();
     }
 
     // ---- JSON mapping ---------------------------------------------------------------------------
 
-    @JsonPropertyOrder({"format", "version", "name", "description", "target", "hrRangeBpm", "intercept", "features",
-        "startTransientS", "training", "metrics"})
+    @JsonPropertyOrder({
+        "format",
+        "version",
+        "name",
+        "description",
+        "target",
+        "hrRangeBpm",
+        "intercept",
+        "features",
+        "startTransientS",
+        "training",
+        "metrics"
+    })
     @JsonInclude(JsonInclude.Include.NON_NULL)
     record ModelFile(
             String format,
@@ -430,12 +445,17 @@ public final class HRModel {
 
         HRModel toModel(String source) throws HRModelFormatException {
             if (!FORMAT.equals(format)) {
-                throw new HRModelFormatException(source, "\"format\" must be \"" + FORMAT + "\", got "
-                        + (format == null ? "nothing" : "\"" + format + "\""), null);
+                throw new HRModelFormatException(
+                        source,
+                        "\"format\" must be \"" + FORMAT + "\", got "
+                                + (format == null ? "nothing" : "\"" + format + "\""),
+                        null);
             }
             if (version == null || version != FORMAT_VERSION) {
-                throw new HRModelFormatException(source, "unsupported \"version\" " + version + " (this library reads "
-                        + FORMAT_VERSION + ")", null);
+                throw new HRModelFormatException(
+                        source,
+                        "unsupported \"version\" " + version + " (this library reads " + FORMAT_VERSION + ")",
+                        null);
             }
             if (name == null) {
                 throw new HRModelFormatException(source, "missing \"name\"", null);
@@ -451,15 +471,22 @@ public final class HRModel {
             for (int k = 0; k < features.size(); k++) {
                 FeatureJson fj = features.get(k);
                 String where = "features[" + k + "]";
-                if (fj == null || fj.name == null || fj.property == null || fj.startS == null || fj.endS == null
+                if (fj == null
+                        || fj.name == null
+                        || fj.property == null
+                        || fj.startS == null
+                        || fj.endS == null
                         || fj.coefficient == null) {
                     throw new HRModelFormatException(
                             source, where + " needs name, property, startS, endS and coefficient", null);
                 }
                 PropertyKeys key = PropertyKeys.byName(fj.property);
                 if (key == null) {
-                    throw new HRModelFormatException(source, where + ": unknown property \"" + fj.property
-                            + "\" (one of " + Arrays.toString(PropertyKeys.values()) + ")", null);
+                    throw new HRModelFormatException(
+                            source,
+                            where + ": unknown property \"" + fj.property + "\" (one of "
+                                    + Arrays.toString(PropertyKeys.values()) + ")",
+                            null);
                 }
                 try {
                     fs.add(new Field(fj.name, key, fj.startS, fj.endS));

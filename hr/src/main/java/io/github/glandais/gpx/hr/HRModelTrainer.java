@@ -180,8 +180,8 @@ public final class HRModelTrainer {
             described.add(new TrainingSet.Ride(ride.file(), ride.track(), times.length, durationS(p)));
         }
         if (rows.size() <= columns.size()) {
-            throw new IllegalArgumentException("too few training samples: " + rows.size() + " for " + features.size()
-                    + " features");
+            throw new IllegalArgumentException(
+                    "too few training samples: " + rows.size() + " for " + features.size() + " features");
         }
         String[] names = new String[columns.size()];
         for (int c = 0; c < names.length; c++) {
@@ -200,12 +200,19 @@ public final class HRModelTrainer {
             intercept = lm.intercept();
             System.arraycopy(w, 0, coefficients, 0, coefficients.length);
         } else {
-            throw new IllegalStateException("unexpected Smile OLS result: " + w.length + " coefficients for "
-                    + features.size() + " features");
+            throw new IllegalStateException(
+                    "unexpected Smile OLS result: " + w.length + " coefficients for " + features.size() + " features");
         }
         TrainingSet training = new TrainingSet(FITTER, Samples.STEP_S, rows.size(), described);
-        HRModel model = new HRModel(spec.name(), spec.description(), features, coefficients, intercept,
-                spec.startTransientS(), training, Map.of());
+        HRModel model = new HRModel(
+                spec.name(),
+                spec.description(),
+                features,
+                coefficients,
+                intercept,
+                spec.startTransientS(),
+                training,
+                Map.of());
         HREvaluator.Summary train = new HREvaluator().evaluate(model, rides);
         Map<String, ErrorMetrics> metrics = new LinkedHashMap<>();
         metrics.put("trainingOneStep", train.oneStep());
@@ -219,8 +226,8 @@ public final class HRModelTrainer {
         String label = "ride " + ride.label();
         Samples.requireTimed(p, label);
         if (Samples.countValidHr(p) == 0) {
-            throw new IllegalArgumentException(label + " has no heart rate (none >= "
-                    + (int) Samples.MIN_VALID_HR_BPM + " bpm): cannot train on it");
+            throw new IllegalArgumentException(label + " has no heart rate (none >= " + (int) Samples.MIN_VALID_HR_BPM
+                    + " bpm): cannot train on it");
         }
         if (p.count(PropertyKeys.power) == 0) {
             throw new IllegalArgumentException(label + " has no power: cannot train on it");

@@ -68,7 +68,8 @@ public final class HRTraining {
         if (found.rides().isEmpty()) {
             throw new IllegalArgumentException("no ride with time, heart rate and power in " + inputs);
         }
-        progress.accept("fitting " + variant.modelName() + " on " + found.rides().size() + " rides");
+        progress.accept(
+                "fitting " + variant.modelName() + " on " + found.rides().size() + " rides");
         HRModel model = new HRModelTrainer().fit(found.rides(), variant);
         HREvaluator.Summary cv = null;
         if (crossValidate && found.rides().size() >= 2) {
@@ -95,8 +96,13 @@ public final class HRTraining {
         for (int k = 0; k < model.features().size(); k++) {
             sb.append(k == 0 ? " " : " + ").append(model.features().get(k).name());
         }
-        sb.append(" (").append(variant.spec().description()).append(") on ").append(model.training().samples())
-                .append(" samples (every 5 s) of ").append(model.training().rides().size()).append(" rides. ")
+        sb.append(" (")
+                .append(variant.spec().description())
+                .append(") on ")
+                .append(model.training().samples())
+                .append(" samples (every 5 s) of ")
+                .append(model.training().rides().size())
+                .append(" rides. ")
                 .append("Simulated free-running from the first heart rate on a 1 s grid, then smoothed. ")
                 .append("Metrics: MAE/RMSE/bias in bpm; trainingFreeRunning on the training rides");
         if (cv) {
@@ -115,13 +121,19 @@ public final class HRTraining {
      */
     public static String table(HREvaluator.Summary summary) {
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format(Locale.ROOT, "%-60s %7s  %23s  %23s%n", "ride", "samples",
-                "free-running MAE/RMSE/bias", "one-step MAE/RMSE/bias"));
+        sb.append(String.format(
+                Locale.ROOT,
+                "%-60s %7s  %23s  %23s%n",
+                "ride",
+                "samples",
+                "free-running MAE/RMSE/bias",
+                "one-step MAE/RMSE/bias"));
         for (HREvaluator.RideResult r : summary.rides()) {
             sb.append(row(r.ride(), r.samples(), r.freeRunning(), r.oneStep()));
         }
         sb.append(row("all (pooled)", summary.freeRunning().samples(), summary.freeRunning(), summary.oneStep()));
-        sb.append(row("mean of rides", summary.rides().size(), meanOfRides(summary, true), meanOfRides(summary, false)));
+        sb.append(
+                row("mean of rides", summary.rides().size(), meanOfRides(summary, true), meanOfRides(summary, false)));
         return sb.toString();
     }
 
@@ -149,8 +161,17 @@ public final class HRTraining {
 
     private static String row(String name, int n, ErrorMetrics free, ErrorMetrics one) {
         String shown = name.length() > 60 ? name.substring(0, 57) + "..." : name;
-        return String.format(Locale.ROOT, "%-60s %7d  %7.2f %7.2f %7.2f  %7.2f %7.2f %7.2f%n", shown, n, free.maeBpm(),
-                free.rmseBpm(), free.biasBpm(), one.maeBpm(), one.rmseBpm(), one.biasBpm());
+        return String.format(
+                Locale.ROOT,
+                "%-60s %7d  %7.2f %7.2f %7.2f  %7.2f %7.2f %7.2f%n",
+                shown,
+                n,
+                free.maeBpm(),
+                free.rmseBpm(),
+                free.biasBpm(),
+                one.maeBpm(),
+                one.rmseBpm(),
+                one.biasBpm());
     }
 
     /**
@@ -177,7 +198,8 @@ public final class HRTraining {
             }
         }
         if (inputs.isEmpty()) {
-            throw new IllegalArgumentException("usage: HRTraining [-o MODEL.json] [--variant NAME] [--no-cv] [--compare-rf] FILE|DIR...");
+            throw new IllegalArgumentException(
+                    "usage: HRTraining [-o MODEL.json] [--variant NAME] [--no-cv] [--compare-rf] FILE|DIR...");
         }
         PrintStream err = System.err;
         Report report = new HRTraining().train(inputs, variant, cv, rf, err::println);

@@ -26,11 +26,12 @@ final class RandomForestComparison {
 
     static final int TREES = 100;
 
-    private static final double[][] POWER_WINDOWS_S = {{0, 30}, {30, 60}, {60, 120}, {120, 300}, {300, 600},
-        {600, 1200}};
+    private static final double[][] POWER_WINDOWS_S = {{0, 30}, {30, 60}, {60, 120}, {120, 300}, {300, 600}, {600, 1200}
+    };
 
-    static final String[] COLUMNS = {"hr", "p0_30", "p30_60", "p60_120", "p120_300", "p300_600", "p600_1200",
-        "elapsedS", "grade30", "workKJ"};
+    static final String[] COLUMNS = {
+        "hr", "p0_30", "p30_60", "p60_120", "p120_300", "p300_600", "p600_1200", "elapsedS", "grade30", "workKJ"
+    };
 
     private RandomForestComparison() {}
 

@@ -3,8 +3,8 @@ package io.github.glandais.gpx.hr;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
-import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.PositionlessRecords;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import java.io.IOException;
@@ -87,7 +87,10 @@ public final class RideFiles {
         for (Path in : inputs) {
             if (Files.isDirectory(in)) {
                 try (Stream<Path> s = Files.walk(in)) {
-                    s.filter(Files::isRegularFile).filter(RideFiles::isTrackFile).sorted().forEach(files::add);
+                    s.filter(Files::isRegularFile)
+                            .filter(RideFiles::isTrackFile)
+                            .sorted()
+                            .forEach(files::add);
                 }
             } else if (Files.exists(in)) {
                 files.add(in);
@@ -108,7 +111,9 @@ public final class RideFiles {
     public static GPX read(Path file) throws IOException {
         String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
         if (n.endsWith(".fit") || (!n.endsWith(".gpx") && TrackFiles.isFit(file))) {
-            return new FitFileReader().withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION).read(file);
+            return new FitFileReader()
+                    .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
+                    .read(file);
         }
         return new GPXFileReader().read(file);
     }

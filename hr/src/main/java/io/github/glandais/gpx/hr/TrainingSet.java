@@ -71,7 +71,12 @@ public record TrainingSet(String fitter, double sampleStepS, int samples, List<R
         List<Ride> out = new ArrayList<>();
         for (int i = 0; i < rides.size(); i++) {
             Ride r = rides.get(i);
-            out.add(new Ride(r.file(), r.track(), r.samples(), r.durationS(), perRide.get(i).freeRunning()));
+            out.add(new Ride(
+                    r.file(),
+                    r.track(),
+                    r.samples(),
+                    r.durationS(),
+                    perRide.get(i).freeRunning()));
         }
         return new TrainingSet(fitter, sampleStepS, samples, out);
     }

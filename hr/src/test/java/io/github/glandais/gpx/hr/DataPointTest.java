@@ -12,7 +12,8 @@ class DataPointTest {
 
     @Test
     void featuresAreTheSpecificationsLagsAndPowerAverages() {
-        assertEquals(List.of("hr", "hr5", "hr10", "hr30", "p5", "p10", "p60"),
+        assertEquals(
+                List.of("hr", "hr5", "hr10", "hr30", "p5", "p10", "p60"),
                 DataPoint.FIELDS.stream().map(Field::name).toList());
         GPXPath ride = SyntheticRides.ride(200, 1.0, i -> 2.0 * i);
         double[] hr = new double[200];

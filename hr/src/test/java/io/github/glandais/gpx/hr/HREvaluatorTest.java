@@ -33,24 +33,32 @@ class HREvaluatorTest {
     void aBiasedModelShowsItsBias() {
         double[] c = {0.5, 0.2, 0.1, 0.05, 0.03, 0.02};
         HRModel plus5 = new HRModel("plus", null, DataPoint.FEATURES, c, 10 + 5 * 0.2, null, Map.of());
-        HREvaluator.Summary s = new HREvaluator().evaluate(plus5, List.of(ride("a", HRSimulatorTest.exactRide(6)),
-                ride("b", HRSimulatorTest.exactRide(7))));
+        HREvaluator.Summary s = new HREvaluator()
+                .evaluate(
+                        plus5,
+                        List.of(ride("a", HRSimulatorTest.exactRide(6)), ride("b", HRSimulatorTest.exactRide(7))));
         assertEquals(2, s.rides().size());
         // one step: exactly +1 bpm; free-running: the steady state moves by 1 / (1 - 0.8) = 5 bpm
         assertEquals(1.0, s.oneStep().biasBpm(), 1e-9);
         assertEquals(5.0, s.freeRunning().biasBpm(), 0.5);
-        assertEquals(s.rides().get(0).samples() + s.rides().get(1).samples(), s.freeRunning().samples());
+        assertEquals(
+                s.rides().get(0).samples() + s.rides().get(1).samples(),
+                s.freeRunning().samples());
     }
 
     @Test
     void crossValidationLeavesEachRideOut() {
-        List<HRModelTrainer.Ride> rides = List.of(ride("a", HRSimulatorTest.exactRide(8)),
-                ride("b", HRSimulatorTest.exactRide(9)), ride("c", HRSimulatorTest.exactRide(10)));
+        List<HRModelTrainer.Ride> rides = List.of(
+                ride("a", HRSimulatorTest.exactRide(8)),
+                ride("b", HRSimulatorTest.exactRide(9)),
+                ride("c", HRSimulatorTest.exactRide(10)));
         HREvaluator.Summary cv = new HREvaluator().crossValidate(rides, HRModelTrainer.Variant.SPEC);
-        assertEquals(List.of("a", "b", "c"), cv.rides().stream().map(HREvaluator.RideResult::ride).toList());
+        assertEquals(
+                List.of("a", "b", "c"),
+                cv.rides().stream().map(HREvaluator.RideResult::ride).toList());
         // the generating process is the same for all rides, so unseen rides are predicted exactly
         assertEquals(0.0, cv.oneStep().maeBpm(), 1e-6);
-        assertThrows(IllegalArgumentException.class,
-                () -> new HREvaluator().crossValidate(rides.subList(0, 1), HRModelTrainer.Variant.SPEC));
+        assertThrows(IllegalArgumentException.class, () -> new HREvaluator()
+                .crossValidate(rides.subList(0, 1), HRModelTrainer.Variant.SPEC));
     }
 }

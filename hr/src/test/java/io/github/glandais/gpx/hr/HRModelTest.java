@@ -37,11 +37,21 @@ class HRModelTest {
 
     @Test
     void jsonRoundTripKeepsEverything(@TempDir Path dir) throws IOException {
-        TrainingSet training = new TrainingSet("test fitter", 5, 12,
-                List.of(new TrainingSet.Ride("a.fit", null, 7, 35, new ErrorMetrics(7, 1, 2, -0.5)),
+        TrainingSet training = new TrainingSet(
+                "test fitter",
+                5,
+                12,
+                List.of(
+                        new TrainingSet.Ride("a.fit", null, 7, 35, new ErrorMetrics(7, 1, 2, -0.5)),
                         new TrainingSet.Ride("b.gpx", "Morning ride", 5, 25)));
-        HRModel model = new HRModel("ph", "a model", HRModelTrainer.Variant.POWER_HISTORY.spec().features(),
-                new double[] {0.1, -0.2, 0.3, 0.4, 0.5, 1e-4}, 101.5, 60, training,
+        HRModel model = new HRModel(
+                "ph",
+                "a model",
+                HRModelTrainer.Variant.POWER_HISTORY.spec().features(),
+                new double[] {0.1, -0.2, 0.3, 0.4, 0.5, 1e-4},
+                101.5,
+                60,
+                training,
                 Map.of("crossValidationFreeRunning", new ErrorMetrics(12, 10.5, 12.25, -1.0)));
         Path file = dir.resolve("sub/model.json");
         model.write(file);
@@ -61,8 +71,8 @@ class HRModelTest {
 
     @Test
     void predictionIsAClampedDotProduct() {
-        HRModel model = new HRModel("m", null, List.of(new Field("p", PropertyKeys.power, 0, 10)), new double[] {0.5},
-                50, null, Map.of());
+        HRModel model = new HRModel(
+                "m", null, List.of(new Field("p", PropertyKeys.power, 0, 10)), new double[] {0.5}, 50, null, Map.of());
         assertEquals(150.0, model.predict(new double[] {200}), 1e-12);
         assertEquals(220.0, model.predict(new double[] {1000}), 1e-12);
         assertEquals(60.0, model.predict(new double[] {0}), 1e-12);
@@ -73,36 +83,50 @@ class HRModelTest {
     @Test
     void invalidModelsAreRejected() {
         List<Field> target = List.of(new Field("hr0", PropertyKeys.heartRate, 0.0));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> new HRModel("m", null, target, new double[] {1}, 0, null, Map.of()));
         List<Field> p = List.of(new Field("p", PropertyKeys.power, 0.0));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> new HRModel("m", null, p, new double[] {Double.NaN}, 0, null, Map.of()));
-        assertThrows(IllegalArgumentException.class, () -> new HRModel("m", null, p, new double[] {1, 2}, 0, null, Map.of()));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new HRModel("m", null, p, new double[] {1, 2}, 0, null, Map.of()));
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> new HRModel("m", null, DataPoint.FEATURES, new double[6], 0, 60, null, Map.of()));
     }
 
     @Test
     void malformedFilesAreClearErrors() {
         HRModelFormatException notJson = malformed("{\"format\": \"gpx2web-hr-model\",\n  \"version\": 1,\n  oops");
-        assertTrue(notJson.getMessage().startsWith("test.json: ") && notJson.getMessage().contains("line 3"),
+        assertTrue(
+                notJson.getMessage().startsWith("test.json: ")
+                        && notJson.getMessage().contains("line 3"),
                 notJson.getMessage());
         assertEquals("test.json", notJson.getSourceName());
         assertTrue(malformed("[1, 2]").getMessage().contains("test.json"));
         assertTrue(malformed("{\"format\": \"other\"}").getMessage().contains("\"format\""));
-        assertTrue(malformed("{\"format\": \"gpx2web-hr-model\", \"version\": 7}").getMessage().contains("version"));
+        assertTrue(malformed("{\"format\": \"gpx2web-hr-model\", \"version\": 7}")
+                .getMessage()
+                .contains("version"));
         String head = "{\"format\": \"gpx2web-hr-model\", \"version\": 1, \"name\": \"m\", ";
         assertTrue(malformed(head + "\"features\": []}").getMessage().contains("intercept"));
-        assertTrue(malformed(head + "\"intercept\": 1, \"features\": []}").getMessage().contains("features"));
+        assertTrue(malformed(head + "\"intercept\": 1, \"features\": []}")
+                .getMessage()
+                .contains("features"));
         assertTrue(malformed(head + "\"intercept\": 1, \"features\": [{\"name\": \"x\", \"property\": \"watts\", "
                         + "\"startS\": 0, \"endS\": 5, \"coefficient\": 1}]}")
-                .getMessage().contains("unknown property \"watts\""));
+                .getMessage()
+                .contains("unknown property \"watts\""));
         assertTrue(malformed(head + "\"intercept\": 1, \"features\": [{\"name\": \"x\", \"property\": \"power\"}]}")
-                .getMessage().contains("features[0]"));
+                .getMessage()
+                .contains("features[0]"));
         assertTrue(malformed(head + "\"intercept\": 1, \"features\": [{\"name\": \"x\", \"property\": \"power\", "
                         + "\"startS\": 5, \"endS\": 0, \"coefficient\": 1}]}")
-                .getMessage().contains("endS"));
+                .getMessage()
+                .contains("endS"));
         assertThrows(HRModelFormatException.class, () -> read(""));
     }
 
@@ -148,7 +172,8 @@ class HRModelTest {
         assertTrue(after > before + 15, before + " -> " + after);
         // and it keeps rising for a while after the step (delayed response), never falling
         for (int i = 1800; i < 2400; i++) {
-            assertTrue(ride.get(PropertyKeys.heartRate, i + 1) >= ride.get(PropertyKeys.heartRate, i) - 1e-9, "at " + i);
+            assertTrue(
+                    ride.get(PropertyKeys.heartRate, i + 1) >= ride.get(PropertyKeys.heartRate, i) - 1e-9, "at " + i);
         }
     }
 

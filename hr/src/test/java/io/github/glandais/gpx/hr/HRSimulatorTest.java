@@ -103,7 +103,8 @@ class HRSimulatorTest {
         }
         path.computeArrays();
         HRSimulator simulator = new HRSimulator(exactModel());
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> simulator.simulateHeartRate(path));
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> simulator.simulateHeartRate(path));
         assertTrue(e.getMessage().contains("untimed") && e.getMessage().contains("no time"), e.getMessage());
     }
 
@@ -129,7 +130,8 @@ class HRSimulatorTest {
         noHr.setName("no-hr");
         IllegalArgumentException e1 =
                 assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(good, noHr)));
-        assertTrue(e1.getMessage().contains("ride #2 [no-hr]") && e1.getMessage().contains("no heart rate"),
+        assertTrue(
+                e1.getMessage().contains("ride #2 [no-hr]") && e1.getMessage().contains("no heart rate"),
                 e1.getMessage());
 
         GPXPath zeroHr = SyntheticRides.ride(600, 1, i -> 200);
@@ -141,7 +143,10 @@ class HRSimulatorTest {
         noPower.clear(PropertyKeys.power);
         IllegalArgumentException e2 =
                 assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of(noPower)));
-        assertTrue(e2.getMessage().contains("ride #1 [no-power]") && e2.getMessage().contains("no power"), e2.getMessage());
+        assertTrue(
+                e2.getMessage().contains("ride #1 [no-power]")
+                        && e2.getMessage().contains("no power"),
+                e2.getMessage());
 
         assertThrows(IllegalArgumentException.class, () -> new HRSimulator().train(List.of()));
     }
@@ -161,7 +166,10 @@ class HRSimulatorTest {
         simulator.train(List.of(recorded));
         GPXPath simulated = recorded.copy();
         simulator.simulateHeartRate(simulated);
-        assertEquals(recorded.get(PropertyKeys.heartRate, 0), simulated.get(PropertyKeys.heartRate, 0), 3.0,
+        assertEquals(
+                recorded.get(PropertyKeys.heartRate, 0),
+                simulated.get(PropertyKeys.heartRate, 0),
+                3.0,
                 "starts from the first recorded heart rate (then smoothed)");
         ErrorMetrics.Accumulator acc = new ErrorMetrics.Accumulator();
         for (double t : Samples.sampleTimesS(recorded)) {
@@ -174,7 +182,8 @@ class HRSimulatorTest {
         for (HRModelTrainer.Variant v : HRModelTrainer.Variant.values()) {
             HRModel model = new HRModelTrainer().fit(List.of(new HRModelTrainer.Ride("strava", null, recorded)), v);
             ErrorMetrics free = model.metrics().get("trainingFreeRunning");
-            assertTrue(free.maeBpm() < (v == HRModelTrainer.Variant.FIRST_ORDER ? 6.0 : SAME_RIDE_MAE_BOUND_BPM),
+            assertTrue(
+                    free.maeBpm() < (v == HRModelTrainer.Variant.FIRST_ORDER ? 6.0 : SAME_RIDE_MAE_BOUND_BPM),
                     v + ": " + free);
         }
     }

@@ -26,9 +26,15 @@ class PropertySeriesTest {
         PropertySeries.Cursor instant = series.new Cursor();
         double last = path.get(PropertyKeys.elapsed, path.size() - 1);
         for (double t = -100; t < last + 100; t += 0.7) {
-            assertEquals(path.getAverage(t - 60, t - 10, PropertyKeys.power), window.average(t - 60, t - 10), 1e-9,
+            assertEquals(
+                    path.getAverage(t - 60, t - 10, PropertyKeys.power),
+                    window.average(t - 60, t - 10),
+                    1e-9,
                     "window at " + t);
-            assertEquals(path.getAverage(t - 5, t - 5, PropertyKeys.power), instant.average(t - 5, t - 5), 1e-9,
+            assertEquals(
+                    path.getAverage(t - 5, t - 5, PropertyKeys.power),
+                    instant.average(t - 5, t - 5),
+                    1e-9,
                     "instant at " + t);
         }
         assertTrue(PropertySeries.of(path, PropertyKeys.cadence).isEmpty());

@@ -23,15 +23,22 @@ class RideFilesTest {
         List<String> progress = new ArrayList<>();
         RideFiles.Found found = new RideFiles()
                 .find(List.of(corpus.resolve("fit/hr_power"), corpus.resolve("gpx/cycling")), progress::add);
-        List<String> files = found.rides().stream().map(HRModelTrainer.Ride::file).toList();
+        List<String> files =
+                found.rides().stream().map(HRModelTrainer.Ride::file).toList();
         assertTrue(files.contains("bwr_San_Diego_Waffle_Ride.fit"), files.toString());
         assertTrue(files.contains("gpx2web_strava_power_hr_cad_atemp.gpx"), files.toString());
-        assertTrue(found.skipped().stream().anyMatch(s -> s.startsWith("fitparse_zwift") && s.endsWith("no heart rate")),
+        assertTrue(
+                found.skipped().stream().anyMatch(s -> s.startsWith("fitparse_zwift") && s.endsWith("no heart rate")),
                 "a strap that never made contact (all zeros): " + found.skipped());
-        assertTrue(found.skipped().stream().anyMatch(s -> s.startsWith("gpsbabel_gtrnctr_power") && s.endsWith("no power")),
+        assertTrue(
+                found.skipped().stream()
+                        .anyMatch(s -> s.startsWith("gpsbabel_gtrnctr_power") && s.endsWith("no power")),
                 found.skipped().toString());
-        assertEquals(RideFiles.expand(List.of(corpus.resolve("fit/hr_power"), corpus.resolve("gpx/cycling"))).size(),
-                progress.size(), "one progress line per file read");
+        assertEquals(
+                RideFiles.expand(List.of(corpus.resolve("fit/hr_power"), corpus.resolve("gpx/cycling")))
+                        .size(),
+                progress.size(),
+                "one progress line per file read");
         for (HRModelTrainer.Ride r : found.rides()) {
             assertNull(RideFiles.unusable(r.path()));
         }

@@ -71,7 +71,8 @@ public final class ElevationMapProducer {
             TerrainTileSource source, int tileSizePx, int maxTerrainZoom, String attribution, int parallelism) {
         this.source = Objects.requireNonNull(source, "source");
         if (tileSizePx < 64 || tileSizePx > 4096 || Integer.bitCount(tileSizePx) != 1) {
-            throw new IllegalArgumentException("terrain tile size must be a power of two in [64, 4096], got " + tileSizePx);
+            throw new IllegalArgumentException(
+                    "terrain tile size must be a power of two in [64, 4096], got " + tileSizePx);
         }
         WebMercator.checkZoom(maxTerrainZoom);
         if (parallelism < 1 || parallelism > 16) {
@@ -155,7 +156,8 @@ public final class ElevationMapProducer {
                     color = ElevationColorRamp.WATER_RGB;
                 } else {
                     double s = shade[r * w + c];
-                    color = ElevationColorRamp.scale(ElevationColorRamp.ground((e - groundLo) / groundSpan), 0.3 + 0.85 * s);
+                    color = ElevationColorRamp.scale(
+                            ElevationColorRamp.ground((e - groundLo) / groundSpan), 0.3 + 0.85 * s);
                 }
                 rgb[r * w + c] = color;
             }
@@ -222,15 +224,22 @@ public final class ElevationMapProducer {
                 boolean segmentStart = k == 0 || p.segmentStart[k];
                 int from = segmentStart ? k : k - 1;
                 double mid = segmentStart ? e[k] : (e[k - 1] + e[k]) / 2;
-                g.setColor(Double.isNaN(mid) ? Color.DARK_GRAY : new Color(ElevationColorRamp.track((mid - min) / span)));
+                g.setColor(
+                        Double.isNaN(mid) ? Color.DARK_GRAY : new Color(ElevationColorRamp.track((mid - min) / span)));
                 g.draw(new Line2D.Double(p.x[from], p.y[from], p.x[k], p.y[k]));
             }
         }
         return min <= max ? new double[] {min, max} : new double[] {Double.NaN, Double.NaN};
     }
 
-    private static void drawLegend(Graphics2D g, double[] track, double terrainMin, double terrainMax, int widthPx,
-            int heightPx, List<Painter.Projected> projected) {
+    private static void drawLegend(
+            Graphics2D g,
+            double[] track,
+            double terrainMin,
+            double terrainMax,
+            int widthPx,
+            int heightPx,
+            List<Painter.Projected> projected) {
         boolean hasTrack = !Double.isNaN(track[0]);
         boolean hasTerrain = terrainMin <= terrainMax;
         if (!hasTrack && !hasTerrain) {

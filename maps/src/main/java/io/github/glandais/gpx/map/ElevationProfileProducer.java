@@ -140,7 +140,8 @@ public final class ElevationProfileProducer {
             eles.add(e);
             offset = d[d.length - 1];
         }
-        String name = gpx.getName() != null ? gpx.getName()
+        String name = gpx.getName() != null
+                ? gpx.getName()
                 : gpx.getPaths().isEmpty() ? null : gpx.getPaths().get(0).getName();
         return draw(name, concat(dists), concat(eles), climbs, joints);
     }
@@ -158,8 +159,8 @@ public final class ElevationProfileProducer {
      */
     public BufferedImage produce(String title, double[] distM, double[] eleM, List<Climb> climbs) {
         if (distM.length != eleM.length) {
-            throw new IllegalArgumentException("expected as many distances as elevations, got "
-                    + distM.length + " and " + eleM.length);
+            throw new IllegalArgumentException(
+                    "expected as many distances as elevations, got " + distM.length + " and " + eleM.length);
         }
         return draw(title, distM, eleM, climbs, List.of());
     }
@@ -178,7 +179,8 @@ public final class ElevationProfileProducer {
         return out;
     }
 
-    private BufferedImage draw(String title, double[] distAll, double[] eleAll, List<Climb> climbs, List<Double> joints) {
+    private BufferedImage draw(
+            String title, double[] distAll, double[] eleAll, List<Climb> climbs, List<Double> joints) {
         // keep the points with an elevation and a distance, in order
         double[] d = new double[distAll.length];
         double[] e = new double[distAll.length];
@@ -238,7 +240,10 @@ public final class ElevationProfileProducer {
                         continue;
                     }
                     Shape clip = g.getClip();
-                    g.clip(new Rectangle2D.Double(chart.x(p.startDistM()), TOP, chart.x(p.endDistM()) - chart.x(p.startDistM()),
+                    g.clip(new Rectangle2D.Double(
+                            chart.x(p.startDistM()),
+                            TOP,
+                            chart.x(p.endDistM()) - chart.x(p.startDistM()),
                             heightPx - TOP - BOTTOM));
                     g.setColor(gradeColor(p.gradePct()));
                     g.fill(chart.area(d, e, from, to));
@@ -250,7 +255,8 @@ public final class ElevationProfileProducer {
             g.draw(chart.line(d, e));
             for (double j : joints) {
                 g.setColor(new Color(0x78909C));
-                g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4f, 4f}, 0f));
+                g.setStroke(new BasicStroke(
+                        1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4f, 4f}, 0f));
                 g.draw(new Line2D.Double(chart.x(j), TOP, chart.x(j), heightPx - BOTTOM));
             }
             drawClimbLabels(g, chart, climbs, d, e);
@@ -363,7 +369,8 @@ public final class ElevationProfileProducer {
         g.draw(new Line2D.Double(LEFT, TOP, LEFT, heightPx - BOTTOM));
         g.setFont(Painter.SMALL_FONT);
         for (double y = c.yLo; y <= c.yHi + 1e-9; y += yStep) {
-            TextLayout t = new TextLayout(String.format(Locale.ROOT, "%.0f m", y), Painter.SMALL_FONT, g.getFontRenderContext());
+            TextLayout t = new TextLayout(
+                    String.format(Locale.ROOT, "%.0f m", y), Painter.SMALL_FONT, g.getFontRenderContext());
             t.draw(g, LEFT - 6 - t.getAdvance(), (float) (c.y(y) + t.getAscent() / 2 - 1));
         }
         double firstKm = Math.ceil(c.d0 / 1000 / xStepKm) * xStepKm;
@@ -371,7 +378,8 @@ public final class ElevationProfileProducer {
         for (double km = firstKm; km * 1000 <= c.d1 + 1e-6; km += xStepKm) {
             double x = c.x(km * 1000);
             g.draw(new Line2D.Double(x, heightPx - BOTTOM, x, heightPx - BOTTOM + 4));
-            TextLayout t = new TextLayout(String.format(Locale.ROOT, fmt, km), Painter.SMALL_FONT, g.getFontRenderContext());
+            TextLayout t =
+                    new TextLayout(String.format(Locale.ROOT, fmt, km), Painter.SMALL_FONT, g.getFontRenderContext());
             double tx = Math.max(0, Math.min(widthPx - t.getAdvance() - 2, x - t.getAdvance() / 2));
             t.draw(g, (float) tx, heightPx - BOTTOM + 8 + t.getAscent());
         }
@@ -386,13 +394,19 @@ public final class ElevationProfileProducer {
         List<Climb> order = new ArrayList<>(climbs);
         order.sort((a, b) -> {
             int byCategory = b.category().compareTo(a.category());
-            return byCategory != 0 ? byCategory : Double.compare(b.lengthM() * b.gradePct(), a.lengthM() * a.gradePct());
+            return byCategory != 0
+                    ? byCategory
+                    : Double.compare(b.lengthM() * b.gradePct(), a.lengthM() * a.gradePct());
         });
         List<Rectangle2D> taken = new ArrayList<>();
         for (Climb climb : order) {
-            String cat = climb.category() == ClimbCategory.UNCATEGORIZED ? ""
-                    : climb.category() == ClimbCategory.HC ? "HC · " : "Cat " + climb.category().label() + " · ";
-            String text = String.format(Locale.ROOT, "%s%.1f km · %.1f %%", cat, climb.lengthM() / 1000, climb.gradePct());
+            String cat = climb.category() == ClimbCategory.UNCATEGORIZED
+                    ? ""
+                    : climb.category() == ClimbCategory.HC
+                            ? "HC · "
+                            : "Cat " + climb.category().label() + " · ";
+            String text =
+                    String.format(Locale.ROOT, "%s%.1f km · %.1f %%", cat, climb.lengthM() / 1000, climb.gradePct());
             TextLayout t = new TextLayout(text, Painter.SMALL_FONT, g.getFontRenderContext());
             double topX = c.x(climb.endDistM());
             double topY = c.y(climb.endEleM());
@@ -420,7 +434,8 @@ public final class ElevationProfileProducer {
     }
 
     private void drawTitle(Graphics2D g, String title, double lengthM, double ascentM, double eMin, double eMax) {
-        String stats = String.format(Locale.ROOT, "%.1f km · ascent %.0f m · %.0f–%.0f m", lengthM / 1000, ascentM, eMin, eMax);
+        String stats = String.format(
+                Locale.ROOT, "%.1f km · ascent %.0f m · %.0f–%.0f m", lengthM / 1000, ascentM, eMin, eMax);
         String text = title == null || title.isBlank() ? stats : title.strip() + " · " + stats;
         TextLayout t = new TextLayout(text, TITLE_FONT, g.getFontRenderContext());
         g.setColor(Painter.TEXT_COLOR);

@@ -50,6 +50,7 @@ final class Painter {
         final int[] index;
         /** Whether the kept point starts a new track segment. */
         final boolean[] segmentStart;
+
         final int n;
 
         private Projected(double[] x, double[] y, int[] index, boolean[] segmentStart, int n) {
@@ -228,13 +229,11 @@ final class Painter {
      * The corner box of a given size that covers the fewest track points (the bottom-left one on a
      * tie), kept clear of the attribution line at the bottom.
      */
-    static Rectangle2D.Double emptiestCorner(int widthPx, int heightPx, double boxW, double boxH,
-            java.util.List<Projected> tracks) {
+    static Rectangle2D.Double emptiestCorner(
+            int widthPx, int heightPx, double boxW, double boxH, java.util.List<Projected> tracks) {
         double pad = 6;
         double bottom = heightPx - boxH - 22;
-        double[][] corners = {
-            {pad, bottom}, {pad, pad}, {widthPx - boxW - pad, pad}, {widthPx - boxW - pad, bottom}
-        };
+        double[][] corners = {{pad, bottom}, {pad, pad}, {widthPx - boxW - pad, pad}, {widthPx - boxW - pad, bottom}};
         Rectangle2D.Double best = null;
         int bestCount = Integer.MAX_VALUE;
         for (double[] c : corners) {

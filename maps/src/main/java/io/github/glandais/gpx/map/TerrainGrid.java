@@ -24,6 +24,7 @@ final class TerrainGrid {
     private final int tileCount;
     /** Terrain pixels per display pixel. */
     private final double scale;
+
     private final long left;
     private final long top;
     private final Map<Long, float[]> tiles;
@@ -31,8 +32,14 @@ final class TerrainGrid {
     private long lastKey = Long.MIN_VALUE;
     private float[] lastTile;
 
-    private TerrainGrid(int tileSizePx, int terrainZoom, double scale, long left, long top,
-            Map<Long, float[]> tiles, List<FailedTile> failed) {
+    private TerrainGrid(
+            int tileSizePx,
+            int terrainZoom,
+            double scale,
+            long left,
+            long top,
+            Map<Long, float[]> tiles,
+            List<FailedTile> failed) {
         this.tileSizePx = tileSizePx;
         this.terrainZoom = terrainZoom;
         this.tileCount = WebMercator.tileCount(terrainZoom);
@@ -52,8 +59,8 @@ final class TerrainGrid {
      * @param frame the map
      * @param parallelism how many tiles to load at once
      */
-    static TerrainGrid load(TerrainTileSource source, int tileSizePx, int maxTerrainZoom, MapFrame frame,
-            int parallelism) {
+    static TerrainGrid load(
+            TerrainTileSource source, int tileSizePx, int maxTerrainZoom, MapFrame frame, int parallelism) {
         int shift = Integer.numberOfTrailingZeros(tileSizePx) - 8; // log2(tileSize / 256)
         int zt = Math.max(0, Math.min(maxTerrainZoom, frame.zoom() - shift));
         double scale = tileSizePx * Math.pow(2, zt) / (WebMercator.TILE_SIZE_PX * Math.pow(2, frame.zoom()));
@@ -91,9 +98,14 @@ final class TerrainGrid {
                     try {
                         float[] tile = e.getValue().get();
                         if (tile == null || tile.length != expected) {
-                            failed.add(new FailedTile(zt, xy[0], xy[1], "terrain tile has "
-                                    + (tile == null ? "no" : Integer.toString(tile.length)) + " values, expected "
-                                    + expected));
+                            failed.add(new FailedTile(
+                                    zt,
+                                    xy[0],
+                                    xy[1],
+                                    "terrain tile has "
+                                            + (tile == null ? "no" : Integer.toString(tile.length))
+                                            + " values, expected "
+                                            + expected));
                         } else {
                             tiles.put(e.getKey(), tile);
                         }
@@ -102,7 +114,10 @@ final class TerrainGrid {
                         failed.add(new FailedTile(zt, xy[0], xy[1], "interrupted"));
                     } catch (ExecutionException ee) {
                         Throwable c = ee.getCause();
-                        failed.add(new FailedTile(zt, xy[0], xy[1],
+                        failed.add(new FailedTile(
+                                zt,
+                                xy[0],
+                                xy[1],
                                 c.getMessage() == null ? c.getClass().getSimpleName() : c.getMessage()));
                     }
                 }

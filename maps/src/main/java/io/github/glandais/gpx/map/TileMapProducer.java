@@ -237,8 +237,11 @@ public final class TileMapProducer {
             }
         }
         if (fetcher == null) {
-            return Result.failed(new FailedTile(zoom, x, y, "offline and not in the cache: "
-                    + (cache == null ? "no cache" : cache.file(zoom, x, y))));
+            return Result.failed(new FailedTile(
+                    zoom,
+                    x,
+                    y,
+                    "offline and not in the cache: " + (cache == null ? "no cache" : cache.file(zoom, x, y))));
         }
         byte[] bytes;
         try {
@@ -249,9 +252,13 @@ public final class TileMapProducer {
         }
         BufferedImage img = bytes == null ? null : decode(bytes);
         if (img == null) {
-            return Result.failed(new FailedTile(zoom, x, y, "undecodable tile image ("
-                    + (bytes == null ? "no" : Integer.toString(bytes.length)) + " bytes) from "
-                    + config.url(zoom, x, y)));
+            return Result.failed(new FailedTile(
+                    zoom,
+                    x,
+                    y,
+                    "undecodable tile image ("
+                            + (bytes == null ? "no" : Integer.toString(bytes.length)) + " bytes) from "
+                            + config.url(zoom, x, y)));
         }
         if (cache != null) {
             try {

@@ -44,28 +44,33 @@ class CorpusRendersTest {
             for (int i = 0; i < p.size(); i++) {
                 double x = f.xPx(p.get(PropertyKeys.lon, i));
                 double y = f.yPx(p.get(PropertyKeys.lat, i));
-                assertTrue(x >= 0 && x < f.widthPx() && y >= 0 && y < f.heightPx(), "point " + i + " at " + x + "," + y);
+                assertTrue(
+                        x >= 0 && x < f.widthPx() && y >= 0 && y < f.heightPx(), "point " + i + " at " + x + "," + y);
             }
         }
     }
 
-    void renderAll(String corpusFile, String name, SyntheticTerrain.Surface terrain, int expectedPaths) throws IOException {
+    void renderAll(String corpusFile, String name, SyntheticTerrain.Surface terrain, int expectedPaths)
+            throws IOException {
         GPX gpx = new GPXFileReader().read(TestData.file(corpusFile));
         assertEquals(expectedPaths, gpx.getPaths().size());
         Files.createDirectories(OUT);
         try (LocalTileServer tiles = LocalTileServer.grid();
                 LocalTileServer terrainTiles =
                         new LocalTileServer((z, x, y) -> SyntheticTerrain.terrarium(terrain, 512, z, x, y))) {
-            TileServerConfig cfg = TileServerConfig.openStreetMap().withUrlTemplate(tiles.template(), List.of())
+            TileServerConfig cfg = TileServerConfig.openStreetMap()
+                    .withUrlTemplate(tiles.template(), List.of())
                     .withCacheDir(cache);
             MapImage map = new TileMapProducer(cfg).produce(gpx, Framing.fitWithin(1024));
             assertTrue(map.isComplete(), map.failedTiles().toString());
             assertTracksInside(gpx, map.frame());
             map.writePng(OUT.resolve(name + "-map.png"));
 
-            MapterhornConfig mc = MapterhornConfig.defaults().withTileUrlTemplate(terrainTiles.template())
+            MapterhornConfig mc = MapterhornConfig.defaults()
+                    .withTileUrlTemplate(terrainTiles.template())
                     .withCacheRoot(cache);
-            MapImage elevation = new ElevationMapProducer(new MapterhornTileSource(mc)).produce(gpx, Framing.fitWithin(1024));
+            MapImage elevation =
+                    new ElevationMapProducer(new MapterhornTileSource(mc)).produce(gpx, Framing.fitWithin(1024));
             assertTrue(elevation.isComplete(), elevation.failedTiles().toString());
             assertTracksInside(gpx, elevation.frame());
             elevation.writePng(OUT.resolve(name + "-elevation-map.png"));

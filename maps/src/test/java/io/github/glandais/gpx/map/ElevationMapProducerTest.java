@@ -10,14 +10,14 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
 import io.github.glandais.gpx.map.mercator.Framing;
 import io.github.glandais.gpx.map.mercator.MapFrame;
 import io.github.glandais.gpx.map.mercator.WebMercator;
 import io.github.glandais.gpx.map.terrain.ElevationColorRamp;
 import io.github.glandais.gpx.map.terrain.HornHillshade;
 import io.github.glandais.gpx.map.terrain.TerrainTileSource;
-import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
-import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
 import io.github.glandais.gpx.map.testsupport.GoldenImages;
 import io.github.glandais.gpx.map.testsupport.LocalTileServer;
 import io.github.glandais.gpx.map.testsupport.SyntheticTerrain;
@@ -42,8 +42,8 @@ class ElevationMapProducerTest {
         for (int shift = 0; shift <= 16; shift += 8) {
             int e = (expected >> shift) & 0xFF;
             int a = (actual >> shift) & 0xFF;
-            assertTrue(Math.abs(e - a) <= tolerance,
-                    String.format("%s: expected %06x, got %06x", what, expected, actual));
+            assertTrue(
+                    Math.abs(e - a) <= tolerance, String.format("%s: expected %06x, got %06x", what, expected, actual));
         }
     }
 
@@ -64,8 +64,7 @@ class ElevationMapProducerTest {
     void aPlaneIsTintedByItsRelativeElevationUnderAConstantShade() {
         // ele rises 2000 m per degree eastwards: about 140 m at the west edge of the view, 960 m east
         SyntheticTerrain.Surface plane = (lat, lon) -> 100 + 2000 * (lon - 4.9);
-        ElevationMapProducer producer =
-                new ElevationMapProducer(SyntheticTerrain.source(plane, 512), 512, 12, "", 2);
+        ElevationMapProducer producer = new ElevationMapProducer(SyntheticTerrain.source(plane, 512), 512, 12, "", 2);
         MapFrame frame = new MapFrame(11, 1052L * 256, 742L * 256, 600, 300);
         MapImage map = producer.render(new GPX(), frame);
         assertTrue(map.isComplete());
@@ -87,7 +86,8 @@ class ElevationMapProducerTest {
                     continue; // the legend
                 }
                 double e = plane.eleM(0, frame.lonDeg(x + 0.5));
-                int expected = ElevationColorRamp.scale(ElevationColorRamp.ground((e - lo) / (hi - lo)), 0.3 + 0.85 * shade);
+                int expected =
+                        ElevationColorRamp.scale(ElevationColorRamp.ground((e - lo) / (hi - lo)), 0.3 + 0.85 * shade);
                 assertRgbClose(expected, rgb(map, x, y), 3, "pixel " + x + "," + y);
             }
         }
@@ -179,8 +179,10 @@ class ElevationMapProducerTest {
         GPX gpx = climb(false);
         MapImage map = producer.produce(gpx, Framing.fitWithin(800));
         GPXPath path = gpx.getPaths().get(0);
-        int low = rgb(map, (int) map.frame().xPx(path.get(PropertyKeys.lon, 12)), (int) map.frame().yPx(path.get(PropertyKeys.lat, 12)));
-        int high = rgb(map, (int) map.frame().xPx(path.get(PropertyKeys.lon, 35)), (int) map.frame().yPx(path.get(PropertyKeys.lat, 35)));
+        int low = rgb(map, (int) map.frame().xPx(path.get(PropertyKeys.lon, 12)), (int)
+                map.frame().yPx(path.get(PropertyKeys.lat, 12)));
+        int high = rgb(map, (int) map.frame().xPx(path.get(PropertyKeys.lon, 35)), (int)
+                map.frame().yPx(path.get(PropertyKeys.lat, 35)));
         assertRgbClose(ElevationColorRamp.track(12 / 40.0), low, 12, "low");
         assertRgbClose(ElevationColorRamp.track(35 / 40.0), high, 12, "high");
     }
@@ -189,12 +191,14 @@ class ElevationMapProducerTest {
     void theElevationFixersMapterhornClientGivesTheSameMap(@TempDir Path cache) {
         SyntheticTerrain.Surface terrain = SyntheticTerrain::ventoux;
         GPX gpx = climb(true);
-        MapImage direct = new ElevationMapProducer(SyntheticTerrain.source(terrain, 512), 512, 12,
-                ElevationMapProducer.MAPTERHORN_ATTRIBUTION, 2).produce(gpx, Framing.fitInto(400, 300));
+        MapImage direct = new ElevationMapProducer(
+                        SyntheticTerrain.source(terrain, 512), 512, 12, ElevationMapProducer.MAPTERHORN_ATTRIBUTION, 2)
+                .produce(gpx, Framing.fitInto(400, 300));
         try (LocalTileServer server =
                 new LocalTileServer((z, x, y) -> SyntheticTerrain.terrarium(terrain, 512, z, x, y))) {
-            MapterhornTileSource source = new MapterhornTileSource(
-                    MapterhornConfig.defaults().withTileUrlTemplate(server.template()).withCacheRoot(cache));
+            MapterhornTileSource source = new MapterhornTileSource(MapterhornConfig.defaults()
+                    .withTileUrlTemplate(server.template())
+                    .withCacheRoot(cache));
             ElevationMapProducer producer = new ElevationMapProducer(source);
             assertEquals(15, producer.maxZoom());
             MapImage viaMapterhorn = producer.produce(gpx, Framing.fitInto(400, 300));
@@ -210,15 +214,20 @@ class ElevationMapProducerTest {
             assertTrue(fetched > 0);
             // the fixer's disk cache serves the next map offline
             MapterhornTileSource offline = new MapterhornTileSource(MapterhornConfig.defaults()
-                    .withTileUrlTemplate(server.template()).withCacheRoot(cache).withOffline(true));
-            assertTrue(new ElevationMapProducer(offline).produce(gpx, Framing.fitInto(400, 300)).isComplete());
+                    .withTileUrlTemplate(server.template())
+                    .withCacheRoot(cache)
+                    .withOffline(true));
+            assertTrue(new ElevationMapProducer(offline)
+                    .produce(gpx, Framing.fitInto(400, 300))
+                    .isComplete());
             assertEquals(fetched, server.totalRequests());
         }
     }
 
     @Test
     void nothingToDrawIsAClearError() {
-        ElevationMapProducer producer = new ElevationMapProducer(SyntheticTerrain.source((a, b) -> 0, 512), 512, 12, "", 1);
+        ElevationMapProducer producer =
+                new ElevationMapProducer(SyntheticTerrain.source((a, b) -> 0, 512), 512, 12, "", 1);
         assertThrows(IllegalArgumentException.class, () -> producer.produce(new GPX(), Framing.fitWithin(500)));
     }
 
@@ -233,8 +242,11 @@ class ElevationMapProducerTest {
     @Test
     void goldenElevationMap() throws IOException {
         ElevationMapProducer producer = new ElevationMapProducer(
-                SyntheticTerrain.source(SyntheticTerrain::ventoux, 512), 512, 12,
-                ElevationMapProducer.MAPTERHORN_ATTRIBUTION, 2);
+                SyntheticTerrain.source(SyntheticTerrain::ventoux, 512),
+                512,
+                12,
+                ElevationMapProducer.MAPTERHORN_ATTRIBUTION,
+                2);
         MapImage map = producer.produce(climb(true), Framing.fitInto(480, 360));
         assertTrue(map.isComplete());
         GoldenImages.assertMatches("elevation-map.png", map.image());

@@ -124,12 +124,14 @@ class ElevationProfileProducerTest {
         flat.addPoint(44, 5);
         flat.addPoint(44.01, 5);
         flat.computeArrays();
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> producer.produce(new GPX("x", List.of(flat), List.of())));
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class, () -> producer.produce(new GPX("x", List.of(flat), List.of())));
         assertTrue(e.getMessage().contains("elevation"), e.getMessage());
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> producer.produce("t", new double[] {0, 0}, new double[] {1, 2}, List.of()));
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> producer.produce("t", new double[] {0, 1}, new double[] {1}, List.of()));
         assertThrows(IllegalArgumentException.class, () -> new ElevationProfileProducer(100, 100));
     }

@@ -203,8 +203,12 @@ class TileMapProducerTest {
             for (int x = 0; x < f.widthPx(); x += 5) {
                 double px = x + 0.5;
                 double py = y + 0.5;
-                if (distanceToPolyline(px, py, new double[] {f.xPx(pts[0][1]), f.xPx(pts[1][1]), f.xPx(pts[2][1]), f.xPx(pts[3][1])},
-                        new double[] {f.yPx(pts[0][0]), f.yPx(pts[1][0]), f.yPx(pts[2][0]), f.yPx(pts[3][0])}) > 5) {
+                if (distanceToPolyline(
+                                px,
+                                py,
+                                new double[] {f.xPx(pts[0][1]), f.xPx(pts[1][1]), f.xPx(pts[2][1]), f.xPx(pts[3][1])},
+                                new double[] {f.yPx(pts[0][0]), f.yPx(pts[1][0]), f.yPx(pts[2][0]), f.yPx(pts[3][0])})
+                        > 5) {
                     assertEquals(expectedRgb(f, x, y), rgb(map.image(), x, y), "pixel " + x + "," + y);
                 }
             }
@@ -298,12 +302,13 @@ class TileMapProducerTest {
 
     @Test
     void sendsTheUserAgentAndRotatesSubdomains() {
-        TileServerConfig cfg = config()
-                .withUrlTemplate(server.templateWithSubdomains(), List.of("a", "b"))
+        TileServerConfig cfg = config().withUrlTemplate(server.templateWithSubdomains(), List.of("a", "b"))
                 .withUserAgent("gpx2web-test/1.0 (test@example.org)");
-        MapImage map = new TileMapProducer(cfg).render(new GPX(), new MapFrame(11, 1053L * 256, 742L * 256, 512, 256), PLAIN);
+        MapImage map =
+                new TileMapProducer(cfg).render(new GPX(), new MapFrame(11, 1053L * 256, 742L * 256, 512, 256), PLAIN);
         assertTrue(map.isComplete(), map.failedTiles().toString());
-        assertEquals(List.of("gpx2web-test/1.0 (test@example.org)", "gpx2web-test/1.0 (test@example.org)"),
+        assertEquals(
+                List.of("gpx2web-test/1.0 (test@example.org)", "gpx2web-test/1.0 (test@example.org)"),
                 server.userAgents());
         assertEquals(Set.of("/b/tiles/11/1053/742.png", "/a/tiles/11/1054/742.png"), Set.copyOf(server.paths()));
     }
@@ -348,8 +353,7 @@ class TileMapProducerTest {
     @Test
     void goldenTileMap() throws IOException {
         try (LocalTileServer grid = LocalTileServer.grid()) {
-            TileServerConfig cfg = config()
-                    .withUrlTemplate(grid.template(), List.of())
+            TileServerConfig cfg = config().withUrlTemplate(grid.template(), List.of())
                     .withAttribution(TileServerConfig.OSM_ATTRIBUTION)
                     .withCacheDir(null);
             MapImage map = new TileMapProducer(cfg).produce(ventouxLike(), Framing.fitInto(480, 320));

@@ -10,7 +10,8 @@ package io.github.glandais.gpx.virtual;
  *     0.7 m, see {@link Constants#DEFAULT_WHEEL_RADIUS})
  * @param efficiency drivetrain efficiency, in (0, 1]
  */
-public record Bike(double crr, double inertiaFrontKgM2, double inertiaRearKgM2, double wheelRadiusM, double efficiency) {
+public record Bike(
+        double crr, double inertiaFrontKgM2, double inertiaRearKgM2, double wheelRadiusM, double efficiency) {
 
     /**
      * Validates every value.

@@ -12,7 +12,13 @@ package io.github.glandais.gpx.virtual;
  * @param maxSpeedKmh absolute maximum speed, km/h, finite and {@code > 0}
  */
 public record Cyclist(
-        double massKg, double powerW, double maxBrakeG, double cd, double areaM2, double maxLeanDeg, double maxSpeedKmh) {
+        double massKg,
+        double powerW,
+        double maxBrakeG,
+        double cd,
+        double areaM2,
+        double maxLeanDeg,
+        double maxSpeedKmh) {
 
     /**
      * Validates every value.

@@ -168,7 +168,8 @@ public final class OptimalSpeeds {
                 lo = v;
             }
             double h = 1e-6 * (1 + v);
-            double df = (windF(a, k, target, v + h, bearing, wind) - windF(a, k, target, v - h, bearing, wind)) / (2 * h);
+            double df =
+                    (windF(a, k, target, v + h, bearing, wind) - windF(a, k, target, v - h, bearing, wind)) / (2 * h);
             double next = v - f / df;
             if (!(next > lo && next < hi)) {
                 next = (lo + hi) / 2;

@@ -41,8 +41,7 @@ public final class PowerComputer {
 
     private static double checked(PowerProvider provider, double w, Point location) {
         if (Double.isNaN(w)) {
-            throw new IllegalStateException(
-                    provider.getClass().getName() + " returned NaN watts at " + location);
+            throw new IllegalStateException(provider.getClass().getName() + " returned NaN watts at " + location);
         }
         return w;
     }

@@ -20,7 +20,8 @@ class BikeTest {
 
     @Test
     void rejectsImpossibleValuesNamingThem() {
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 0.05, 0.07, 0.7, 0));
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 0.05, 0.07, 0.7, 0));
         assertTrue(e.getMessage().contains("efficiency"), e.getMessage());
         assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 0.05, 0.07, 0.7, 1.01));
         assertThrows(IllegalArgumentException.class, () -> new Bike(-0.001, 0.05, 0.07, 0.7, 0.97));

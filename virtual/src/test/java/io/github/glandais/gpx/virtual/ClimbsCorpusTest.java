@@ -49,9 +49,16 @@ class ClimbsCorpusTest {
             }
             enhancer.virtualize(Course.getDefault(path, START), false);
             RideSummary s = RideSummary.of(path);
-            System.out.printf(Locale.ROOT, "%s: %.1f km, %.0f s (ideal %.0f s), %.1f km/h, max %.1f km/h, %.0f W%n",
-                    file.getFileName(), s.distanceM() / 1000, s.totalTimeS(), ideal, s.avgSpeedMs() * 3.6,
-                    s.maxSpeedMs() * 3.6, s.avgPowerW());
+            System.out.printf(
+                    Locale.ROOT,
+                    "%s: %.1f km, %.0f s (ideal %.0f s), %.1f km/h, max %.1f km/h, %.0f W%n",
+                    file.getFileName(),
+                    s.distanceM() / 1000,
+                    s.totalTimeS(),
+                    ideal,
+                    s.avgSpeedMs() * 3.6,
+                    s.maxSpeedMs() * 3.6,
+                    s.avgPowerW());
             assertEquals(ideal, s.totalTimeS(), 0.03 * ideal, file.getFileName().toString());
             assertTrue(s.maxSpeedMs() <= 100 / 3.6 + 1e-9);
             for (int i = 0; i < path.size(); i++) {

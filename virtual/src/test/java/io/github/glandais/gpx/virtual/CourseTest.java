@@ -33,7 +33,8 @@ class CourseTest {
         assertTrue(c.getCyclistPowerProvider() instanceof PowerProviderConstant);
         assertTrue(c.getWindProvider() instanceof WindProviderNone);
         assertTrue(c.getAeroProvider() instanceof AeroProviderConstant);
-        List<Class<?>> kinds = c.getPowerProviders().stream().<Class<?>>map(Object::getClass).toList();
+        List<Class<?>> kinds =
+                c.getPowerProviders().stream().<Class<?>>map(Object::getClass).toList();
         assertEquals(
                 List.of(
                         RollingResistancePowerProvider.class,
@@ -58,15 +59,17 @@ class CourseTest {
     void rejectsNullsAndBadDensity() {
         GPXPath path = new GPXPath("p", PathType.TRACK);
         assertThrows(NullPointerException.class, () -> Course.getDefault(path, null));
-        assertThrows(IllegalArgumentException.class, () -> new Course(
-                path,
-                Instant.EPOCH,
-                Cyclist.getDefault(),
-                Bike.getDefault(),
-                new PowerProviderConstant(),
-                new WindProviderNone(),
-                new AeroProviderConstant(),
-                List.of(),
-                -1));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new Course(
+                        path,
+                        Instant.EPOCH,
+                        Cyclist.getDefault(),
+                        Bike.getDefault(),
+                        new PowerProviderConstant(),
+                        new WindProviderNone(),
+                        new AeroProviderConstant(),
+                        List.of(),
+                        -1));
     }
 }

@@ -25,13 +25,16 @@ class CyclistTest {
 
     @Test
     void rejectsImpossibleValuesNamingThem() {
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new Cyclist(-1, 280, 0.6, 0.7, 0.5, 35, 100));
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> new Cyclist(-1, 280, 0.6, 0.7, 0.5, 35, 100));
         assertTrue(e.getMessage().contains("massKg") && e.getMessage().contains("-1"), e.getMessage());
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, Double.NaN, 0.6, 0.7, 0.5, 35, 100));
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, -5, 0.6, 0.7, 0.5, 35, 100));
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0, 0.7, 0.5, 35, 100));
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0, 0.5, 35, 100));
-        assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0.7, Double.POSITIVE_INFINITY, 35, 100));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new Cyclist(80, 280, 0.6, 0.7, Double.POSITIVE_INFINITY, 35, 100));
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0.7, 0.5, 90, 100));
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0.7, 0.5, 35, 0));
         assertEquals(0, new Cyclist(80, 0, 0.6, 0.7, 0.5, 35, 100).powerW());

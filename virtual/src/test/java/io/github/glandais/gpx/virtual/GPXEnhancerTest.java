@@ -114,13 +114,18 @@ class GPXEnhancerTest {
 
     @Test
     void onePathPerDayAndEmptyPathsKept() {
-        GPX gpx = new GPX("stages", List.of(route("d1"), new GPXPath("empty", PathType.TRACK), route("d3")), List.of(new GPXWaypoint("col", 45.01, 6.01)));
+        GPX gpx = new GPX(
+                "stages",
+                List.of(route("d1"), new GPXPath("empty", PathType.TRACK), route("d3")),
+                List.of(new GPXWaypoint("col", 45.01, 6.01)));
         GPXEnhancer enhancer = new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none());
         List<Course> courses = enhancer.virtualize(gpx, START, Course::getDefault, false);
         assertEquals(2, courses.size());
         assertEquals(START, gpx.getPaths().get(0).getStartTime().orElseThrow());
         assertEquals(0, gpx.getPaths().get(1).size());
-        assertEquals(START.plusSeconds(2 * 86_400), gpx.getPaths().get(2).getStartTime().orElseThrow());
+        assertEquals(
+                START.plusSeconds(2 * 86_400),
+                gpx.getPaths().get(2).getStartTime().orElseThrow());
         assertEquals(1, gpx.getWaypoints().size());
     }
 
@@ -133,7 +138,8 @@ class GPXEnhancerTest {
     @Test
     void emptyPathIsRefused() {
         GPXEnhancer enhancer = new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none());
-        assertThrows(IllegalArgumentException.class,
+        assertThrows(
+                IllegalArgumentException.class,
                 () -> enhancer.virtualize(Course.getDefault(new GPXPath("e", PathType.TRACK), START), false));
     }
 }

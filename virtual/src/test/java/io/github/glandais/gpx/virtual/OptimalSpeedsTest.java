@@ -68,7 +68,8 @@ class OptimalSpeedsTest {
                 new AeroProviderConstant());
         double a = 80 * 9.8 * 0.004;
         // riding east into an east wind
-        double expected = TestPaths.solve(v -> a * v + v * (91 + 8.7 * v) / 1000 + K * (v + 4) * (v + 4) * v, 280 * 0.976);
+        double expected =
+                TestPaths.solve(v -> a * v + v * (91 + 8.7 * v) / 1000 + K * (v + 4) * (v + 4) * v, 280 * 0.976);
         assertEquals(expected, c.getOptimalSpeeds().getOptimalSpeedMs(at(0, Math.PI / 2), 280), 1e-7 * expected);
     }
 }

@@ -77,12 +77,14 @@ final class TestPaths {
      * {@code P·η = v·m·g·(sin θ + Crr·cos θ) + v·(91 + 8.7·v)/1000 + k·v³}.
      */
     static double steadySpeed(double powerW, double eta, double massKg, double crr, double grade, double k) {
-        return solve(v -> {
-            double theta = Math.atan(grade);
-            return v * massKg * 9.8 * (Math.sin(theta) + crr * Math.cos(theta))
-                    + v * (91 + 8.7 * v) / 1000
-                    + k * v * v * v;
-        }, powerW * eta);
+        return solve(
+                v -> {
+                    double theta = Math.atan(grade);
+                    return v * massKg * 9.8 * (Math.sin(theta) + crr * Math.cos(theta))
+                            + v * (91 + 8.7 * v) / 1000
+                            + k * v * v * v;
+                },
+                powerW * eta);
     }
 
     interface Resistance {

@@ -87,7 +87,8 @@ class VirtualizeServiceTest {
         double still = TestPaths.steadySpeed(280, ETA, 80, 0.004, 0, K);
         // riding north: wind from the north is a headwind (alpha = 0), from the south a tailwind
         double head = TestPaths.solve(v -> a * v + v * (91 + 8.7 * v) / 1000 + K * (v + 5) * (v + 5) * v, 280 * ETA);
-        double tail = TestPaths.solve(v -> a * v + v * (91 + 8.7 * v) / 1000 + K * (v - 5) * Math.abs(v - 5) * v, 280 * ETA);
+        double tail =
+                TestPaths.solve(v -> a * v + v * (91 + 8.7 * v) / 1000 + K * (v - 5) * Math.abs(v - 5) * v, 280 * ETA);
         double measuredHead = flatSpeedWithWind(0);
         double measuredTail = flatSpeedWithWind(Math.PI);
         assertEquals(head, measuredHead, 0.005 * head);
@@ -284,8 +285,9 @@ class VirtualizeServiceTest {
         int i = path.size() / 2;
         double theta = Math.atan(0.15);
         double v = Constants.MINIMAL_SPEED;
-        double hold = (v * 80 * 9.8 * (Math.sin(theta) + 0.004 * Math.cos(theta)) + v * (91 + 8.7 * v) / 1000 + K * v * v * v)
-                / ETA;
+        double hold =
+                (v * 80 * 9.8 * (Math.sin(theta) + 0.004 * Math.cos(theta)) + v * (91 + 8.7 * v) / 1000 + K * v * v * v)
+                        / ETA;
         assertEquals(hold, path.get(PropertyKeys.power, i), 1e-6);
     }
 
@@ -358,7 +360,12 @@ class VirtualizeServiceTest {
 
     private static void assertNoNaN(GPXPath path) {
         for (PropertyKeys key : new PropertyKeys[] {
-            PropertyKeys.lat, PropertyKeys.lon, PropertyKeys.time, PropertyKeys.speed, PropertyKeys.power, PropertyKeys.dist
+            PropertyKeys.lat,
+            PropertyKeys.lon,
+            PropertyKeys.time,
+            PropertyKeys.speed,
+            PropertyKeys.power,
+            PropertyKeys.dist
         }) {
             for (int i = 0; i < path.size(); i++) {
                 assertFalse(Double.isNaN(path.get(key, i)), key + " NaN at " + i);

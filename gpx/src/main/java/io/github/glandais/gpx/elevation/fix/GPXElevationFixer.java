@@ -103,7 +103,8 @@ public final class GPXElevationFixer {
             try {
                 ele[i] = sampler.elevationM(lat[i], lon[i]);
             } catch (IllegalArgumentException e) {
-                throw new IllegalArgumentException("point " + i + " of path " + path.getName() + ": " + e.getMessage(), e);
+                throw new IllegalArgumentException(
+                        "point " + i + " of path " + path.getName() + ": " + e.getMessage(), e);
             }
         }
         path.setValues(PropertyKeys.ele, ele);
@@ -130,7 +131,8 @@ public final class GPXElevationFixer {
             List<GPXWaypoint> fixed = new ArrayList<>(waypoints.size());
             for (GPXWaypoint w : waypoints) {
                 double eleM = sampler.elevationM(w.latDeg(), w.lonDeg());
-                fixed.add(new GPXWaypoint(w.name(), w.latDeg(), w.lonDeg(), eleM, w.time(), w.description(), w.symbol()));
+                fixed.add(
+                        new GPXWaypoint(w.name(), w.latDeg(), w.lonDeg(), eleM, w.time(), w.description(), w.symbol()));
             }
             for (int k = 0; k < fixed.size(); k++) {
                 waypoints.set(k, fixed.get(k));

@@ -155,54 +155,126 @@ public record MapterhornConfig(
     /** @return a copy with another tile URL template */
     public MapterhornConfig withTileUrlTemplate(String tileUrlTemplate) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another zoom */
     public MapterhornConfig withZoom(int zoom) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another tile size, pixels */
     public MapterhornConfig withTileSize(int tileSize) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another in-memory capacity, tiles */
     public MapterhornConfig withMemoryCacheTiles(int memoryCacheTiles) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another disk cache root ({@code null}: no disk cache) */
     public MapterhornConfig withCacheRoot(Path cacheRoot) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another User-Agent */
     public MapterhornConfig withUserAgent(String userAgent) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another connect timeout */
     public MapterhornConfig withConnectTimeout(Duration connectTimeout) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy with another read timeout */
     public MapterhornConfig withReadTimeout(Duration readTimeout) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 
     /** @return a copy in or out of offline mode */
     public MapterhornConfig withOffline(boolean offline) {
         return new MapterhornConfig(
-                tileUrlTemplate, zoom, tileSize, memoryCacheTiles, cacheRoot, userAgent, connectTimeout, readTimeout, offline);
+                tileUrlTemplate,
+                zoom,
+                tileSize,
+                memoryCacheTiles,
+                cacheRoot,
+                userAgent,
+                connectTimeout,
+                readTimeout,
+                offline);
     }
 }

@@ -216,7 +216,8 @@ public final class MapterhornTileSource {
             try {
                 cached = disk.read(z, x, y);
             } catch (IOException e) {
-                throw failure(z, x, y, url, "cannot read the cached file " + file + ": " + HttpTileFetcher.describe(e), e);
+                throw failure(
+                        z, x, y, url, "cannot read the cached file " + file + ": " + HttpTileFetcher.describe(e), e);
             }
             if (cached != null) {
                 try {
@@ -227,8 +228,14 @@ public final class MapterhornTileSource {
                     try {
                         disk.delete(z, x, y);
                     } catch (IOException d) {
-                        throw failure(z, x, y, url, "the cached file " + file + " is corrupt (" + e.getMessage()
-                                + ") and cannot be deleted: " + HttpTileFetcher.describe(d), d);
+                        throw failure(
+                                z,
+                                x,
+                                y,
+                                url,
+                                "the cached file " + file + " is corrupt (" + e.getMessage()
+                                        + ") and cannot be deleted: " + HttpTileFetcher.describe(d),
+                                d);
                     }
                 }
             }
@@ -237,7 +244,13 @@ public final class MapterhornTileSource {
             String why = corrupt != null
                     ? corrupt + "; offline mode, not fetched again"
                     : "not in the disk cache (" + disk.file(z, x, y) + ") and offline mode forbids fetching it";
-            throw failure(z, x, y, url, why, new NoSuchFileException(disk.file(z, x, y).toString()));
+            throw failure(
+                    z,
+                    x,
+                    y,
+                    url,
+                    why,
+                    new NoSuchFileException(disk.file(z, x, y).toString()));
         }
         byte[] bytes;
         fetchCount.incrementAndGet();
@@ -253,7 +266,8 @@ public final class MapterhornTileSource {
         try {
             data = TerrariumDecoder.decode(bytes, size);
         } catch (IOException e) {
-            throw failure(z, x, y, url, (corrupt != null ? corrupt + "; then the fetched body: " : "") + e.getMessage(), e);
+            throw failure(
+                    z, x, y, url, (corrupt != null ? corrupt + "; then the fetched body: " : "") + e.getMessage(), e);
         }
         if (disk != null) {
             try {
@@ -261,15 +275,18 @@ public final class MapterhornTileSource {
             } catch (IOException e) {
                 LOG.warn(
                         "Mapterhorn tile {}/{}/{}: cannot write the disk cache {} ({}); the tile is used from memory only",
-                        z, x, y, disk.file(z, x, y), HttpTileFetcher.describe(e));
+                        z,
+                        x,
+                        y,
+                        disk.file(z, x, y),
+                        HttpTileFetcher.describe(e));
             }
         }
         return data;
     }
 
     private static UncheckedIOException failure(int z, int x, int y, String url, String why, IOException cause) {
-        return new UncheckedIOException(
-                "Mapterhorn tile " + z + "/" + x + "/" + y + " (" + url + "): " + why, cause);
+        return new UncheckedIOException("Mapterhorn tile " + z + "/" + x + "/" + y + " (" + url + "): " + why, cause);
     }
 
     /**

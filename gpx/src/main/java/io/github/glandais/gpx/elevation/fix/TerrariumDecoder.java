@@ -64,8 +64,8 @@ final class TerrariumDecoder {
             }
             reader = it.next();
         } else {
-            throw new IOException("not a WebP or PNG image (" + bytes.length + " bytes, starting with "
-                    + hexPrefix(bytes) + ")");
+            throw new IOException(
+                    "not a WebP or PNG image (" + bytes.length + " bytes, starting with " + hexPrefix(bytes) + ")");
         }
         try (ImageInputStream in = new ByteArrayImageInputStream(bytes)) {
             reader.setInput(in, true, true);
@@ -87,7 +87,8 @@ final class TerrariumDecoder {
                         "undecodable image (" + bytes.length + " bytes): " + HttpTileFetcher.describe(e), e);
             }
             if (image == null || image.getWidth() != size || image.getHeight() != size) {
-                throw new IOException("undecodable image (" + bytes.length + " bytes): no " + size + "×" + size + " image");
+                throw new IOException(
+                        "undecodable image (" + bytes.length + " bytes): no " + size + "×" + size + " image");
             }
             return image;
         } finally {
@@ -226,14 +227,26 @@ final class TerrariumDecoder {
 
     static boolean isWebP(byte[] b) {
         return b.length >= 12
-                && b[0] == 'R' && b[1] == 'I' && b[2] == 'F' && b[3] == 'F'
-                && b[8] == 'W' && b[9] == 'E' && b[10] == 'B' && b[11] == 'P';
+                && b[0] == 'R'
+                && b[1] == 'I'
+                && b[2] == 'F'
+                && b[3] == 'F'
+                && b[8] == 'W'
+                && b[9] == 'E'
+                && b[10] == 'B'
+                && b[11] == 'P';
     }
 
     static boolean isPng(byte[] b) {
         return b.length >= 8
-                && (b[0] & 0xFF) == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G'
-                && b[4] == 0x0D && b[5] == 0x0A && b[6] == 0x1A && b[7] == 0x0A;
+                && (b[0] & 0xFF) == 0x89
+                && b[1] == 'P'
+                && b[2] == 'N'
+                && b[3] == 'G'
+                && b[4] == 0x0D
+                && b[5] == 0x0A
+                && b[6] == 0x1A
+                && b[7] == 0x0A;
     }
 
     private static String hexPrefix(byte[] b) {

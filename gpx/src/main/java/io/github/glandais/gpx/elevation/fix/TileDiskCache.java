@@ -2,11 +2,9 @@ package io.github.glandais.gpx.elevation.fix;
 
 import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.IOException;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 
 /**
  * The tile files under {@code <root>/mapterhorn/{z}/{x}/{y}.webp}. Files are written to a temporary

@@ -52,7 +52,11 @@ final class FitContainer {
                     throw new FitFormatException(source, what, offset, -1, -1, null);
                 }
                 warnings.add(String.format(
-                        Locale.ROOT, "ignored %d trailing bytes at byte %d: %s", data.length - offset, offset, problem));
+                        Locale.ROOT,
+                        "ignored %d trailing bytes at byte %d: %s",
+                        data.length - offset,
+                        offset,
+                        problem));
                 break;
             }
             int headerSize = data[offset] & 0xFF;
@@ -107,7 +111,10 @@ final class FitContainer {
             return "not a FIT file: " + available + " bytes, shorter than a FIT header (" + Math.max(headerSize, 12)
                     + " bytes)";
         }
-        if (data[offset + 8] != '.' || data[offset + 9] != 'F' || data[offset + 10] != 'I' || data[offset + 11] != 'T') {
+        if (data[offset + 8] != '.'
+                || data[offset + 9] != 'F'
+                || data[offset + 10] != 'I'
+                || data[offset + 11] != 'T') {
             return "not a FIT file: no \".FIT\" signature in the header";
         }
         if (headerSize >= 14) {

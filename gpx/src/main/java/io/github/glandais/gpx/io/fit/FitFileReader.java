@@ -150,7 +150,10 @@ public final class FitFileReader {
     private static byte[] readFit(InputStream in, String sourceName) throws IOException {
         byte[] head = in.readNBytes(FitContainer.MIN_HEADER_SIZE);
         boolean fit = head.length == FitContainer.MIN_HEADER_SIZE
-                && head[8] == '.' && head[9] == 'F' && head[10] == 'I' && head[11] == 'T';
+                && head[8] == '.'
+                && head[9] == 'F'
+                && head[10] == 'I'
+                && head[11] == 'T';
         if (!fit) {
             return head; // FitContainer reports what is wrong with it
         }
@@ -228,7 +231,8 @@ public final class FitFileReader {
         for (int i = 1; i <= n; i++) {
             if (i == n || sessionOf[i] != sessionOf[from]) {
                 String sport = !sessions.isEmpty()
-                        ? sessions.get(Math.min(sessionOf[from], sessions.size() - 1)).sport()
+                        ? sessions.get(Math.min(sessionOf[from], sessions.size() - 1))
+                                .sport()
                         : f.courseSport();
                 GPXPath path = toPath(f, from, i, sport, counts);
                 if (path != null) {

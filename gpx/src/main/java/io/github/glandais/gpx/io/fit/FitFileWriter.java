@@ -1,6 +1,5 @@
 package io.github.glandais.gpx.io.fit;
 
-import io.github.glandais.gpx.io.AtomicFiles;
 import com.garmin.fit.Activity;
 import com.garmin.fit.ActivityMesg;
 import com.garmin.fit.BufferEncoder;
@@ -28,13 +27,11 @@ import com.garmin.fit.TimerTrigger;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.Geo;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.time.Clock;
 import java.util.Locale;
 import java.util.Objects;
@@ -209,7 +206,11 @@ public final class FitFileWriter {
             for (int i = 0; i < n; i++) {
                 if (!(lat[i] >= -90 && lat[i] <= 90 && lon[i] >= -180 && lon[i] <= 180)) {
                     throw new IllegalArgumentException(String.format(
-                            Locale.ROOT, "point %d: position (%s, %s) is not a valid latitude/longitude", i, lat[i], lon[i]));
+                            Locale.ROOT,
+                            "point %d: position (%s, %s) is not a valid latitude/longitude",
+                            i,
+                            lat[i],
+                            lon[i]));
                 }
                 latSc[i] = FitUnits.degToSemicircles(lat[i]);
                 lonSc[i] = FitUnits.degToSemicircles(lon[i]);
@@ -224,8 +225,9 @@ public final class FitFileWriter {
                 }
                 long t = FitUnits.unixToFitSeconds(time[i]);
                 if (!FitUnits.isRepresentable(t)) {
-                    throw new IllegalArgumentException("point " + i + ": time " + GPXPath.toInstant(time[i])
-                            + " cannot be written to FIT (UTC timestamps from 1998-07-03T21:24:16Z to 2126-02-06T06:28:14Z only)");
+                    throw new IllegalArgumentException(
+                            "point " + i + ": time " + GPXPath.toInstant(time[i])
+                                    + " cannot be written to FIT (UTC timestamps from 1998-07-03T21:24:16Z to 2126-02-06T06:28:14Z only)");
                 }
                 fitTime[i] = t;
                 anyTime = true;
@@ -265,7 +267,9 @@ public final class FitFileWriter {
         byte[] encode() {
             FitSummary summary = FitSummary.of(fitTime, segment, dist, ele, speed, hr, cad, power, temp);
             Sport sport = sport(path.getActivityType());
-            long created = timed ? summary.startFitS : FitUnits.unixToFitSeconds(clock.instant().getEpochSecond());
+            long created = timed
+                    ? summary.startFitS
+                    : FitUnits.unixToFitSeconds(clock.instant().getEpochSecond());
 
             FileIdMesg fileId = new FileIdMesg();
             fileId.setType(type == FitFileType.ACTIVITY ? File.ACTIVITY : File.COURSE);
@@ -288,7 +292,8 @@ public final class FitFileWriter {
                 encoder.write(device);
             } else {
                 CourseMesg course = new CourseMesg();
-                course.setName(truncate(path.getName() == null || path.getName().isBlank() ? "Course" : path.getName()));
+                course.setName(
+                        truncate(path.getName() == null || path.getName().isBlank() ? "Course" : path.getName()));
                 course.setSport(sport);
                 encoder.write(course);
                 encoder.write(lap(summary, sport));
@@ -299,7 +304,8 @@ public final class FitFileWriter {
             writeRecords();
             if (timed) {
                 encoder.write(timerEvent(
-                        summary.endFitS, type == FitFileType.ACTIVITY ? EventType.STOP_ALL : EventType.STOP_DISABLE_ALL));
+                        summary.endFitS,
+                        type == FitFileType.ACTIVITY ? EventType.STOP_ALL : EventType.STOP_DISABLE_ALL));
             }
             if (type == FitFileType.ACTIVITY) {
                 encoder.write(lap(summary, sport));
@@ -325,32 +331,46 @@ public final class FitFileWriter {
             boolean hasPower = has(power);
             boolean hasTemp = has(temp);
             for (int i = 0; i < n; i++) {
-                if (timed && i > 0 && segment[i] != segment[i - 1]
-                        && fitTime[i - 1] != FitRecords.NO_TIME && fitTime[i] != FitRecords.NO_TIME) {
+                if (timed
+                        && i > 0
+                        && segment[i] != segment[i - 1]
+                        && fitTime[i - 1] != FitRecords.NO_TIME
+                        && fitTime[i] != FitRecords.NO_TIME) {
                     encoder.write(timerEvent(fitTime[i - 1], EventType.STOP_ALL));
                     encoder.write(timerEvent(fitTime[i], EventType.START));
                 }
                 RecordMesg r = new RecordMesg();
                 if (timed) {
-                    raw(r, RecordMesg.TimestampFieldNum, fitTime[i] == FitRecords.NO_TIME ? Fit.UINT32_INVALID : (Object) fitTime[i]);
+                    raw(
+                            r,
+                            RecordMesg.TimestampFieldNum,
+                            fitTime[i] == FitRecords.NO_TIME ? Fit.UINT32_INVALID : (Object) fitTime[i]);
                 }
                 raw(r, RecordMesg.PositionLatFieldNum, latSc[i]);
                 raw(r, RecordMesg.PositionLongFieldNum, lonSc[i]);
                 if (hasEle) {
                     double e = ele[i];
                     boolean ok = !Double.isNaN(e);
-                    raw(r, RecordMesg.EnhancedAltitudeFieldNum,
+                    raw(
+                            r,
+                            RecordMesg.EnhancedAltitudeFieldNum,
                             ok ? (Object) FitUnits.clampRound((e + 500) * 5, 0, 0xFFFFFFFEL) : Fit.UINT32_INVALID);
-                    raw(r, RecordMesg.AltitudeFieldNum,
+                    raw(
+                            r,
+                            RecordMesg.AltitudeFieldNum,
                             ok ? (Object) (int) FitUnits.clampRound((e + 500) * 5, 0, 0xFFFE) : Fit.UINT16_INVALID);
                 }
                 raw(r, RecordMesg.DistanceFieldNum, FitUnits.clampRound(dist[i] * 100, 0, 0xFFFFFFFEL));
                 if (hasSpeed) {
                     double v = speed[i];
                     boolean ok = !Double.isNaN(v);
-                    raw(r, RecordMesg.EnhancedSpeedFieldNum,
+                    raw(
+                            r,
+                            RecordMesg.EnhancedSpeedFieldNum,
                             ok ? (Object) FitUnits.clampRound(v * 1000, 0, 0xFFFFFFFEL) : Fit.UINT32_INVALID);
-                    raw(r, RecordMesg.SpeedFieldNum,
+                    raw(
+                            r,
+                            RecordMesg.SpeedFieldNum,
                             ok ? (Object) (int) FitUnits.clampRound(v * 1000, 0, 0xFFFE) : Fit.UINT16_INVALID);
                 }
                 if (hasHr) {
@@ -361,12 +381,16 @@ public final class FitFileWriter {
                 }
                 if (hasPower) {
                     double p = power[i];
-                    raw(r, RecordMesg.PowerFieldNum,
+                    raw(
+                            r,
+                            RecordMesg.PowerFieldNum,
                             Double.isNaN(p) ? Fit.UINT16_INVALID : (Object) (int) FitUnits.clampRound(p, 0, 0xFFFE));
                 }
                 if (hasTemp) {
                     double t = temp[i];
-                    raw(r, RecordMesg.TemperatureFieldNum,
+                    raw(
+                            r,
+                            RecordMesg.TemperatureFieldNum,
                             Double.isNaN(t) ? Fit.SINT8_INVALID : (Object) (byte) FitUnits.clampRound(t, -127, 127));
                 }
                 encoder.write(r);
@@ -523,7 +547,9 @@ public final class FitFileWriter {
             int end = name.length();
             while (name.substring(0, end).getBytes(StandardCharsets.UTF_8).length > MAX_STRING_BYTES) {
                 end--;
-                if (end > 0 && Character.isLowSurrogate(name.charAt(end)) && Character.isHighSurrogate(name.charAt(end - 1))) {
+                if (end > 0
+                        && Character.isLowSurrogate(name.charAt(end))
+                        && Character.isHighSurrogate(name.charAt(end - 1))) {
                     end--;
                 }
             }
@@ -579,7 +605,8 @@ public final class FitFileWriter {
         if (activityType == null || activityType.isBlank()) {
             return Sport.CYCLING;
         }
-        String key = activityType.trim().toUpperCase(Locale.ROOT).replace(' ', '_').replace('-', '_');
+        String key =
+                activityType.trim().toUpperCase(Locale.ROOT).replace(' ', '_').replace('-', '_');
         switch (key) {
             case "RIDE":
             case "BIKE":

@@ -13,9 +13,11 @@ final class FitSummary {
     double elapsedS = Double.NaN;
     /** Sum over the segments of their own duration (pauses between segments excluded), seconds. */
     double timerS = Double.NaN;
+
     double distanceM;
     /** Sum of the positive (negative) elevation steps between consecutive points, metres. */
     double ascentM = Double.NaN;
+
     double descentM = Double.NaN;
     double avgSpeedMs = Double.NaN;
     double maxSpeedMs = Double.NaN;

@@ -30,18 +30,51 @@ final class GpxParser {
 
     /** Children of {@code <gpx>} in GPX 1.0 or 1.1 that are skipped without complaint. */
     private static final Set<String> GPX_CHILDREN = Set.of(
-            "metadata", "wpt", "rte", "trk", "extensions", "name", "desc", "author", "email", "url", "urlname",
-            "time", "keywords", "bounds", "copyright", "link");
+            "metadata",
+            "wpt",
+            "rte",
+            "trk",
+            "extensions",
+            "name",
+            "desc",
+            "author",
+            "email",
+            "url",
+            "urlname",
+            "time",
+            "keywords",
+            "bounds",
+            "copyright",
+            "link");
     /** Children of {@code <trk>} and {@code <rte>} in GPX 1.0 or 1.1. */
     private static final Set<String> PATH_CHILDREN = Set.of(
-            "name", "cmt", "desc", "src", "url", "urlname", "link", "number", "type", "extensions", "trkseg",
-            "rtept");
+            "name", "cmt", "desc", "src", "url", "urlname", "link", "number", "type", "extensions", "trkseg", "rtept");
     /** Children of {@code <trkseg>}. */
     private static final Set<String> SEGMENT_CHILDREN = Set.of("trkpt", "extensions");
     /** Children of {@code <wpt>}, {@code <rtept>}, {@code <trkpt>} in GPX 1.0 or 1.1. */
     private static final Set<String> POINT_CHILDREN = Set.of(
-            "ele", "time", "course", "speed", "magvar", "geoidheight", "name", "cmt", "desc", "src", "url",
-            "urlname", "link", "sym", "type", "fix", "sat", "hdop", "vdop", "pdop", "ageofdgpsdata", "dgpsid",
+            "ele",
+            "time",
+            "course",
+            "speed",
+            "magvar",
+            "geoidheight",
+            "name",
+            "cmt",
+            "desc",
+            "src",
+            "url",
+            "urlname",
+            "link",
+            "sym",
+            "type",
+            "fix",
+            "sat",
+            "hdop",
+            "vdop",
+            "pdop",
+            "ageofdgpsdata",
+            "dgpsid",
             "extensions");
 
     /** The properties a point can carry in a file, the others being computed. */
@@ -230,8 +263,7 @@ final class GpxParser {
         }
     }
 
-    private void readPointBody(GPXPath path, int segment, String element)
-            throws XMLStreamException, GPXParseException {
+    private void readPointBody(GPXPath path, int segment, String element) throws XMLStreamException, GPXParseException {
         Arrays.fill(values, Double.NaN);
         wptName = null;
         wptDesc = null;

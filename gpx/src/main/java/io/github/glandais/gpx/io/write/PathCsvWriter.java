@@ -1,9 +1,9 @@
 package io.github.glandais.gpx.io.write;
 
-import io.github.glandais.gpx.io.AtomicFiles;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -100,7 +100,8 @@ public final class PathCsvWriter {
     }
 
     private void write(List<GPXPath> paths, boolean withPath, OutputStream out) throws IOException {
-        Writer w = new BufferedWriter(new OutputStreamWriter(Objects.requireNonNull(out, "out"), StandardCharsets.UTF_8), 1 << 16);
+        Writer w = new BufferedWriter(
+                new OutputStreamWriter(Objects.requireNonNull(out, "out"), StandardCharsets.UTF_8), 1 << 16);
         List<PropertyKeys> keys = ColumnFormat.present(paths);
         boolean withSegment = false;
         for (GPXPath p : paths) {

@@ -1,6 +1,5 @@
 package io.github.glandais.gpx.io.write;
 
-import io.github.glandais.gpx.io.AtomicFiles;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
@@ -9,6 +8,7 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.AtomicFiles;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -35,9 +35,8 @@ import java.util.Objects;
  */
 public final class PathJsonWriter {
 
-    private static final JsonFactory FACTORY = JsonFactory.builder()
-            .disable(StreamWriteFeature.AUTO_CLOSE_TARGET)
-            .build();
+    private static final JsonFactory FACTORY =
+            JsonFactory.builder().disable(StreamWriteFeature.AUTO_CLOSE_TARGET).build();
 
     private final boolean pretty;
 
@@ -103,7 +102,9 @@ public final class PathJsonWriter {
                     g.writeNumber(ColumnFormat.format(PropertyKeys.ele, w.eleM()));
                 }
                 if (w.time() != null) {
-                    g.writeStringField("time", Formats.time(w.time().getEpochSecond() + w.time().getNano() / 1e9));
+                    g.writeStringField(
+                            "time",
+                            Formats.time(w.time().getEpochSecond() + w.time().getNano() / 1e9));
                 }
                 stringField(g, "description", w.description());
                 stringField(g, "symbol", w.symbol());

@@ -36,7 +36,8 @@ class GPXElevationFixerTest {
     private static final double I0 = TerrariumFixtures.X0 * 512.0;
     private static final double J0 = TerrariumFixtures.Y0 * 512.0;
     private static final double CI = I0 + 512;
-    private static final ElevationFixOptions NO_SMOOTH = ElevationFixOptions.defaults().withSmooth(false);
+    private static final ElevationFixOptions NO_SMOOTH =
+            ElevationFixOptions.defaults().withSmooth(false);
 
     private LocalTileServer server;
 
@@ -95,7 +96,8 @@ class GPXElevationFixerTest {
             assertEquals(1000 + 0.25 * (px - 0.5 - I0) + 0.125 * (py - 0.5 - J0), path.get(PropertyKeys.ele, i), 1e-6);
         }
         int i = 10;
-        double expectedGrade = (path.get(PropertyKeys.ele, i + 1) - path.get(PropertyKeys.ele, i)) / (dist[i + 1] - dist[i]);
+        double expectedGrade =
+                (path.get(PropertyKeys.ele, i + 1) - path.get(PropertyKeys.ele, i)) / (dist[i + 1] - dist[i]);
         assertEquals(expectedGrade, path.get(PropertyKeys.grade, i), 1e-9, "grades follow the new profile");
     }
 
@@ -175,8 +177,8 @@ class GPXElevationFixerTest {
     @Test
     void aMissingTileFailsAndLeavesTheElevationsUnchanged() {
         GPXPath path = path(new double[][] {{I0 + 100, J0 + 100}, {I0 + 300, J0 + 300}, {I0 - 300, J0 + 300}});
-        UncheckedIOException e = assertThrows(
-                UncheckedIOException.class, () -> fixer(Surface.PLANE, NO_SMOOTH).fixElevation(path));
+        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> fixer(Surface.PLANE, NO_SMOOTH)
+                .fixElevation(path));
         assertTrue(e.getMessage().contains("12/2099/1460") && e.getMessage().contains("404"), e.getMessage());
         assertArrayEquals(new double[] {1, 1, 1}, path.values(PropertyKeys.ele), 0, "never a silent 0 m");
     }
@@ -185,8 +187,8 @@ class GPXElevationFixerTest {
     void anInvalidPointIsNamed() {
         GPXPath path = path(new double[][] {{I0 + 100, J0 + 100}});
         path.addPoint(Double.NaN, 4.6);
-        IllegalArgumentException e = assertThrows(
-                IllegalArgumentException.class, () -> fixer(Surface.PLANE, NO_SMOOTH).fixElevation(path));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> fixer(Surface.PLANE, NO_SMOOTH)
+                .fixElevation(path));
         assertTrue(e.getMessage().contains("point 1"), e.getMessage());
     }
 
@@ -235,19 +237,27 @@ class GPXElevationFixerTest {
         }
         fixer(Surface.PARABOLOID, ElevationFixOptions.defaults()).fixElevation(gpx);
         for (int k = 0; k < paths.size(); k++) {
-            assertArrayEquals(expected.get(k).values(PropertyKeys.ele), gpx.getPaths().get(k).values(PropertyKeys.ele), 0);
+            assertArrayEquals(
+                    expected.get(k).values(PropertyKeys.ele),
+                    gpx.getPaths().get(k).values(PropertyKeys.ele),
+                    0);
         }
         assertEquals(1, gpx.getWaypoints().size());
         GPXWaypoint w = gpx.getWaypoints().get(0);
         assertEquals("wpt", w.name());
-        assertEquals(TestTiles.bilinear(Surface.PARABOLOID, wpx, wpy), w.eleM(), 1e-6, "waypoints get the terrain, unsmoothed");
+        assertEquals(
+                TestTiles.bilinear(Surface.PARABOLOID, wpx, wpy),
+                w.eleM(),
+                1e-6,
+                "waypoints get the terrain, unsmoothed");
     }
 
     @Test
     void aFailingPathInADocumentIsReported() {
-        GPX gpx = new GPX("doc", List.of(walk(20, 100), path(new double[][] {{I0 - 300, J0 + 300}}), walk(21, 100)), List.of());
-        UncheckedIOException e = assertThrows(
-                UncheckedIOException.class, () -> fixer(Surface.PLANE, NO_SMOOTH).fixElevation(gpx));
+        GPX gpx = new GPX(
+                "doc", List.of(walk(20, 100), path(new double[][] {{I0 - 300, J0 + 300}}), walk(21, 100)), List.of());
+        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> fixer(Surface.PLANE, NO_SMOOTH)
+                .fixElevation(gpx));
         assertTrue(e.getMessage().contains("12/2099/1460"), e.getMessage());
     }
 
@@ -264,7 +274,8 @@ class GPXElevationFixerTest {
         assertEquals(0, second.getTileSource().getFetchCount());
         server.close();
         new GPXElevationFixer(
-                        TestTiles.config(server, Surface.PARABOLOID, cache).withOffline(true), ElevationFixOptions.defaults())
+                        TestTiles.config(server, Surface.PARABOLOID, cache).withOffline(true),
+                        ElevationFixOptions.defaults())
                 .fixElevation(c);
         assertArrayEquals(a.values(PropertyKeys.ele), b.values(PropertyKeys.ele), 0);
         assertArrayEquals(a.values(PropertyKeys.ele), c.values(PropertyKeys.ele), 0);

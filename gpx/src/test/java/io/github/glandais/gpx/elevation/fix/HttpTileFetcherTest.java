@@ -50,11 +50,20 @@ class HttpTileFetcherTest {
     @Test
     void anyStatusOtherThan2xxFails() {
         server.setFault("/a", Fault.status(404));
-        assertEquals("HTTP status 404", assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a"))).getMessage());
+        assertEquals(
+                "HTTP status 404",
+                assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a")))
+                        .getMessage());
         server.setFault("/a", Fault.status(304));
-        assertEquals("HTTP status 304", assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a"))).getMessage());
+        assertEquals(
+                "HTTP status 304",
+                assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a")))
+                        .getMessage());
         server.setFault("/a", Fault.status(503));
-        assertEquals("HTTP status 503", assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a"))).getMessage());
+        assertEquals(
+                "HTTP status 503",
+                assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a")))
+                        .getMessage());
     }
 
     @Test
@@ -119,7 +128,9 @@ class HttpTileFetcherTest {
         Files.createDirectories(f.getParent());
         Files.write(f, new byte[] {4, 5});
         assertArrayEquals(new byte[] {4, 5}, fetcher.fetch(f.toUri().toString()));
-        assertThrows(java.nio.file.NoSuchFileException.class, () -> fetcher.fetch(dir.resolve("nope").toUri().toString()));
+        assertThrows(
+                java.nio.file.NoSuchFileException.class,
+                () -> fetcher.fetch(dir.resolve("nope").toUri().toString()));
     }
 
     @Test

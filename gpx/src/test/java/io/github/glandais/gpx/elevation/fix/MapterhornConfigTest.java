@@ -30,15 +30,19 @@ class MapterhornConfigTest {
     @Test
     void withersChangeOneComponent() {
         MapterhornConfig d = MapterhornConfig.defaults();
-        assertEquals("file:///m/{z}/{x}/{y}.png", d.withTileUrlTemplate("file:///m/{z}/{x}/{y}.png").tileUrlTemplate());
+        assertEquals(
+                "file:///m/{z}/{x}/{y}.png",
+                d.withTileUrlTemplate("file:///m/{z}/{x}/{y}.png").tileUrlTemplate());
         assertEquals(10, d.withZoom(10).zoom());
         assertEquals(256, d.withTileSize(256).tileSize());
         assertEquals(3, d.withMemoryCacheTiles(3).memoryCacheTiles());
         assertEquals(Path.of("/tmp/c"), d.withCacheRoot(Path.of("/tmp/c")).cacheRoot());
         assertNull(d.withCacheRoot(null).cacheRoot());
         assertEquals("me", d.withUserAgent("me").userAgent());
-        assertEquals(Duration.ofMillis(5), d.withConnectTimeout(Duration.ofMillis(5)).connectTimeout());
-        assertEquals(Duration.ofMillis(6), d.withReadTimeout(Duration.ofMillis(6)).readTimeout());
+        assertEquals(
+                Duration.ofMillis(5), d.withConnectTimeout(Duration.ofMillis(5)).connectTimeout());
+        assertEquals(
+                Duration.ofMillis(6), d.withReadTimeout(Duration.ofMillis(6)).readTimeout());
         MapterhornConfig offline = d.withOffline(true);
         assertTrue(offline.offline());
         assertEquals(d, offline.withOffline(false));
@@ -47,8 +51,8 @@ class MapterhornConfigTest {
     @Test
     void rejectsInvalidValuesNamingTheRule() {
         MapterhornConfig d = MapterhornConfig.defaults();
-        IllegalArgumentException e = assertThrows(
-                IllegalArgumentException.class, () -> d.withTileUrlTemplate("https://x/{z}/{x}.webp"));
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> d.withTileUrlTemplate("https://x/{z}/{x}.webp"));
         assertTrue(e.getMessage().contains("{y}"), e.getMessage());
         assertThrows(IllegalArgumentException.class, () -> d.withTileUrlTemplate("ftp://x/{z}/{x}/{y}"));
         assertThrows(NullPointerException.class, () -> d.withTileUrlTemplate(null));
@@ -62,7 +66,8 @@ class MapterhornConfigTest {
         assertThrows(IllegalArgumentException.class, () -> d.withConnectTimeout(Duration.ZERO));
         assertThrows(IllegalArgumentException.class, () -> d.withReadTimeout(Duration.ofSeconds(-1)));
         assertThrows(NullPointerException.class, () -> d.withReadTimeout(null));
-        e = assertThrows(IllegalArgumentException.class, () -> d.withCacheRoot(null).withOffline(true));
+        e = assertThrows(
+                IllegalArgumentException.class, () -> d.withCacheRoot(null).withOffline(true));
         assertTrue(e.getMessage().contains("offline"), e.getMessage());
     }
 }

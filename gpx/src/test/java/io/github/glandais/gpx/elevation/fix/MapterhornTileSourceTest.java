@@ -43,6 +43,7 @@ class MapterhornTileSourceTest {
     private static final double J0 = Y0 * 512.0;
     /** The corner shared by the four PLANE / PARABOLOID tiles. */
     private static final double CI = (X0 + 1) * 512.0;
+
     private static final double CJ = (Y0 + 1) * 512.0;
 
     private LocalTileServer server;
@@ -116,8 +117,8 @@ class MapterhornTileSourceTest {
         @Test
         void outerHalfPixelReadsTheNeighbourTile() {
             MapterhornTileSource src = source(Surface.PLANE);
-            UncheckedIOException e = assertThrows(
-                    UncheckedIOException.class, () -> src.getElevationM(lat(J0 + 100), lon(I0 + 0.25)));
+            UncheckedIOException e =
+                    assertThrows(UncheckedIOException.class, () -> src.getElevationM(lat(J0 + 100), lon(I0 + 0.25)));
             assertTrue(e.getMessage().contains("12/2099/1460"), e.getMessage());
             assertTrue(e.getMessage().contains("HTTP status 404"), e.getMessage());
         }
@@ -253,7 +254,8 @@ class MapterhornTileSourceTest {
             MapterhornTileSource src = source(Surface.PLANE);
             src.getTile(12, X0, Y0);
             src.getTile(12, X0 + 1, Y0 + 1);
-            assertEquals(List.of("mapterhorn/12/2100/1460.webp", "mapterhorn/12/2101/1461.webp"), TestTiles.files(cache));
+            assertEquals(
+                    List.of("mapterhorn/12/2100/1460.webp", "mapterhorn/12/2101/1461.webp"), TestTiles.files(cache));
             assertArrayEquals(TerrariumFixtures.webp(Surface.PLANE, X0, Y0), Files.readAllBytes(cached(X0, Y0)));
             assertEquals(cached(X0, Y0), src.getCacheFile(12, X0, Y0).orElseThrow());
         }
@@ -274,16 +276,16 @@ class MapterhornTileSourceTest {
         void offlineFromAFilledCache() {
             source(Surface.PLANE).getTile(12, X0, Y0);
             server.close();
-            MapterhornTileSource offline =
-                    new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, cache).withOffline(true));
+            MapterhornTileSource offline = new MapterhornTileSource(
+                    TestTiles.config(server, Surface.PLANE, cache).withOffline(true));
             assertArrayEquals(TerrariumFixtures.expected(Surface.PLANE, X0, Y0), offline.getTile(12, X0, Y0), 0f);
             assertEquals(1000 + 0.25 * 99.5 + 0.125 * 199.5, offline.getElevationM(lat(J0 + 200), lon(I0 + 100)), 1e-6);
         }
 
         @Test
         void offlineWithAMissingTileIsAClearError() {
-            MapterhornTileSource offline =
-                    new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, cache).withOffline(true));
+            MapterhornTileSource offline = new MapterhornTileSource(
+                    TestTiles.config(server, Surface.PLANE, cache).withOffline(true));
             UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> offline.getTile(12, X0, Y0));
             assertTrue(e.getMessage().contains("12/2100/1460"), e.getMessage());
             assertTrue(e.getMessage().contains("offline"), e.getMessage());
@@ -294,8 +296,8 @@ class MapterhornTileSourceTest {
 
         @Test
         void memoryOnlyWithoutDiskCache() {
-            MapterhornTileSource src =
-                    new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, cache).withCacheRoot(null));
+            MapterhornTileSource src = new MapterhornTileSource(
+                    TestTiles.config(server, Surface.PLANE, cache).withCacheRoot(null));
             src.getTile(12, X0, Y0);
             src.getTile(12, X0, Y0);
             assertEquals(1, server.totalRequests());
@@ -305,8 +307,9 @@ class MapterhornTileSourceTest {
 
         @Test
         void theMemoryCacheIsBounded() {
-            MapterhornTileSource src = new MapterhornTileSource(
-                    TestTiles.config(server, Surface.PLANE, cache).withCacheRoot(null).withMemoryCacheTiles(1));
+            MapterhornTileSource src = new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, cache)
+                    .withCacheRoot(null)
+                    .withMemoryCacheTiles(1));
             for (int k = 0; k < 6; k++) {
                 float[] t = src.getTile(12, X0 + (k % 2), Y0);
                 assertEquals(TerrariumFixtures.expected(Surface.PLANE, X0 + (k % 2), Y0)[5], t[5], 0f);
@@ -316,8 +319,8 @@ class MapterhornTileSourceTest {
 
         @Test
         void aTileOfTheWrongSizeIsAnError() {
-            MapterhornTileSource src =
-                    new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, cache).withTileSize(256));
+            MapterhornTileSource src = new MapterhornTileSource(
+                    TestTiles.config(server, Surface.PLANE, cache).withTileSize(256));
             UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> src.getTile(12, X0, Y0));
             assertTrue(e.getMessage().contains("512×512 px, expected 256×256"), e.getMessage());
             assertEquals(List.of(), TestTiles.files(cache));
@@ -436,7 +439,9 @@ class MapterhornTileSourceTest {
 
         @Test
         void garbageBody() {
-            server.setFault(path(Surface.PLANE, X0, Y0), Fault.body("<html>rate limited</html>".getBytes(StandardCharsets.UTF_8)));
+            server.setFault(
+                    path(Surface.PLANE, X0, Y0),
+                    Fault.body("<html>rate limited</html>".getBytes(StandardCharsets.UTF_8)));
             MapterhornTileSource src = source(Surface.PLANE);
             assertTrue(fails(src, X0, Y0).getMessage().contains("not a WebP or PNG image"));
             byte[] fake = new byte[4000];
@@ -455,7 +460,10 @@ class MapterhornTileSourceTest {
             float[] first = src.getTile(12, X0, Y0);
             server.close();
             UncheckedIOException e = fails(src, X0 + 1, Y0);
-            assertTrue(e.getMessage().contains("ConnectException") || e.getMessage().contains("onnect"), e.getMessage());
+            assertTrue(
+                    e.getMessage().contains("ConnectException")
+                            || e.getMessage().contains("onnect"),
+                    e.getMessage());
             assertArrayEquals(first, src.getTile(12, X0, Y0), 0f);
             assertEquals(List.of("mapterhorn/12/2100/1460.webp"), TestTiles.files(cache));
         }
@@ -499,8 +507,8 @@ class MapterhornTileSourceTest {
         void aCorruptCachedFileOffline() throws Exception {
             Files.createDirectories(cached(X0, Y0).getParent());
             Files.write(cached(X0, Y0), new byte[] {1, 2, 3});
-            MapterhornTileSource src =
-                    new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, cache).withOffline(true));
+            MapterhornTileSource src = new MapterhornTileSource(
+                    TestTiles.config(server, Surface.PLANE, cache).withOffline(true));
             UncheckedIOException e = fails(src, X0, Y0);
             assertTrue(e.getMessage().contains("corrupt") && e.getMessage().contains("offline"), e.getMessage());
             assertEquals(0, server.totalRequests());
@@ -514,10 +522,11 @@ class MapterhornTileSourceTest {
             Files.createDirectories(root);
             Files.setPosixFilePermissions(root, PosixFilePermissions.fromString("r-xr-xr-x"));
             try {
-                assumeFalse(Files.isWritable(root), "running as root: permissions do not stop writes, test skipped "
-                        + "(aCacheFolderBlockedByAFile covers the same recovery)");
-                MapterhornTileSource src =
-                        new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, root));
+                assumeFalse(
+                        Files.isWritable(root),
+                        "running as root: permissions do not stop writes, test skipped "
+                                + "(aCacheFolderBlockedByAFile covers the same recovery)");
+                MapterhornTileSource src = new MapterhornTileSource(TestTiles.config(server, Surface.PLANE, root));
                 assertArrayEquals(TerrariumFixtures.expected(Surface.PLANE, X0, Y0), src.getTile(12, X0, Y0), 0f);
                 assertEquals(List.of(), TestTiles.files(root));
             } finally {

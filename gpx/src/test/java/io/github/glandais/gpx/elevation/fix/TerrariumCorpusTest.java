@@ -106,8 +106,12 @@ class TerrariumCorpusTest {
     /** The same tiles converted to lossless WebP decode to exactly the same elevations. */
     @Test
     void convertedToLosslessWebPDecodeIdentically() throws Exception {
-        assumeTrue(TerrariumFixtures.cwebpAvailable(), "cwebp not installed (Debian package webp): WebP corpus test skipped");
-        String[][] tiles = {{"terrarium_12_646_1400.png", "12", "646", "1400"}, {"terrarium_8_45_99.png", "8", "45", "99"}};
+        assumeTrue(
+                TerrariumFixtures.cwebpAvailable(),
+                "cwebp not installed (Debian package webp): WebP corpus test skipped");
+        String[][] tiles = {
+            {"terrarium_12_646_1400.png", "12", "646", "1400"}, {"terrarium_8_45_99.png", "8", "45", "99"}
+        };
         for (String[] tile : tiles) {
             Path png = TestData.file("tiles/" + tile[0]);
             Path webp = dir.resolve(tile[0] + ".webp");
@@ -118,9 +122,11 @@ class TerrariumCorpusTest {
             int z = Integer.parseInt(tile[1]);
             int x = Integer.parseInt(tile[2]);
             int y = Integer.parseInt(tile[3]);
-            float[] fromPng = new MapterhornTileSource(source("/png/{z}/{x}/{y}.png", z).getConfig().withCacheRoot(null))
+            float[] fromPng = new MapterhornTileSource(
+                            source("/png/{z}/{x}/{y}.png", z).getConfig().withCacheRoot(null))
                     .getTile(z, x, y);
-            float[] fromWebp = new MapterhornTileSource(source("/webp/{z}/{x}/{y}.webp", z).getConfig().withCacheRoot(null))
+            float[] fromWebp = new MapterhornTileSource(
+                            source("/webp/{z}/{x}/{y}.webp", z).getConfig().withCacheRoot(null))
                     .getTile(z, x, y);
             assertArrayEquals(fromPng, fromWebp, 0f, tile[0]);
         }

@@ -53,8 +53,11 @@ class TerrariumDecoderTest {
         BufferedImage rgb = TerrariumFixtures.image(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0);
         float[] expected = TerrariumFixtures.expected(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0);
         int[] types = {
-            BufferedImage.TYPE_INT_RGB, BufferedImage.TYPE_INT_ARGB, BufferedImage.TYPE_INT_BGR,
-            BufferedImage.TYPE_3BYTE_BGR, BufferedImage.TYPE_4BYTE_ABGR
+            BufferedImage.TYPE_INT_RGB,
+            BufferedImage.TYPE_INT_ARGB,
+            BufferedImage.TYPE_INT_BGR,
+            BufferedImage.TYPE_3BYTE_BGR,
+            BufferedImage.TYPE_4BYTE_ABGR
         };
         for (int type : types) {
             BufferedImage img = new BufferedImage(512, 512, type);
@@ -64,8 +67,11 @@ class TerrariumDecoderTest {
         java.awt.image.WritableRaster banded =
                 java.awt.image.Raster.createBandedRaster(java.awt.image.DataBuffer.TYPE_BYTE, 512, 512, 3, null);
         java.awt.image.ColorModel cm = new java.awt.image.ComponentColorModel(
-                java.awt.color.ColorSpace.getInstance(java.awt.color.ColorSpace.CS_sRGB), false, false,
-                java.awt.Transparency.OPAQUE, java.awt.image.DataBuffer.TYPE_BYTE);
+                java.awt.color.ColorSpace.getInstance(java.awt.color.ColorSpace.CS_sRGB),
+                false,
+                false,
+                java.awt.Transparency.OPAQUE,
+                java.awt.image.DataBuffer.TYPE_BYTE);
         BufferedImage img = new BufferedImage(cm, banded, false, null);
         img.getGraphics().drawImage(rgb, 0, 0, null);
         assertArrayEquals(expected, TerrariumDecoder.elevations(img), 0f, "banded");
@@ -94,14 +100,17 @@ class TerrariumDecoderTest {
     void rejectsAnotherSizeBeforeDecoding() {
         IOException e = assertThrows(
                 IOException.class,
-                () -> TerrariumDecoder.decode(TerrariumFixtures.webp(Surface.PLANE, TerrariumFixtures.X0, TerrariumFixtures.Y0), 256));
+                () -> TerrariumDecoder.decode(
+                        TerrariumFixtures.webp(Surface.PLANE, TerrariumFixtures.X0, TerrariumFixtures.Y0), 256));
         assertEquals("tile is 512×512 px, expected 256×256", e.getMessage());
     }
 
     @Test
     void rejectsWhatIsNotAnImage() {
         IOException e = assertThrows(IOException.class, () -> TerrariumDecoder.decode("{\"error\":1}".getBytes(), 512));
-        assertTrue(e.getMessage().startsWith("not a WebP or PNG image (11 bytes, starting with 7b226572726f7222"), e.getMessage());
+        assertTrue(
+                e.getMessage().startsWith("not a WebP or PNG image (11 bytes, starting with 7b226572726f7222"),
+                e.getMessage());
         e = assertThrows(IOException.class, () -> TerrariumDecoder.decode(new byte[0], 512));
         assertTrue(e.getMessage().contains("nothing"), e.getMessage());
     }
@@ -110,7 +119,8 @@ class TerrariumDecoderTest {
     void rejectsTruncatedImages() {
         byte[] webp = TerrariumFixtures.webp(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0);
         for (int len : new int[] {12, 20, 40, 1000, webp.length / 2, webp.length - 1}) {
-            IOException e = assertThrows(IOException.class, () -> TerrariumDecoder.decode(Arrays.copyOf(webp, len), 512));
+            IOException e =
+                    assertThrows(IOException.class, () -> TerrariumDecoder.decode(Arrays.copyOf(webp, len), 512));
             assertTrue(e.getMessage().contains("undecodable"), len + ": " + e.getMessage());
         }
         byte[] p;
@@ -138,7 +148,8 @@ class TerrariumDecoderTest {
     /** A corrupt (not truncated) lossless stream: flipped bytes in the middle. */
     @Test
     void corruptWebPIsAnErrorOrDifferentPixelsNeverACrash() {
-        byte[] webp = TerrariumFixtures.webp(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0).clone();
+        byte[] webp = TerrariumFixtures.webp(Surface.PARABOLOID, TerrariumFixtures.X0, TerrariumFixtures.Y0)
+                .clone();
         for (int i = 30; i < 60; i++) {
             webp[i] ^= (byte) 0x5A;
         }

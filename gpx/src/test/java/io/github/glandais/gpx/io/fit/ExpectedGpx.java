@@ -62,7 +62,8 @@ final class ExpectedGpx {
                     } else if (inPt && name.equals("time")) {
                         time = parseTime(r.getElementText().trim());
                     }
-                } else if (ev == XMLStreamConstants.END_ELEMENT && r.getLocalName().equals("trkpt")) {
+                } else if (ev == XMLStreamConstants.END_ELEMENT
+                        && r.getLocalName().equals("trkpt")) {
                     pts.add(new Pt(lat, lon, ele, time, segment));
                     inPt = false;
                 }

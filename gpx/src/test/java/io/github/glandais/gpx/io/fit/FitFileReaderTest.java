@@ -81,7 +81,8 @@ class FitFileReaderTest {
         assertTrue(decodeWarning.contains("Endian"), decodeWarning);
         assertTrue(decodeWarning.contains("(after 804 records)"), decodeWarning);
         assertEquals(804, r.recordCount());
-        assertGpsbabelPoints(r.gpx().getPaths().get(0), TestData.file("gpx/cycling/gpsbabel_lezyne_super_gps.gpx"), 804);
+        assertGpsbabelPoints(
+                r.gpx().getPaths().get(0), TestData.file("gpx/cycling/gpsbabel_lezyne_super_gps.gpx"), 804);
     }
 
     /**
@@ -90,7 +91,8 @@ class FitFileReaderTest {
      */
     @Test
     void gpsbabelFitwriteCourseAndOursReadAsTheSame64Points() throws Exception {
-        List<ExpectedGpx.Pt> pts = ExpectedGpx.trackPoints(TestData.file("expected/gpsbabel-fitwrite/fitwrite-track.gpx"));
+        List<ExpectedGpx.Pt> pts =
+                ExpectedGpx.trackPoints(TestData.file("expected/gpsbabel-fitwrite/fitwrite-track.gpx"));
         assertEquals(64, pts.size());
         GPX theirs = reader.read(TestData.file("expected/gpsbabel-fitwrite/fitwrite-track.fit"));
         assertEquals("meridian", theirs.getName());
@@ -107,7 +109,9 @@ class FitFileReaderTest {
             input.set(PropertyKeys.time, k, p.time() == null ? Double.NaN : GPXPath.toEpochSeconds(p.time()));
         }
         byte[] ours = new FitFileWriter().toBytes(input, FitFileType.COURSE);
-        GPXPath o = reader.read(new ByteArrayInputStream(ours), "ours.fit").getPaths().get(0);
+        GPXPath o = reader.read(new ByteArrayInputStream(ours), "ours.fit")
+                .getPaths()
+                .get(0);
         assertEquals(64, o.size());
         assertEquals(12, o.count(PropertyKeys.ele));
         assertEquals(52, o.count(PropertyKeys.time));
@@ -172,12 +176,14 @@ class FitFileReaderTest {
             check(mismatches, i, "temperature", c[8], r.temperatureC[i], 0);
             previous = c;
         }
-        assertEquals(List.of(), mismatches.subList(0, Math.min(20, mismatches.size())), mismatches.size() + " mismatches");
+        assertEquals(
+                List.of(), mismatches.subList(0, Math.min(20, mismatches.size())), mismatches.size() + " mismatches");
     }
 
     @Test
     void matchesFitparseCompressedSpeedDistanceCsv() throws Exception {
-        FitRecords r = onlyFile(TestData.file("fit/other/fitparse_compressed-speed-distance.fit")).records();
+        FitRecords r = onlyFile(TestData.file("fit/other/fitparse_compressed-speed-distance.fit"))
+                .records();
         List<String> lines =
                 Files.readAllLines(TestData.file("expected/fitparse-records/compressed-speed-distance-records.csv"));
         assertEquals(754, lines.size() - 1);
@@ -196,17 +202,20 @@ class FitFileReaderTest {
             check(mismatches, i, "distance", c[3], r.distM[k], 0.005 + 1e-9);
             check(mismatches, i, "cadence", c[4], r.cadenceRpm[k], 0);
         }
-        assertEquals(List.of(), mismatches.subList(0, Math.min(20, mismatches.size())), mismatches.size() + " mismatches");
+        assertEquals(
+                List.of(), mismatches.subList(0, Math.min(20, mismatches.size())), mismatches.size() + " mismatches");
     }
 
-    private static void check(List<String> mismatches, int row, String field, String expected, double actual, double tol) {
+    private static void check(
+            List<String> mismatches, int row, String field, String expected, double actual, double tol) {
         double e = expected.isEmpty() || expected.equals("null") || expected.equals("None")
                 ? Double.NaN
                 : Double.parseDouble(expected);
         check(mismatches, row, field, e, actual, tol);
     }
 
-    private static void check(List<String> mismatches, int row, String field, double expected, double actual, double tol) {
+    private static void check(
+            List<String> mismatches, int row, String field, double expected, double actual, double tol) {
         boolean ok = Double.isNaN(expected) ? Double.isNaN(actual) : Math.abs(expected - actual) <= tol;
         if (!ok) {
             mismatches.add("row " + row + " " + field + ": expected " + expected + ", got " + actual);
@@ -287,7 +296,8 @@ class FitFileReaderTest {
         }
         // without the merge only 84 records carry a heart rate (EXPECTED.md 3c)
         int native_ = 0;
-        for (com.garmin.fit.RecordMesg m : FitTestSupport.records(FitTestSupport.decodeChecked(Files.readAllBytes(file)))) {
+        for (com.garmin.fit.RecordMesg m :
+                FitTestSupport.records(FitTestSupport.decodeChecked(Files.readAllBytes(file)))) {
             if (m.getHeartRate() != null) {
                 native_++;
             }
@@ -331,19 +341,21 @@ class FitFileReaderTest {
     void holdLastPositionKeepsPositionlessRecordsAtTheLastFix() throws Exception {
         Path file = TestData.file("fit/gps_only/gpsbabel_fit-sample.fit");
         GPX skip = reader.read(file);
-        GPX held = reader.withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION).read(file);
+        GPX held = reader.withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
+                .read(file);
         assertEquals(533, skip.getPointCount());
         assertEquals(540, held.getPointCount());
         GPXPath h = held.getPaths().get(0);
-        assertEquals(skip.getPaths().get(0).getTotalDistanceM(), h.getTotalDistanceM(), 1e-6,
-                "held points add no distance");
+        assertEquals(
+                skip.getPaths().get(0).getTotalDistanceM(), h.getTotalDistanceM(), 1e-6, "held points add no distance");
     }
 
     // ---- multisport, non-activity ----
 
     @Test
     void multisportGivesOnePathPerSession() throws Exception {
-        FitReadResult r = reader.readDetailed(TestData.file("fit/multisport/fitparse_activity-large-fenix2-multisport.fit"));
+        FitReadResult r =
+                reader.readDetailed(TestData.file("fit/multisport/fitparse_activity-large-fenix2-multisport.fit"));
         assertEquals(24239, r.recordCount());
         List<GPXPath> paths = r.gpx().getPaths();
         assertTrue(paths.size() > 1 && paths.size() <= 7, "paths: " + paths.size());
@@ -386,8 +398,8 @@ class FitFileReaderTest {
     void fitCutInHalfRaisesWithItsPosition() throws Exception {
         byte[] full = Files.readAllBytes(TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit"));
         byte[] half = Arrays.copyOf(full, full.length / 2);
-        FitFormatException e = assertThrows(
-                FitFormatException.class, () -> reader.read(new ByteArrayInputStream(half), "half.fit"));
+        FitFormatException e =
+                assertThrows(FitFormatException.class, () -> reader.read(new ByteArrayInputStream(half), "half.fit"));
         assertEquals("half.fit", e.getSourceName());
         assertEquals(half.length, e.getByteOffset());
         assertTrue(e.getMessage().startsWith("half.fit: truncated FIT file"), e.getMessage());
@@ -401,8 +413,11 @@ class FitFileReaderTest {
     @Test
     void emptyGarbageAndHeaderOnlyInputsAreFitFormatExceptions() throws IOException {
         assertFormatError(new byte[0], "empty input", 0, true);
-        assertFormatError("<?xml version=\"1.0\"?><gpx/>".getBytes(java.nio.charset.StandardCharsets.UTF_8),
-                "not a FIT file", 0, true);
+        assertFormatError(
+                "<?xml version=\"1.0\"?><gpx/>".getBytes(java.nio.charset.StandardCharsets.UTF_8),
+                "not a FIT file",
+                0,
+                true);
         assertFormatError(new byte[] {14, 16, 0, 0}, "not a FIT file", 0, true);
         byte[] header = {14, 0x10, 0x43, 0x08, 100, 0, 0, 0, '.', 'F', 'I', 'T', 0, 0};
         // a lenient reader reads what there is of a truncated file: here nothing
@@ -432,12 +447,14 @@ class FitFileReaderTest {
     }
 
     private void assertFormatError(byte[] data, String text, long offset, boolean lenientFails) throws IOException {
-        FitFormatException e = assertThrows(FitFormatException.class, () -> reader.read(new ByteArrayInputStream(data), "x.fit"));
+        FitFormatException e =
+                assertThrows(FitFormatException.class, () -> reader.read(new ByteArrayInputStream(data), "x.fit"));
         assertTrue(e.getMessage().startsWith("x.fit: ") && e.getMessage().contains(text), e.getMessage());
         assertEquals(offset, e.getByteOffset(), e.getMessage());
         if (lenientFails) {
             FitFormatException l = assertThrows(
-                    FitFormatException.class, () -> FitFileReader.lenient().read(new ByteArrayInputStream(data), "x.fit"),
+                    FitFormatException.class,
+                    () -> FitFileReader.lenient().read(new ByteArrayInputStream(data), "x.fit"),
                     "a first header that is not FIT fails even leniently");
             assertEquals(offset, l.getByteOffset());
         } else {

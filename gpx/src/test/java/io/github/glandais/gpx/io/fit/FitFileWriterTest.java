@@ -59,7 +59,17 @@ class FitFileWriterTest {
         }
         // the pause between the two segments is a stop/start pair between the records
         assertEquals(
-                List.of("file_id", "device_info", "event", "record", "event", "record", "event", "lap", "session", "activity"),
+                List.of(
+                        "file_id",
+                        "device_info",
+                        "event",
+                        "record",
+                        "event",
+                        "record",
+                        "event",
+                        "lap",
+                        "session",
+                        "activity"),
                 order);
         assertEquals(File.ACTIVITY, new FileIdMesg(m.get(0)).getType());
         assertTimestampsAscending(m);
@@ -112,7 +122,9 @@ class FitFileWriterTest {
         assertEquals(Sport.CYCLING, session.getSport());
         assertEquals(0, session.getFirstLapIndex());
         assertEquals(1, session.getNumLaps());
-        assertEquals((long) (START_S - FitUnits.FIT_EPOCH_UNIX_S), session.getStartTime().getTimestamp());
+        assertEquals(
+                (long) (START_S - FitUnits.FIT_EPOCH_UNIX_S),
+                session.getStartTime().getTimestamp());
         double hrSum = 0;
         int hrN = 0;
         double hrMax = 0;

@@ -13,10 +13,10 @@ import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
 import io.github.glandais.gpx.testsupport.TestData;
 import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -45,21 +45,23 @@ class FitRoundTripTest {
         Path root = TestData.corpus();
         List<Path> files = TestData.files("fit", "fit");
         assertTrue(files.size() > 30, "corpus FIT files: " + files.size());
-        return files.stream().map(f -> DynamicTest.dynamicTest(root.relativize(f).toString(), () -> {
-            GPX gpx;
-            try {
-                gpx = reader.read(f);
-            } catch (FitFormatException e) {
-                assertTrue(f.toString().contains("/invalid/"), "only fit/invalid/ files may be unreadable: " + e);
-                return;
-            }
-            for (GPXPath path : gpx.getPaths()) {
-                assertRoundTrip(path, FitFileType.COURSE, 0);
-                if (path.count(PropertyKeys.time) == path.size()) {
-                    assertRoundTrip(path, FitFileType.ACTIVITY, 0);
-                }
-            }
-        }));
+        return files.stream()
+                .map(f -> DynamicTest.dynamicTest(root.relativize(f).toString(), () -> {
+                    GPX gpx;
+                    try {
+                        gpx = reader.read(f);
+                    } catch (FitFormatException e) {
+                        assertTrue(
+                                f.toString().contains("/invalid/"), "only fit/invalid/ files may be unreadable: " + e);
+                        return;
+                    }
+                    for (GPXPath path : gpx.getPaths()) {
+                        assertRoundTrip(path, FitFileType.COURSE, 0);
+                        if (path.count(PropertyKeys.time) == path.size()) {
+                            assertRoundTrip(path, FitFileType.ACTIVITY, 0);
+                        }
+                    }
+                }));
     }
 
     /**
@@ -73,30 +75,31 @@ class FitRoundTripTest {
         Path root = TestData.corpus();
         List<Path> files = TestData.files("gpx", "gpx");
         assertTrue(files.size() > 100, "corpus GPX files: " + files.size());
-        return files.stream().map(f -> DynamicTest.dynamicTest(root.relativize(f).toString(), () -> {
-            GPX gpx;
-            try {
-                gpx = new GPXFileReader().read(f);
-            } catch (IOException e) {
-                return; // malformed on purpose (gpx/edge/): the GPX reader's tests cover them
-            }
-            for (GPXPath path : gpx.getPaths()) {
-                if (path.isEmpty()) {
-                    continue;
-                }
-                if (!representable(path)) {
-                    IllegalArgumentException e = org.junit.jupiter.api.Assertions.assertThrows(
-                            IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.COURSE));
-                    assertTrue(e.getMessage().contains("cannot be written to FIT"), e.getMessage());
-                    continue;
-                }
-                GPX viaFit = assertRoundTrip(path, FitFileType.COURSE, 0.5);
-                assertGpxAfterFit(path, viaFit);
-                if (path.count(PropertyKeys.time) == path.size()) {
-                    assertRoundTrip(path, FitFileType.ACTIVITY, 0.5);
-                }
-            }
-        }));
+        return files.stream()
+                .map(f -> DynamicTest.dynamicTest(root.relativize(f).toString(), () -> {
+                    GPX gpx;
+                    try {
+                        gpx = new GPXFileReader().read(f);
+                    } catch (IOException e) {
+                        return; // malformed on purpose (gpx/edge/): the GPX reader's tests cover them
+                    }
+                    for (GPXPath path : gpx.getPaths()) {
+                        if (path.isEmpty()) {
+                            continue;
+                        }
+                        if (!representable(path)) {
+                            IllegalArgumentException e = org.junit.jupiter.api.Assertions.assertThrows(
+                                    IllegalArgumentException.class, () -> writer.toBytes(path, FitFileType.COURSE));
+                            assertTrue(e.getMessage().contains("cannot be written to FIT"), e.getMessage());
+                            continue;
+                        }
+                        GPX viaFit = assertRoundTrip(path, FitFileType.COURSE, 0.5);
+                        assertGpxAfterFit(path, viaFit);
+                        if (path.count(PropertyKeys.time) == path.size()) {
+                            assertRoundTrip(path, FitFileType.ACTIVITY, 0.5);
+                        }
+                    }
+                }));
     }
 
     private static boolean representable(GPXPath path) {

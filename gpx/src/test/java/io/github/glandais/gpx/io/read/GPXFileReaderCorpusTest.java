@@ -92,8 +92,15 @@ class GPXFileReaderCorpusTest {
 
     @Test
     void jpxIssue77And78() throws IOException {
-        assertEquals("09-OKT-18 15:12:08", read("gpx/edge/jpx_ISSUE-77_xml-comment.gpx").getPaths().get(0).getName());
-        assertEquals("Wien", read("gpx/edge/jpx_ISSUE-78_no-namespace.gpx").getWaypoints().get(0).name());
+        assertEquals(
+                "09-OKT-18 15:12:08",
+                read("gpx/edge/jpx_ISSUE-77_xml-comment.gpx").getPaths().get(0).getName());
+        assertEquals(
+                "Wien",
+                read("gpx/edge/jpx_ISSUE-78_no-namespace.gpx")
+                        .getWaypoints()
+                        .get(0)
+                        .name());
     }
 
     @Test
@@ -180,12 +187,14 @@ class GPXFileReaderCorpusTest {
 
     @Test
     void gpxpyElevationsZeroAndWithout() throws IOException {
-        for (GPXPath p : read("gpx/edge/gpxpy_cerknicko-jezero-with-elevations-zero.gpx").getPaths()) {
+        for (GPXPath p :
+                read("gpx/edge/gpxpy_cerknicko-jezero-with-elevations-zero.gpx").getPaths()) {
             for (int i = 0; i < p.size(); i++) {
                 assertEquals(0.0, p.get(PropertyKeys.ele, i), 0.0, "min = max = 0 (\"-0.\" included)");
             }
         }
-        for (GPXPath p : read("gpx/edge/gpxpy_cerknicko-jezero-without-elevations.gpx").getPaths()) {
+        for (GPXPath p :
+                read("gpx/edge/gpxpy_cerknicko-jezero-without-elevations.gpx").getPaths()) {
             assertFalse(p.has(PropertyKeys.ele), "no elevation, not 0");
         }
     }
@@ -232,7 +241,9 @@ class GPXFileReaderCorpusTest {
     @ParameterizedTest
     @ValueSource(strings = {"hr", "cad", "temp", "power_1"})
     void gpxStudioExtensionsFirstAndLast(String kind) throws IOException {
-        GPXPath p = read("gpx/extensions/gpxstudio_with_" + kind + ".gpx").getPaths().get(0);
+        GPXPath p = read("gpx/extensions/gpxstudio_with_" + kind + ".gpx")
+                .getPaths()
+                .get(0);
         PropertyKeys key;
         double first;
         double last;
@@ -268,7 +279,8 @@ class GPXFileReaderCorpusTest {
         Path file = TestData.file("gpx/extensions/gpxstudio_with_power_2.gpx");
         GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader().read(file));
         assertTrue(e.getReason().contains("gpxpx"), e.getMessage());
-        GPXReadResult r = GPXFileReader.lenient().readDetailed(TestData.file("gpx/extensions/gpxstudio_with_power_2.gpx"));
+        GPXReadResult r =
+                GPXFileReader.lenient().readDetailed(TestData.file("gpx/extensions/gpxstudio_with_power_2.gpx"));
         GPXPath p = r.gpx().getPaths().get(0);
         assertFalse(r.truncated());
         assertEquals(80, p.size());
@@ -310,13 +322,16 @@ class GPXFileReaderCorpusTest {
     // ------------------------------------------------------------- togeojson (§7)
 
     @ParameterizedTest
-    @ValueSource(strings = {
-        "tracks/togeojson_run", "tracks/togeojson_run_gpxtpx", "edge/togeojson_missing_hr",
-        "edge/togeojson_zero_elevation", "edge/togeojson_empty_ele", "routes/togeojson_trek"
-    })
+    @ValueSource(
+            strings = {
+                "tracks/togeojson_run", "tracks/togeojson_run_gpxtpx", "edge/togeojson_missing_hr",
+                "edge/togeojson_zero_elevation", "edge/togeojson_empty_ele", "routes/togeojson_trek"
+            })
     void togeojsonCoordinatesTimesAndHeartRates(String name) throws IOException {
         String base = name.substring(name.indexOf("togeojson_") + "togeojson_".length());
-        JsonNode geo = new ObjectMapper().readTree(TestData.file("expected/togeojson/" + base + ".gpx.geojson").toFile());
+        JsonNode geo = new ObjectMapper()
+                .readTree(TestData.file("expected/togeojson/" + base + ".gpx.geojson")
+                        .toFile());
         JsonNode feature = geo.get("features").get(0);
         GPX gpx = read("gpx/" + name + ".gpx");
         List<GPXPath> lines = new ArrayList<>();
@@ -357,7 +372,10 @@ class GPXFileReaderCorpusTest {
                 assertTrue(Double.isNaN(p.get(PropertyKeys.ele, i)), "no ele " + i);
             }
             if (!times.isEmpty()) {
-                assertEquals(Instant.parse(times.get(i).asText()).toEpochMilli(), ms(p.get(PropertyKeys.time, i)), "time " + i);
+                assertEquals(
+                        Instant.parse(times.get(i).asText()).toEpochMilli(),
+                        ms(p.get(PropertyKeys.time, i)),
+                        "time " + i);
             }
             if (!hrs.isEmpty()) {
                 JsonNode hr = hrs.get(i);
@@ -372,7 +390,8 @@ class GPXFileReaderCorpusTest {
 
     @Test
     void togeojsonWaypoints() throws IOException {
-        JsonNode geo = new ObjectMapper().readTree(TestData.file("expected/togeojson/wpt.gpx.geojson").toFile());
+        JsonNode geo = new ObjectMapper()
+                .readTree(TestData.file("expected/togeojson/wpt.gpx.geojson").toFile());
         GPX gpx = read("gpx/routes/togeojson_wpt.gpx");
         assertEquals(geo.get("features").size(), gpx.getWaypoints().size());
         for (int i = 0; i < gpx.getWaypoints().size(); i++) {
@@ -400,8 +419,11 @@ class GPXFileReaderCorpusTest {
 
     /** Files INDEX.md marks as not well-formed or that are invalid data by design. */
     private static final List<String> INVALID = List.of(
-            "jpx_GPX_invalid_extensions.gpx", "jpx_ISSUE-49_invalid.gpx", "jpx_empty-waypoint.gpx",
-            "jpx_invalid-latlon.gpx", "gpxstudio_with_power_2.gpx");
+            "jpx_GPX_invalid_extensions.gpx",
+            "jpx_ISSUE-49_invalid.gpx",
+            "jpx_empty-waypoint.gpx",
+            "jpx_invalid-latlon.gpx",
+            "gpxstudio_with_power_2.gpx");
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("corpusGpx")
@@ -425,20 +447,26 @@ class GPXFileReaderCorpusTest {
 
     @Test
     void countsOfIndexMd() throws IOException {
-        assertEquals(32408, read("gpx/big/derived_bwr_San_Diego_Waffle_Ride_from-fit.gpx").getPointCount());
-        GPXPath bwr = read("gpx/big/derived_bwr_San_Diego_Waffle_Ride_from-fit.gpx").getPaths().get(0);
+        assertEquals(
+                32408,
+                read("gpx/big/derived_bwr_San_Diego_Waffle_Ride_from-fit.gpx").getPointCount());
+        GPXPath bwr = read("gpx/big/derived_bwr_San_Diego_Waffle_Ride_from-fit.gpx")
+                .getPaths()
+                .get(0);
         assertEquals(32324, bwr.count(PropertyKeys.heartRate));
         assertEquals(32210, bwr.count(PropertyKeys.cadence));
         assertEquals(32372, bwr.count(PropertyKeys.power));
         assertEquals(32408, bwr.count(PropertyKeys.temperature));
-        GPXPath urban = read("gpx/cycling/gc_UrbanBiker2019-04-18.gpx").getPaths().get(0);
+        GPXPath urban =
+                read("gpx/cycling/gc_UrbanBiker2019-04-18.gpx").getPaths().get(0);
         assertEquals(2870, urban.size());
         assertEquals(2844, urban.count(PropertyKeys.ele));
         assertEquals(2736, urban.count(PropertyKeys.heartRate));
         assertEquals(2869, urban.count(PropertyKeys.cadence));
         assertEquals(2847, urban.count(PropertyKeys.power), "PowerInWatts bound to a wrong namespace URI");
         assertEquals(2869, urban.count(PropertyKeys.temperature));
-        GPXPath ev6 = read("gpx/big/gpstouring_EV6_Basel_St-Brevin.gpx").getPaths().get(0);
+        GPXPath ev6 =
+                read("gpx/big/gpstouring_EV6_Basel_St-Brevin.gpx").getPaths().get(0);
         assertEquals(21240, ev6.size());
         assertEquals(21238, ev6.count(PropertyKeys.ele));
         assertEquals(406, ev6.count(PropertyKeys.time));
@@ -449,12 +477,20 @@ class GPXFileReaderCorpusTest {
         GPX gdb = read("gpx/routes/gpsbabel_gdb-sample.gpx");
         assertEquals(747 + 9, gdb.getPointCount(), "9 tracks and a 9-point route");
         assertEquals(9, gdb.getWaypoints().size());
-        GPXPath sub = read("gpx/edge/gpsbabel_gpx_subsecond-sample.gpx").getPaths().get(0);
+        GPXPath sub =
+                read("gpx/edge/gpsbabel_gpx_subsecond-sample.gpx").getPaths().get(0);
         assertEquals(5, sub.size());
-        assertTrue(ms(sub.get(PropertyKeys.time, 0)) % 1000 != 0 || ms(sub.get(PropertyKeys.time, 1)) % 1000 != 0,
+        assertTrue(
+                ms(sub.get(PropertyKeys.time, 0)) % 1000 != 0 || ms(sub.get(PropertyKeys.time, 1)) % 1000 != 0,
                 "sub-second times kept");
         GPX big = read("gpx/edge/gpsbabel_bigtime.gpx");
         assertEquals(2, big.getWaypoints().size());
-        assertEquals(1234, big.getWaypoints().get(0).time().atZone(java.time.ZoneOffset.UTC).getYear());
+        assertEquals(
+                1234,
+                big.getWaypoints()
+                        .get(0)
+                        .time()
+                        .atZone(java.time.ZoneOffset.UTC)
+                        .getYear());
     }
 }

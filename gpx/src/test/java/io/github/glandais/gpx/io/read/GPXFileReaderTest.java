@@ -30,7 +30,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 class GPXFileReaderTest {
 
-    private static final String GPX11 = "<gpx version=\"1.1\" creator=\"test\" xmlns=\"http://www.topografix.com/GPX/1/1\"";
+    private static final String GPX11 =
+            "<gpx version=\"1.1\" creator=\"test\" xmlns=\"http://www.topografix.com/GPX/1/1\"";
     private static final String TPX1 = "http://www.garmin.com/xmlschemas/TrackPointExtension/v1";
 
     private static GPX read(String xml) throws IOException {
@@ -195,14 +196,18 @@ class GPXFileReaderTest {
         assertEquals(Instant.parse("2015-12-11T14:43:13Z").getEpochSecond(), p.get(PropertyKeys.time, 0));
         double t = p.get(PropertyKeys.time, 1);
         assertEquals(Instant.parse("1901-12-13T20:45:52Z").getEpochSecond() + 0.2073437, t, 1e-6);
-        assertEquals(Instant.parse("2023-12-31T23:06:40.567Z").toEpochMilli(), Math.round(p.get(PropertyKeys.time, 2) * 1000));
-        assertEquals(Instant.parse("2009-05-19T04:00:30Z").getEpochSecond(), p.get(PropertyKeys.time, 3), "no zone = UTC");
+        assertEquals(
+                Instant.parse("2023-12-31T23:06:40.567Z").toEpochMilli(),
+                Math.round(p.get(PropertyKeys.time, 2) * 1000));
+        assertEquals(
+                Instant.parse("2009-05-19T04:00:30Z").getEpochSecond(), p.get(PropertyKeys.time, 3), "no zone = UTC");
         assertTrue(Double.isNaN(p.get(PropertyKeys.time, 4)), "blank time is missing, not 1970");
     }
 
     @Test
     void emptyElementsAreMissingValues() throws IOException {
-        GPXPath p = read(track("<trkpt lat=\"1\" lon=\"2\"><ele/><time></time><extensions><power/></extensions></trkpt>"))
+        GPXPath p = read(track(
+                        "<trkpt lat=\"1\" lon=\"2\"><ele/><time></time><extensions><power/></extensions></trkpt>"))
                 .getPaths()
                 .get(0);
         assertEquals(1, p.size());
@@ -213,8 +218,9 @@ class GPXFileReaderTest {
 
     @Test
     void whitespaceCdataCommentsAndEntitiesInText() throws IOException {
-        String xml = "<?xml version=\"1.0\"?>\n" + GPX11 + ">\n<trk><name>\n  <![CDATA[A & B]]> &amp; <!-- c --> C\n</name>"
-                + "<trkseg><trkpt lat=\" 1.5\n\" lon=\"\t2\"><ele>\n 100.25 \n</ele></trkpt></trkseg></trk></gpx>";
+        String xml =
+                "<?xml version=\"1.0\"?>\n" + GPX11 + ">\n<trk><name>\n  <![CDATA[A & B]]> &amp; <!-- c --> C\n</name>"
+                        + "<trkseg><trkpt lat=\" 1.5\n\" lon=\"\t2\"><ele>\n 100.25 \n</ele></trkpt></trkseg></trk></gpx>";
         GPXPath p = read(xml).getPaths().get(0);
         assertEquals("A & B &amp;  C".replace("&amp;", "&"), p.getName());
         assertEquals(1.5, p.get(PropertyKeys.lat, 0));
@@ -236,8 +242,8 @@ class GPXFileReaderTest {
 
     @Test
     void declaredIso88591EncodingIsHonoured() throws IOException {
-        String xml = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" + GPX11 + "><metadata><name>Col de l'Iséran – été"
-                .replace(" – ", " - ") + "</name></metadata></gpx>";
+        String xml = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" + GPX11
+                + "><metadata><name>Col de l'Iséran – été".replace(" – ", " - ") + "</name></metadata></gpx>";
         byte[] bytes = xml.getBytes(StandardCharsets.ISO_8859_1);
         assertEquals(3, countByte(bytes, (byte) 0xE9), "é as single Latin-1 bytes");
         assertEquals(0, countByte(bytes, (byte) 0xC3), "no UTF-8 sequence");
@@ -250,14 +256,18 @@ class GPXFileReaderTest {
         String xml = "<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n" + GPX11 + "><metadata><name>Škofja Loka 日本</name>"
                 + "</metadata></gpx>";
         byte[] utf16 = xml.getBytes(StandardCharsets.UTF_16); // big-endian with BOM
-        assertEquals("Škofja Loka 日本", new GPXFileReader().read(new ByteArrayInputStream(utf16), "u16").getName());
+        assertEquals(
+                "Škofja Loka 日本",
+                new GPXFileReader().read(new ByteArrayInputStream(utf16), "u16").getName());
         byte[] utf8 = xml.replace("UTF-16", "UTF-8").getBytes(StandardCharsets.UTF_8);
         byte[] bom = new byte[utf8.length + 3];
         bom[0] = (byte) 0xEF;
         bom[1] = (byte) 0xBB;
         bom[2] = (byte) 0xBF;
         System.arraycopy(utf8, 0, bom, 3, utf8.length);
-        assertEquals("Škofja Loka 日本", new GPXFileReader().read(new ByteArrayInputStream(bom), "bom").getName());
+        assertEquals(
+                "Škofja Loka 日本",
+                new GPXFileReader().read(new ByteArrayInputStream(bom), "bom").getName());
         assertTrue(Charset.isSupported("windows-1252"));
     }
 
@@ -302,12 +312,11 @@ class GPXFileReaderTest {
         server.start();
         try {
             String base = "http://127.0.0.1:" + server.getAddress().getPort();
-            String entity = "<?xml version=\"1.0\"?><!DOCTYPE gpx [<!ENTITY xxe SYSTEM \"" + base + "/e\">]>"
-                    + GPX11 + "><metadata><name>&xxe;</name></metadata></gpx>";
+            String entity = "<?xml version=\"1.0\"?><!DOCTYPE gpx [<!ENTITY xxe SYSTEM \"" + base + "/e\">]>" + GPX11
+                    + "><metadata><name>&xxe;</name></metadata></gpx>";
             String parameterEntity = "<?xml version=\"1.0\"?><!DOCTYPE gpx [<!ENTITY % p SYSTEM \"" + base
                     + "/p\"> %p;]>" + GPX11 + "><metadata><name>&leak;</name></metadata></gpx>";
-            String externalDtd = "<?xml version=\"1.0\"?><!DOCTYPE gpx SYSTEM \"" + base + "/gpx.dtd\">" + GPX11
-                    + "/>";
+            String externalDtd = "<?xml version=\"1.0\"?><!DOCTYPE gpx SYSTEM \"" + base + "/gpx.dtd\">" + GPX11 + "/>";
             for (String xml : new String[] {entity, parameterEntity, externalDtd}) {
                 GPXParseException e = strictError(xml);
                 assertTrue(e.getMessage().contains("DOCTYPE"), e.getMessage());
@@ -340,7 +349,11 @@ class GPXFileReaderTest {
     void truncatedFileFailsStrictAndKeepsCompletedPointsLeniently() throws IOException {
         StringBuilder points = new StringBuilder();
         for (int i = 0; i < 50; i++) {
-            points.append("<trkpt lat=\"45.").append(i).append("\" lon=\"6\"><ele>").append(i).append("</ele></trkpt>\n");
+            points.append("<trkpt lat=\"45.")
+                    .append(i)
+                    .append("\" lon=\"6\"><ele>")
+                    .append(i)
+                    .append("</ele></trkpt>\n");
         }
         String full = track(points.toString());
         String cut = full.substring(0, full.indexOf("<trkpt lat=\"45.30\"") + 20);
@@ -366,7 +379,8 @@ class GPXFileReaderTest {
 
     @Test
     void latitudeOutOfRangeIsReportedWithItsLocation() throws IOException {
-        String xml = track("<trkpt lat=\"45\" lon=\"6\"/>\n<trkpt lat=\"95\" lon=\"6\"/>\n<trkpt lat=\"46\" lon=\"6\"/>");
+        String xml =
+                track("<trkpt lat=\"45\" lon=\"6\"/>\n<trkpt lat=\"95\" lon=\"6\"/>\n<trkpt lat=\"46\" lon=\"6\"/>");
         GPXParseException e = strictError(xml);
         assertEquals(5, e.getLine());
         assertTrue(e.getColumn() > 0);
@@ -447,10 +461,14 @@ class GPXFileReaderTest {
 
     @Test
     void emptyInputAndGarbageFailCleanly() {
-        for (byte[] bytes : new byte[][] {new byte[0], "   \n".getBytes(StandardCharsets.UTF_8), "not xml".getBytes(StandardCharsets.UTF_8)}) {
-            GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader().read(new ByteArrayInputStream(bytes), "empty.gpx"));
+        for (byte[] bytes : new byte[][] {
+            new byte[0], "   \n".getBytes(StandardCharsets.UTF_8), "not xml".getBytes(StandardCharsets.UTF_8)
+        }) {
+            GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader()
+                    .read(new ByteArrayInputStream(bytes), "empty.gpx"));
             assertEquals("empty.gpx", e.getSourceName());
-            assertThrows(GPXParseException.class, () -> GPXFileReader.lenient().read(new ByteArrayInputStream(bytes), "empty.gpx"));
+            assertThrows(GPXParseException.class, () -> GPXFileReader.lenient()
+                    .read(new ByteArrayInputStream(bytes), "empty.gpx"));
         }
         Random random = new Random(1234);
         for (int i = 0; i < 200; i++) {
@@ -458,7 +476,8 @@ class GPXFileReaderTest {
             random.nextBytes(garbage);
             if (i % 3 == 0) {
                 // garbage after a valid start
-                byte[] start = track("<trkpt lat=\"1\" lon=\"1\"/>").substring(0, 90).getBytes(StandardCharsets.UTF_8);
+                byte[] start =
+                        track("<trkpt lat=\"1\" lon=\"1\"/>").substring(0, 90).getBytes(StandardCharsets.UTF_8);
                 System.arraycopy(start, 0, garbage, 0, Math.min(start.length, garbage.length));
             }
             byte[] input = garbage;
@@ -476,12 +495,14 @@ class GPXFileReaderTest {
 
     @Test
     void invalidUtf8IsAParseError() {
-        byte[] head = ("<?xml version=\"1.0\" encoding=\"UTF-8\"?>" + GPX11 + "><metadata><name>").getBytes(StandardCharsets.UTF_8);
+        byte[] head = ("<?xml version=\"1.0\" encoding=\"UTF-8\"?>" + GPX11 + "><metadata><name>")
+                .getBytes(StandardCharsets.UTF_8);
         byte[] bytes = Arrays.copyOf(head, head.length + 3);
         bytes[head.length] = (byte) 0xC3;
         bytes[head.length + 1] = (byte) 0x28;
         bytes[head.length + 2] = (byte) 0xFF;
-        GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader().read(new ByteArrayInputStream(bytes), "bad-utf8.gpx"));
+        GPXParseException e = assertThrows(GPXParseException.class, () -> new GPXFileReader()
+                .read(new ByteArrayInputStream(bytes), "bad-utf8.gpx"));
         assertTrue(e.getMessage().startsWith("bad-utf8.gpx"), e.getMessage());
     }
 

@@ -42,10 +42,19 @@ class IsoTimeParserTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = {
-        "", "2020", "2020-13-01T00:00:00Z", "2021-02-29T00:00:00Z", "2020-01-01T25:00:00Z", "2020-01-01 00:00:00Z",
-        "yesterday", "2020-01-01T00:00:00.Z", "2020-01-01T00:00:00+1", "2020-01-01T00:60:00Z"
-    })
+    @ValueSource(
+            strings = {
+                "",
+                "2020",
+                "2020-13-01T00:00:00Z",
+                "2021-02-29T00:00:00Z",
+                "2020-01-01T25:00:00Z",
+                "2020-01-01 00:00:00Z",
+                "yesterday",
+                "2020-01-01T00:00:00.Z",
+                "2020-01-01T00:00:00+1",
+                "2020-01-01T00:60:00Z"
+            })
     void rejectsInvalidDates(String s) {
         IsoTimeParser p = new IsoTimeParser();
         assertFalse(p.parse(s.toCharArray(), 0, s.length()), s);

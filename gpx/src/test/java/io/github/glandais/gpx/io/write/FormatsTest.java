@@ -47,8 +47,12 @@ class FormatsTest {
         for (int i = 0; i < 100_000; i++) {
             double v = (random.nextDouble() - 0.5) * 400;
             // values exactly representable with 7 decimals, as read from files
-            double read = new BigDecimal(v).setScale(random.nextInt(0, 8), RoundingMode.HALF_EVEN).doubleValue();
-            String expected = new BigDecimal(Double.toString(read)).setScale(7, RoundingMode.HALF_UP).toPlainString();
+            double read = new BigDecimal(v)
+                    .setScale(random.nextInt(0, 8), RoundingMode.HALF_EVEN)
+                    .doubleValue();
+            String expected = new BigDecimal(Double.toString(read))
+                    .setScale(7, RoundingMode.HALF_UP)
+                    .toPlainString();
             if (expected.startsWith("-") && new BigDecimal(expected).signum() == 0) {
                 expected = expected.substring(1);
             }
@@ -84,7 +88,13 @@ class FormatsTest {
     }
 
     @ParameterizedTest
-    @CsvSource({"20, 20", "20.7000007629395, 20.7000007629395", "-3.5, -3.5", "1.0E-5, 0.00001", "1.0E21, 1000000000000000000000"})
+    @CsvSource({
+        "20, 20",
+        "20.7000007629395, 20.7000007629395",
+        "-3.5, -3.5",
+        "1.0E-5, 0.00001",
+        "1.0E21, 1000000000000000000000"
+    })
     void shortestReadsBackExactly(double v, String expected) {
         assertEquals(expected, Formats.shortest(v));
         assertEquals(v, Double.parseDouble(expected));

@@ -70,9 +70,19 @@ class GPXFileWriterTest {
         int r = route.addPoint(1.001, 2.001);
         route.set(PropertyKeys.ele, r, -3.25);
         route.computeArrays();
-        GPX gpx = new GPX("Doc ✓", List.of(track, route), List.of(
-                new GPXWaypoint("Café", 45.5, 6.5, 1234.5, Instant.parse("2024-05-18T08:00:00.250Z"), "a <b> c", "Flag"),
-                new GPXWaypoint("bare", -45.5, -6.5)));
+        GPX gpx = new GPX(
+                "Doc ✓",
+                List.of(track, route),
+                List.of(
+                        new GPXWaypoint(
+                                "Café",
+                                45.5,
+                                6.5,
+                                1234.5,
+                                Instant.parse("2024-05-18T08:00:00.250Z"),
+                                "a <b> c",
+                                "Flag"),
+                        new GPXWaypoint("bare", -45.5, -6.5)));
         gpx.setCreator("me & you");
         return gpx;
     }
@@ -82,12 +92,18 @@ class GPXFileWriterTest {
         byte[] bytes = write(sample(), new GPXFileWriter());
         assertNull(GpxSchemas.validationError(bytes), () -> GpxSchemas.validationError(bytes) + "\n" + text(bytes));
         String s = text(bytes);
-        assertTrue(s.startsWith("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<gpx version=\"1.1\" creator=\"me &amp; you\""));
-        assertTrue(s.contains("<gpxtpx:TrackPointExtension><gpxtpx:atemp>21.5</gpxtpx:atemp><gpxtpx:hr>120</gpxtpx:hr>"
-                + "<gpxtpx:cad>80</gpxtpx:cad><gpxtpx:speed>"), s);
-        assertTrue(s.contains("<gpxpx:PowerExtension><gpxpx:PowerInWatts>200</gpxpx:PowerInWatts></gpxpx:PowerExtension>"));
+        assertTrue(s.startsWith(
+                "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<gpx version=\"1.1\" creator=\"me &amp; you\""));
+        assertTrue(
+                s.contains("<gpxtpx:TrackPointExtension><gpxtpx:atemp>21.5</gpxtpx:atemp><gpxtpx:hr>120</gpxtpx:hr>"
+                        + "<gpxtpx:cad>80</gpxtpx:cad><gpxtpx:speed>"),
+                s);
+        assertTrue(s.contains(
+                "<gpxpx:PowerExtension><gpxpx:PowerInWatts>200</gpxpx:PowerInWatts></gpxpx:PowerExtension>"));
         assertFalse(s.contains("<power>"));
-        assertTrue(s.contains("lat=\"45.1234567\" lon=\"-6.7654321\"><ele>1000.0</ele><time>2024-05-18T07:50:00Z</time>"), s);
+        assertTrue(
+                s.contains("lat=\"45.1234567\" lon=\"-6.7654321\"><ele>1000.0</ele><time>2024-05-18T07:50:00Z</time>"),
+                s);
         assertTrue(s.contains("<time>2024-05-18T07:50:03.567Z</time>"));
         assertTrue(s.contains("<ele>1000.3</ele>") || s.contains("<ele>1000.2</ele>"));
         assertTrue(s.contains("<name>Tour &lt;de&gt; \"France\" &amp; été 日本</name>"), "real UTF-8, no references");
@@ -96,8 +112,10 @@ class GPXFileWriterTest {
         assertTrue(s.indexOf("<rte>") < s.indexOf("<trk>"), "routes before tracks (schema order)");
         assertEquals(2, count(s, "<trkseg>"));
         assertEquals(2, count(s, "<rtept "));
-        assertTrue(s.contains("<wpt lat=\"45.5000000\" lon=\"6.5000000\"><ele>1234.5</ele><time>2024-05-18T08:00:00.250Z"
-                + "</time><name>Café</name><desc>a &lt;b&gt; c</desc><sym>Flag</sym></wpt>"), s);
+        assertTrue(
+                s.contains("<wpt lat=\"45.5000000\" lon=\"6.5000000\"><ele>1234.5</ele><time>2024-05-18T08:00:00.250Z"
+                        + "</time><name>Café</name><desc>a &lt;b&gt; c</desc><sym>Flag</sym></wpt>"),
+                s);
     }
 
     private static int count(String s, String what) {
@@ -133,7 +151,8 @@ class GPXFileWriterTest {
             assertEquals(200 + i, track.get(PropertyKeys.power, i), "whole watts");
             assertEquals(21.5, track.get(PropertyKeys.temperature, i));
         }
-        assertEquals(Instant.parse("2024-05-18T07:50:03.567Z").toEpochMilli(),
+        assertEquals(
+                Instant.parse("2024-05-18T07:50:03.567Z").toEpochMilli(),
                 Math.round(track.get(PropertyKeys.time, 3) * 1000));
     }
 
@@ -155,7 +174,10 @@ class GPXFileWriterTest {
         assertNull(GpxSchemas.validationError(s.getBytes(StandardCharsets.UTF_8)));
         String[][] breakages = {
             {"<gpxtpx:hr>120</gpxtpx:hr>", "<gpxtpx:hr>0</gpxtpx:hr>"},
-            {"<gpxtpx:hr>120</gpxtpx:hr><gpxtpx:cad>80</gpxtpx:cad>", "<gpxtpx:cad>80</gpxtpx:cad><gpxtpx:hr>120</gpxtpx:hr>"},
+            {
+                "<gpxtpx:hr>120</gpxtpx:hr><gpxtpx:cad>80</gpxtpx:cad>",
+                "<gpxtpx:cad>80</gpxtpx:cad><gpxtpx:hr>120</gpxtpx:hr>"
+            },
             {"<gpxtpx:cad>80</gpxtpx:cad>", "<gpxtpx:cad>255</gpxtpx:cad>"},
             {"<gpxtpx:atemp>21.5</gpxtpx:atemp>", "<gpxtpx:atemp>warm</gpxtpx:atemp>"},
             {"<gpxtpx:atemp>21.5</gpxtpx:atemp>", "<gpxtpx:foo>1</gpxtpx:foo>"},
@@ -166,7 +188,8 @@ class GPXFileWriterTest {
         for (String[] b : breakages) {
             assertTrue(s.contains(b[0]), b[0]);
             String broken = s.replaceFirst(java.util.regex.Pattern.quote(b[0]), b[1]);
-            assertNotNull(GpxSchemas.validationError(broken.getBytes(StandardCharsets.UTF_8)), "should be invalid: " + b[1]);
+            assertNotNull(
+                    GpxSchemas.validationError(broken.getBytes(StandardCharsets.UTF_8)), "should be invalid: " + b[1]);
         }
     }
 
@@ -250,7 +273,8 @@ class GPXFileWriterTest {
         p.addPoint(Double.NaN, 1);
         GPX gpx = new GPX(null, List.of(p), List.of());
         ByteArrayOutputStream out = new ByteArrayOutputStream();
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new GPXFileWriter().write(gpx, out));
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> new GPXFileWriter().write(gpx, out));
         assertTrue(e.getMessage().contains("point 0"), e.getMessage());
         assertEquals(0, out.size(), "nothing written");
         Path f = dir.resolve("out.gpx");
@@ -320,7 +344,10 @@ class GPXFileWriterTest {
             assertEquals(x.latDeg(), y.latDeg(), 1e-7, at);
             assertEquals(x.lonDeg(), y.lonDeg(), 1e-7, at);
             assertClose(x.eleM(), y.eleM(), 0.05 + 1e-9, at);
-            assertEquals(x.time() == null ? null : x.time().toEpochMilli(), y.time() == null ? null : y.time().toEpochMilli(), at);
+            assertEquals(
+                    x.time() == null ? null : x.time().toEpochMilli(),
+                    y.time() == null ? null : y.time().toEpochMilli(),
+                    at);
         }
         for (PathType type : PathType.values()) {
             List<GPXPath> pa = ofType(a, type);
@@ -358,13 +385,17 @@ class GPXFileWriterTest {
                 assertEquals(Math.round(ta * 1000), Math.round(tb * 1000), at + " time ms");
             }
             // the schema types are whole numbers: a fractional value (Suunto's averaged HR) is rounded
-            assertClose(whole(a.get(PropertyKeys.heartRate, i), 1, 255), b.get(PropertyKeys.heartRate, i), 0, at + " hr");
+            assertClose(
+                    whole(a.get(PropertyKeys.heartRate, i), 1, 255), b.get(PropertyKeys.heartRate, i), 0, at + " hr");
             assertClose(whole(a.get(PropertyKeys.cadence, i), 0, 254), b.get(PropertyKeys.cadence, i), 0, at + " cad");
             assertClose(whole(a.get(PropertyKeys.power, i), 0, 65_535), b.get(PropertyKeys.power, i), 0, at + " power");
             assertClose(a.get(PropertyKeys.temperature, i), b.get(PropertyKeys.temperature, i), 0, at + " temp");
             assertClose(a.get(PropertyKeys.speed, i), b.get(PropertyKeys.speed, i), 0.0005 + 1e-9, at + " speed");
             if (i > 0) {
-                assertEquals(a.getSegment(i) != a.getSegment(i - 1), b.getSegment(i) != b.getSegment(i - 1), at + " segment start");
+                assertEquals(
+                        a.getSegment(i) != a.getSegment(i - 1),
+                        b.getSegment(i) != b.getSegment(i - 1),
+                        at + " segment start");
             }
         }
     }

@@ -96,7 +96,10 @@ class PathCsvWriterTest {
 
     @Test
     void corpusRideExportsEveryPointWithoutLocaleCommas() throws IOException {
-        GPXPath p = new GPXFileReader().read(TestData.file("gpx/cycling/gpx2web_strava_power_hr_cad_atemp.gpx")).getPaths().get(0);
+        GPXPath p = new GPXFileReader()
+                .read(TestData.file("gpx/cycling/gpx2web_strava_power_hr_cad_atemp.gpx"))
+                .getPaths()
+                .get(0);
         String s = csv(new PathCsvWriter(';'), p);
         String[] lines = s.split("\r\n");
         assertEquals(p.size() + 1, lines.length);

@@ -61,7 +61,10 @@ class PathJsonWriterTest {
         GPXPath r = new GPXPath(null, PathType.ROUTE);
         r.addPoint(1, 2);
         r.computeArrays();
-        GPX gpx = new GPX("doc", List.of(r), List.of(new GPXWaypoint("W", 1.5, 2.5, 10, Instant.parse("2020-01-01T00:00:00Z"), null, "Flag")));
+        GPX gpx = new GPX(
+                "doc",
+                List.of(r),
+                List.of(new GPXWaypoint("W", 1.5, 2.5, 10, Instant.parse("2020-01-01T00:00:00Z"), null, "Flag")));
         Path f = dir.resolve("doc.json");
         PathJsonWriter.pretty().write(gpx, f);
         JsonNode n = MAPPER.readTree(f.toFile());
@@ -80,7 +83,10 @@ class PathJsonWriterTest {
 
     @Test
     void corpusRideRoundTripsThroughJson() throws IOException {
-        GPXPath p = new GPXFileReader().read(TestData.file("gpx/cycling/gc_UrbanBiker2019-04-18.gpx")).getPaths().get(0);
+        GPXPath p = new GPXFileReader()
+                .read(TestData.file("gpx/cycling/gc_UrbanBiker2019-04-18.gpx"))
+                .getPaths()
+                .get(0);
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         new PathJsonWriter().write(p, out);
         JsonNode points = MAPPER.readTree(out.toByteArray()).get("points");

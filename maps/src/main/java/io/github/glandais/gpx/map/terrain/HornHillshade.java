@@ -95,7 +95,8 @@ public record HornHillshade(double azimuthDeg, double altitudeDeg, double zFacto
                 double dzdy = ((g + 2 * h + i) - (a + 2 * b + c)) / eight;
                 double slope = Math.atan(zFactor * Math.sqrt(dzdx * dzdx + dzdy * dzdy));
                 double aspect = Math.atan2(dzdy, -dzdx);
-                double shade = cosZenith * Math.cos(slope) + sinZenith * Math.sin(slope) * Math.cos(azimuthMath - aspect);
+                double shade =
+                        cosZenith * Math.cos(slope) + sinZenith * Math.sin(slope) * Math.cos(azimuthMath - aspect);
                 out[r * width + col] = Math.max(0, Math.min(1, shade));
             }
         }

@@ -55,8 +55,10 @@ public final class HttpTileFetcher implements TileFetcher {
             ie.initCause(e);
             throw ie;
         } catch (IOException e) {
-            throw new IOException(e.getClass().getSimpleName() + " for " + url
-                    + (e.getMessage() == null ? "" : ": " + e.getMessage()), e);
+            throw new IOException(
+                    e.getClass().getSimpleName() + " for " + url
+                            + (e.getMessage() == null ? "" : ": " + e.getMessage()),
+                    e);
         }
         int status = response.statusCode();
         if (status < 200 || status > 299) {

@@ -125,50 +125,130 @@ public record TileServerConfig(
      * @return a copy with that template and subdomains (the attribution is kept: set it too)
      */
     public TileServerConfig withUrlTemplate(String template, List<String> subdomainList) {
-        return new TileServerConfig(template, subdomainList, userAgent, attribution, minZoom, maxZoom,
-                connectTimeout, requestTimeout, parallelism, cacheDir, offline);
+        return new TileServerConfig(
+                template,
+                subdomainList,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                offline);
     }
 
     /** @return a copy with that User-Agent */
     public TileServerConfig withUserAgent(String ua) {
-        return new TileServerConfig(urlTemplate, subdomains, ua, attribution, minZoom, maxZoom, connectTimeout,
-                requestTimeout, parallelism, cacheDir, offline);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                ua,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                offline);
     }
 
     /** @return a copy with that attribution text ({@code ""} for none) */
     public TileServerConfig withAttribution(String text) {
-        return new TileServerConfig(urlTemplate, subdomains, userAgent, text, minZoom, maxZoom, connectTimeout,
-                requestTimeout, parallelism, cacheDir, offline);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                text,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                offline);
     }
 
     /** @return a copy with that zoom range */
     public TileServerConfig withZoomRange(int min, int max) {
-        return new TileServerConfig(urlTemplate, subdomains, userAgent, attribution, min, max, connectTimeout,
-                requestTimeout, parallelism, cacheDir, offline);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                min,
+                max,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                offline);
     }
 
     /** @return a copy with those timeouts */
     public TileServerConfig withTimeouts(Duration connect, Duration request) {
-        return new TileServerConfig(urlTemplate, subdomains, userAgent, attribution, minZoom, maxZoom, connect,
-                request, parallelism, cacheDir, offline);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connect,
+                request,
+                parallelism,
+                cacheDir,
+                offline);
     }
 
     /** @return a copy fetching that many tiles at once */
     public TileServerConfig withParallelism(int threads) {
-        return new TileServerConfig(urlTemplate, subdomains, userAgent, attribution, minZoom, maxZoom,
-                connectTimeout, requestTimeout, threads, cacheDir, offline);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                threads,
+                cacheDir,
+                offline);
     }
 
     /** @return a copy with that disk cache root ({@code null} for none) */
     public TileServerConfig withCacheDir(Path dir) {
-        return new TileServerConfig(urlTemplate, subdomains, userAgent, attribution, minZoom, maxZoom,
-                connectTimeout, requestTimeout, parallelism, dir, offline);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                dir,
+                offline);
     }
 
     /** @return a copy in or out of offline mode */
     public TileServerConfig withOffline(boolean off) {
-        return new TileServerConfig(urlTemplate, subdomains, userAgent, attribution, minZoom, maxZoom,
-                connectTimeout, requestTimeout, parallelism, cacheDir, off);
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                off);
     }
 
     private static void checkPositive(Duration d, String name) {

@@ -16,8 +16,10 @@ class FramingTest {
         double right = f.xPx(b.eastDeg());
         double top = f.yPx(b.northDeg());
         double bottom = f.yPx(b.southDeg());
-        assertTrue(left >= marginPx - 1 && right <= f.widthPx() - marginPx + 1, "x " + left + ".." + right + " in " + f);
-        assertTrue(top >= marginPx - 1 && bottom <= f.heightPx() - marginPx + 1, "y " + top + ".." + bottom + " in " + f);
+        assertTrue(
+                left >= marginPx - 1 && right <= f.widthPx() - marginPx + 1, "x " + left + ".." + right + " in " + f);
+        assertTrue(
+                top >= marginPx - 1 && bottom <= f.heightPx() - marginPx + 1, "y " + top + ".." + bottom + " in " + f);
     }
 
     @Test
@@ -106,6 +108,7 @@ class FramingTest {
         assertThrows(IllegalArgumentException.class, () -> Framing.fitWithin(0));
         assertThrows(IllegalArgumentException.class, () -> Framing.fitInto(100, 20_000));
         assertThrows(IllegalArgumentException.class, () -> new Framing.FitWithin(100, 100, 50));
-        assertThrows(IllegalArgumentException.class, () -> Framing.fitWithin(100).frame(VENTOUX, 5, 4));
+        assertThrows(
+                IllegalArgumentException.class, () -> Framing.fitWithin(100).frame(VENTOUX, 5, 4));
     }
 }

@@ -25,8 +25,8 @@ class GeoBoundsTest {
 
     @Test
     void holdsPointsAndWaypoints() {
-        GeoBounds b = GeoBounds.of(
-                gpx(new double[][] {{44.1, 5.2}, {44.2, 5.3}}, new GPXWaypoint("Sault", 44.09, 5.41)));
+        GeoBounds b =
+                GeoBounds.of(gpx(new double[][] {{44.1, 5.2}, {44.2, 5.3}}, new GPXWaypoint("Sault", 44.09, 5.41)));
         assertEquals(44.09, b.southDeg(), 1e-12);
         assertEquals(44.2, b.northDeg(), 1e-12);
         assertEquals(5.2, b.westDeg(), 1e-12);
@@ -56,8 +56,7 @@ class GeoBoundsTest {
 
     @Test
     void nothingToFrameIsAClearError() {
-        IllegalArgumentException e =
-                assertThrows(IllegalArgumentException.class, () -> GeoBounds.of(new GPX()));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> GeoBounds.of(new GPX()));
         assertTrue(e.getMessage().contains("no point"), e.getMessage());
         GPX emptyPath = new GPX("g", List.of(new GPXPath("empty", PathType.TRACK)), List.of());
         assertThrows(IllegalArgumentException.class, () -> GeoBounds.of(emptyPath));

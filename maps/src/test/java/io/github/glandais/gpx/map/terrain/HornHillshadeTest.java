@@ -85,6 +85,7 @@ class HornHillshadeTest {
     void misuseIsRefused() {
         assertThrows(IllegalArgumentException.class, () -> new HornHillshade(315, 0, 1));
         assertThrows(IllegalArgumentException.class, () -> new HornHillshade(315, 45, 0));
-        assertThrows(IllegalArgumentException.class, () -> HornHillshade.northWest().shade(new double[3], 1, 1, ones(1)));
+        assertThrows(
+                IllegalArgumentException.class, () -> HornHillshade.northWest().shade(new double[3], 1, 1, ones(1)));
     }
 }

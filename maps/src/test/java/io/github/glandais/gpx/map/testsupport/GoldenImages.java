@@ -86,9 +86,18 @@ public final class GoldenImages {
             Files.createDirectories(out.getParent());
             ImageIO.write(actual, "png", out.toFile());
         }
-        assertTrue(ok, String.format(Locale.ROOT,
-                "%s: %.3f %% of pixels differ by more than %d (max %.1f %%), mean difference %.2f (max %.1f);"
-                        + " actual image written to target/golden-actual/%s",
-                name, 100 * fraction, PIXEL_TOLERANCE, 100 * MAX_DIFFERING_FRACTION, mean, MAX_MEAN_DIFFERENCE, name));
+        assertTrue(
+                ok,
+                String.format(
+                        Locale.ROOT,
+                        "%s: %.3f %% of pixels differ by more than %d (max %.1f %%), mean difference %.2f (max %.1f);"
+                                + " actual image written to target/golden-actual/%s",
+                        name,
+                        100 * fraction,
+                        PIXEL_TOLERANCE,
+                        100 * MAX_DIFFERING_FRACTION,
+                        mean,
+                        MAX_MEAN_DIFFERENCE,
+                        name));
     }
 }

@@ -163,9 +163,11 @@ public final class LocalTileServer implements AutoCloseable {
                 return;
             }
             switch (fault) {
-                case NOT_FOUND -> send(ex, 404, "text/html", "<html>no such tile</html>".getBytes(StandardCharsets.UTF_8));
+                case NOT_FOUND ->
+                    send(ex, 404, "text/html", "<html>no such tile</html>".getBytes(StandardCharsets.UTF_8));
                 case SERVER_ERROR -> send(ex, 500, "image/png", png(solid(Color.MAGENTA)));
-                case GARBAGE -> send(ex, 200, "image/png", "<html>rate limited</html>".getBytes(StandardCharsets.UTF_8));
+                case GARBAGE ->
+                    send(ex, 200, "image/png", "<html>rate limited</html>".getBytes(StandardCharsets.UTF_8));
                 case TIMEOUT -> {
                     try {
                         Thread.sleep(10_000);

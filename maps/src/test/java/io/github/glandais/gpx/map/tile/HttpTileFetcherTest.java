@@ -43,7 +43,10 @@ class HttpTileFetcherTest {
             assertEquals(404, e404.getStatusCode());
             assertEquals(config(server).url(5, 1, 2), e404.getUrl());
             assertTrue(e404.getMessage().contains("/tiles/5/1/2.png"));
-            assertEquals(500, assertThrows(TileFetchException.class, () -> fetcher.fetch(5, 1, 3)).getStatusCode());
+            assertEquals(
+                    500,
+                    assertThrows(TileFetchException.class, () -> fetcher.fetch(5, 1, 3))
+                            .getStatusCode());
         }
     }
 
@@ -52,7 +55,8 @@ class HttpTileFetcherTest {
         try (LocalTileServer server = LocalTileServer.coded()) {
             server.fault(5, 1, 2, Fault.TIMEOUT);
             IOException e = assertThrows(IOException.class, () -> new HttpTileFetcher(config(server)).fetch(5, 1, 2));
-            assertTrue(e.getMessage().contains("Timeout") && e.getMessage().contains("/tiles/5/1/2.png"), e.getMessage());
+            assertTrue(
+                    e.getMessage().contains("Timeout") && e.getMessage().contains("/tiles/5/1/2.png"), e.getMessage());
         }
     }
 }

@@ -50,7 +50,12 @@ public final class VirtualizeOperation implements BatchOperation {
      *     start)
      */
     public VirtualizeOperation(GPXEnhancer enhancer, Instant start) {
-        this(enhancer, start, Course::getDefault, false, List.of(OutputFormat.GPX, OutputFormat.FIT_ACTIVITY),
+        this(
+                enhancer,
+                start,
+                Course::getDefault,
+                false,
+                List.of(OutputFormat.GPX, OutputFormat.FIT_ACTIVITY),
                 BatchOperations.STRICT);
     }
 

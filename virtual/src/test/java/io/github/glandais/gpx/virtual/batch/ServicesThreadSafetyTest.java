@@ -1,7 +1,6 @@
 package io.github.glandais.gpx.virtual.batch;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
@@ -88,8 +87,13 @@ class ServicesThreadSafetyTest {
                     .withReadTimeout(Duration.ofSeconds(20))
                     .withUserAgent("gpx2web-test/1.0");
             fixer = new GPXElevationFixer(config, ElevationFixOptions.defaults());
-            enhancer = new GPXEnhancer(new GPXPerDistance(), fixer::fixElevation, new MaxSpeedComputer(),
-                    virtualizeService, hr::simulateHeartRate, new GPXPerSecond());
+            enhancer = new GPXEnhancer(
+                    new GPXPerDistance(),
+                    fixer::fixElevation,
+                    new MaxSpeedComputer(),
+                    virtualizeService,
+                    hr::simulateHeartRate,
+                    new GPXPerSecond());
         }
 
         /** Reads a GPX file, rides it and writes the ride: the whole chain on shared services. */
@@ -126,8 +130,8 @@ class ServicesThreadSafetyTest {
 
     @Test
     void eightThreadsOnSharedServicesGiveTheSingleThreadedOutputs() throws Exception {
-        List<byte[]> inputs = List.of(route("r1", 900, 1), route("r2", 1_400, 1.3), route("r3", 1_800, 0.8),
-                route("r4", 1_100, 1.6));
+        List<byte[]> inputs =
+                List.of(route("r1", 900, 1), route("r2", 1_400, 1.3), route("r3", 1_800, 0.8), route("r4", 1_100, 1.6));
 
         Services single = new Services(dir.resolve("cache-single"));
         List<byte[]> expected = new ArrayList<>();

@@ -68,10 +68,15 @@ class VirtualizeOperationTest {
         assertEquals(4, s.filesTotal());
         assertEquals(3, s.filesOk(), s.failures().toString());
         assertEquals(dir.resolve("in/empty.gpx"), s.failures().get(0).file());
-        assertTrue(s.failures().get(0).message().contains("no point to ride"), s.failures().get(0).message());
+        assertTrue(
+                s.failures().get(0).message().contains("no point to ride"),
+                s.failures().get(0).message());
 
-        assertEquals(List.of(out.resolve("a.gpx"), out.resolve("a.fit")), s.results().get(0).outputs());
-        assertEquals(List.of(out.resolve("stages/b.gpx"), out.resolve("stages/b-1.fit"), out.resolve("stages/b-2.fit")),
+        assertEquals(
+                List.of(out.resolve("a.gpx"), out.resolve("a.fit")),
+                s.results().get(0).outputs());
+        assertEquals(
+                List.of(out.resolve("stages/b.gpx"), out.resolve("stages/b-1.fit"), out.resolve("stages/b-2.fit")),
                 s.results().get(2).outputs());
         long points = 0;
         for (BatchFileResult r : s.results()) {
@@ -89,14 +94,15 @@ class VirtualizeOperationTest {
         // the second stage of b starts one day after the first
         GPX b = TrackFiles.read(out.resolve("stages/b.gpx"));
         assertEquals(START, b.getPaths().get(0).getStartTime().orElseThrow());
-        assertEquals(START.plusSeconds(86_400), b.getPaths().get(1).getStartTime().orElseThrow());
+        assertEquals(
+                START.plusSeconds(86_400), b.getPaths().get(1).getStartTime().orElseThrow());
     }
 
     @Test
     void theSameInputAndStartGiveTheSameOutputs() throws Exception {
         write("a.gpx", route("a", 0));
-        VirtualizeOperation op = new VirtualizeOperation(ENHANCER, START, Course::getDefault, true,
-                List.of(OutputFormat.GPX), BatchOperations.STRICT);
+        VirtualizeOperation op = new VirtualizeOperation(
+                ENHANCER, START, Course::getDefault, true, List.of(OutputFormat.GPX), BatchOperations.STRICT);
         BatchRunner runner = new BatchRunner(1, BatchProgressListener.NONE);
         runner.run(List.of(dir.resolve("in")), dir.resolve("o1"), op);
         runner.run(List.of(dir.resolve("in")), dir.resolve("o2"), op);
@@ -106,11 +112,27 @@ class VirtualizeOperationTest {
 
     @Test
     void formatsAreValidated() {
-        assertThrows(IllegalArgumentException.class, () -> new VirtualizeOperation(ENHANCER, START, Course::getDefault,
-                false, List.of(), BatchOperations.STRICT));
-        assertThrows(IllegalArgumentException.class, () -> new VirtualizeOperation(ENHANCER, START, Course::getDefault,
-                false, List.of(OutputFormat.GPX, OutputFormat.GPX), BatchOperations.STRICT));
-        assertThrows(IllegalArgumentException.class, () -> new VirtualizeOperation(ENHANCER, START, Course::getDefault,
-                false, List.of(OutputFormat.FIT_COURSE, OutputFormat.FIT_ACTIVITY), BatchOperations.STRICT));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new VirtualizeOperation(
+                        ENHANCER, START, Course::getDefault, false, List.of(), BatchOperations.STRICT));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new VirtualizeOperation(
+                        ENHANCER,
+                        START,
+                        Course::getDefault,
+                        false,
+                        List.of(OutputFormat.GPX, OutputFormat.GPX),
+                        BatchOperations.STRICT));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new VirtualizeOperation(
+                        ENHANCER,
+                        START,
+                        Course::getDefault,
+                        false,
+                        List.of(OutputFormat.FIT_COURSE, OutputFormat.FIT_ACTIVITY),
+                        BatchOperations.STRICT));
     }
 }

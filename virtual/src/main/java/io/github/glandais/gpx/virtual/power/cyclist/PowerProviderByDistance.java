@@ -24,16 +24,17 @@ public final class PowerProviderByDistance implements PowerProvider {
      */
     public PowerProviderByDistance(double[] distM, double[] powerW) {
         if (distM.length == 0 || distM.length != powerW.length) {
-            throw new IllegalArgumentException("need as many distances as powers, at least one; got "
-                    + distM.length + " and " + powerW.length);
+            throw new IllegalArgumentException(
+                    "need as many distances as powers, at least one; got " + distM.length + " and " + powerW.length);
         }
         for (int i = 0; i < distM.length; i++) {
             if (!Double.isFinite(distM[i]) || (i > 0 && !(distM[i] > distM[i - 1]))) {
-                throw new IllegalArgumentException("distances must be finite and strictly increasing, got "
-                        + distM[i] + " at index " + i);
+                throw new IllegalArgumentException(
+                        "distances must be finite and strictly increasing, got " + distM[i] + " at index " + i);
             }
             if (!(powerW[i] >= 0 && powerW[i] < Double.POSITIVE_INFINITY)) {
-                throw new IllegalArgumentException("powers must be finite and >= 0, got " + powerW[i] + " at index " + i);
+                throw new IllegalArgumentException(
+                        "powers must be finite and >= 0, got " + powerW[i] + " at index " + i);
             }
         }
         this.distM = distM.clone();

@@ -56,6 +56,7 @@ public final class PowerProviderConstantWithTiring implements PowerProvider {
         double fresh = Double.isNaN(powerW) ? course.getCyclist().getPowerW() : powerW;
         double pStar = getTiredPowerW(fresh, location.getElapsedSeconds());
         double vStar = course.getOptimalSpeeds().getOptimalSpeedMs(location, pStar);
-        return PowerProviderConstant.bandPowerW(pStar, location.getSpeed(), vStar) * course.getBike().getEfficiency();
+        return PowerProviderConstant.bandPowerW(pStar, location.getSpeed(), vStar)
+                * course.getBike().getEfficiency();
     }
 }

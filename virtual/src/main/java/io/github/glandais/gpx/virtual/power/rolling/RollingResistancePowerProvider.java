@@ -28,6 +28,7 @@ public final class RollingResistancePowerProvider implements PowerProvider {
 
     @Override
     public double getPowerW(Course course, Point location) {
-        return powerW(course.getCyclist().getMKg(), course.getBike().getCrr(), location.getGrade(), location.getSpeed());
+        return powerW(
+                course.getCyclist().getMKg(), course.getBike().getCrr(), location.getGrade(), location.getSpeed());
     }
 }

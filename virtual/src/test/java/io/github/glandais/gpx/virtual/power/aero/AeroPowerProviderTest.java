@@ -35,12 +35,18 @@ class AeroPowerProviderTest {
         // wind from the south: tailwind
         assertEquals(-K * (u - w) * (u - w) * u, AeroPowerProvider.computePAirWithWind(K, u, 0, w, Math.PI), 1e-9);
         // riding east (bearing π/2) into an east wind (from π/2)
-        assertEquals(-K * (u + w) * (u + w) * u, AeroPowerProvider.computePAirWithWind(K, u, Math.PI / 2, w, Math.PI / 2), 1e-9);
+        assertEquals(
+                -K * (u + w) * (u + w) * u,
+                AeroPowerProvider.computePAirWithWind(K, u, Math.PI / 2, w, Math.PI / 2),
+                1e-9);
         // crosswind: l1 = u, l3 = u² + w², λ = l4 + 1.2 (1 − l4)
         double l3 = u * u + w * w;
         double l4 = u * u / l3;
         double lambda = l4 + 1.2 * (1 - l4);
-        assertEquals(-K * lambda * Math.sqrt(l3) * u * u, AeroPowerProvider.computePAirWithWind(K, u, 0, w, Math.PI / 2), 1e-9);
+        assertEquals(
+                -K * lambda * Math.sqrt(l3) * u * u,
+                AeroPowerProvider.computePAirWithWind(K, u, 0, w, Math.PI / 2),
+                1e-9);
         // a tailwind faster than the rider pushes
         assertEquals(K * 9 * 2, AeroPowerProvider.computePAirWithWind(K, 2, 0, 5, Math.PI), 1e-9);
         // no apparent wind

@@ -14,7 +14,8 @@ class PowerProviderByDistanceTest {
 
     @Test
     void piecewiseLinearByDistance() {
-        PowerProviderByDistance curve = new PowerProviderByDistance(new double[] {0, 1000, 3000}, new double[] {200, 300, 100});
+        PowerProviderByDistance curve =
+                new PowerProviderByDistance(new double[] {0, 1000, 3000}, new double[] {200, 300, 100});
         assertEquals(200, curve.getPedalPowerW(-5), 0.0);
         assertEquals(250, curve.getPedalPowerW(500), 1e-12);
         assertEquals(300, curve.getPedalPowerW(1000), 0.0);
@@ -29,8 +30,13 @@ class PowerProviderByDistanceTest {
     @Test
     void rejectsBadCurves() {
         assertThrows(IllegalArgumentException.class, () -> new PowerProviderByDistance(new double[0], new double[0]));
-        assertThrows(IllegalArgumentException.class, () -> new PowerProviderByDistance(new double[] {0, 0}, new double[] {1, 2}));
-        assertThrows(IllegalArgumentException.class, () -> new PowerProviderByDistance(new double[] {0}, new double[] {-1}));
-        assertThrows(IllegalArgumentException.class, () -> new PowerProviderByDistance(new double[] {0, 1}, new double[] {1}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new PowerProviderByDistance(new double[] {0, 0}, new double[] {1, 2}));
+        assertThrows(
+                IllegalArgumentException.class, () -> new PowerProviderByDistance(new double[] {0}, new double[] {-1}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new PowerProviderByDistance(new double[] {0, 1}, new double[] {1}));
     }
 }

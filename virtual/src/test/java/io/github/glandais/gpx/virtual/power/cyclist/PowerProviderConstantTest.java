@@ -37,8 +37,12 @@ class PowerProviderConstantTest {
         at.setSpeed(vStar);
         assertEquals(280 * 0.976, new PowerProviderConstant().getPowerW(c, at), 1e-9);
         at.setSpeed(vStar / 2);
-        assertEquals(PowerProviderConstant.bandPowerW(200, vStar / 2, c.getOptimalSpeeds().getOptimalSpeedMs(at, 200)) * 0.976,
-                new PowerProviderConstant(200).getPowerW(c, at), 1e-9);
+        assertEquals(
+                PowerProviderConstant.bandPowerW(
+                                200, vStar / 2, c.getOptimalSpeeds().getOptimalSpeedMs(at, 200))
+                        * 0.976,
+                new PowerProviderConstant(200).getPowerW(c, at),
+                1e-9);
         assertEquals(280, new PowerProviderConstant().getOptimalPowerW(c));
         assertThrows(IllegalArgumentException.class, () -> new PowerProviderConstant(-1));
     }

@@ -16,8 +16,13 @@ class RollingResistancePowerProviderTest {
         assertEquals(-80 * 9.8 * 10 * 0.004, RollingResistancePowerProvider.powerW(80, 0.004, 0, 10), 1e-12);
         double cos = 1 / Math.sqrt(1 + 0.1 * 0.1);
         assertEquals(-cos * 80 * 9.8 * 10 * 0.004, RollingResistancePowerProvider.powerW(80, 0.004, 0.1, 10), 1e-12);
-        assertEquals(RollingResistancePowerProvider.powerW(80, 0.004, -0.1, 10), RollingResistancePowerProvider.powerW(80, 0.004, 0.1, 10), 1e-12);
-        assertEquals(RollingResistancePowerProvider.powerW(80, 0.004, 0, 10), RollingResistancePowerProvider.powerW(80, 0.004, Double.NaN, 10));
+        assertEquals(
+                RollingResistancePowerProvider.powerW(80, 0.004, -0.1, 10),
+                RollingResistancePowerProvider.powerW(80, 0.004, 0.1, 10),
+                1e-12);
+        assertEquals(
+                RollingResistancePowerProvider.powerW(80, 0.004, 0, 10),
+                RollingResistancePowerProvider.powerW(80, 0.004, Double.NaN, 10));
     }
 
     @Test
@@ -26,6 +31,9 @@ class RollingResistancePowerProviderTest {
         Point p = new Point(45, 6);
         p.setSpeed(8);
         p.setGrade(0.05);
-        assertEquals(RollingResistancePowerProvider.powerW(80, 0.004, 0.05, 8), new RollingResistancePowerProvider().getPowerW(c, p), 0.0);
+        assertEquals(
+                RollingResistancePowerProvider.powerW(80, 0.004, 0.05, 8),
+                new RollingResistancePowerProvider().getPowerW(c, p),
+                0.0);
     }
 }
