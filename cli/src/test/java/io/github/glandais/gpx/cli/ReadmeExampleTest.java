@@ -34,7 +34,7 @@ class ReadmeExampleTest {
 
     @Test
     void libraryExampleOfTheReadme(@TempDir Path dir) throws IOException {
-        Path routeFile = planeRoute(dir);
+        Path routeFile = planeRoute(dir, "route.gpx");
         try (LocalTileServer server = LocalTileServer.start()) {
             server.serveResources("/plane", TerrariumFixtures.RESOURCE_ROOT + "/plane");
             MapterhornConfig tiles = MapterhornConfig.defaults()
@@ -75,7 +75,7 @@ class ReadmeExampleTest {
     }
 
     /** A 9 km route due east over the analytic plane tiles, its elevations wrongly 0 m in the file. */
-    private static Path planeRoute(Path dir) throws IOException {
+    static Path planeRoute(Path dir, String fileName) throws IOException {
         double n = 1 << TerrariumFixtures.ZOOM;
         double y = TerrariumFixtures.Y0 + 0.8;
         double lat = Math.toDegrees(Math.atan(Math.sinh(Math.PI * (1 - 2 * y / n))));
@@ -86,7 +86,7 @@ class ReadmeExampleTest {
             route.set(PropertyKeys.ele, i, 0.0);
         }
         route.computeArrays();
-        Path file = dir.resolve("route.gpx");
+        Path file = dir.resolve(fileName);
         new GPXFileWriter().write(new GPX("plane", List.of(route), List.of()), file);
         return file;
     }

@@ -15,7 +15,6 @@ import io.github.glandais.gpx.hr.DataPoint;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.read.GPXFileReader;
-import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.testsupport.GpxSchemas;
 import io.github.glandais.gpx.testsupport.LocalTileServer;
 import io.github.glandais.gpx.testsupport.TerrariumFixtures;
@@ -152,20 +151,8 @@ class VirtualizeCommandTest {
 
     @Test
     void elevationFromALocalTileServer(@TempDir Path dir) throws IOException {
-        // a 9 km route due east across the analytic PLANE tiles, with elevations wrongly 0 in the file
-        int z = TerrariumFixtures.ZOOM;
-        double n = 1 << z;
-        double y = TerrariumFixtures.Y0 + 0.8;
-        double lat = Math.toDegrees(Math.atan(Math.sinh(Math.PI * (1 - 2 * y / n))));
-        GPXPath route = new GPXPath("plane", PathType.ROUTE);
-        for (int k = 0; k <= 90; k++) {
-            double x = TerrariumFixtures.X0 + 0.3 + 1.4 * k / 90;
-            int i = route.addPoint(lat, x / n * 360 - 180);
-            route.set(PropertyKeys.ele, i, 0.0);
-        }
-        route.computeArrays();
-        Path in = dir.resolve("plane.gpx");
-        new GPXFileWriter().write(new GPX("plane", List.of(route), List.of()), in);
+        double n = 1 << TerrariumFixtures.ZOOM;
+        Path in = ReadmeExampleTest.planeRoute(dir, "plane.gpx");
         Path out = dir.resolve("out");
         try (LocalTileServer server = LocalTileServer.start()) {
             server.serveResources("/plane", TerrariumFixtures.RESOURCE_ROOT + "/plane");
