@@ -193,10 +193,13 @@ public final class GPXFileReader {
     private GpxParser parse(InputStream in, String source, boolean namespaceAware) throws IOException {
         XMLInputFactory factory = factory(namespaceAware);
         try {
-            XMLStreamReader r = factory.createXMLStreamReader(in);
+            XMLStreamReader r = Utf8Input.isUtf8(in)
+                    ? factory.createXMLStreamReader(Utf8Input.validating(in))
+                    : factory.createXMLStreamReader(in);
             return new GpxParser(r, source, lenient, namespaceAware);
         } catch (XMLStreamException e) {
-            throw toParseException(e, source);
+            // the parser reads the prolog when it is created: a failure there is at the start
+            throw toParseException(e, source, 1, 1);
         }
     }
 
@@ -223,13 +226,23 @@ public final class GPXFileReader {
     }
 
     private static IOException toParseException(XMLStreamException e, String source) {
+        return toParseException(e, source, -1, -1);
+    }
+
+    private static IOException toParseException(
+            XMLStreamException e, String source, int defaultLine, int defaultColumn) {
         Throwable nested = e.getNestedException() != null ? e.getNestedException() : e.getCause();
-        if (nested instanceof IOException && !(nested instanceof CharConversionException)) {
+        if (nested instanceof IOException
+                && !(nested instanceof CharConversionException)
+                && !(nested instanceof Utf8Input.MalformedUtf8Exception)) {
             // a failing stream, not bad content
             return (IOException) nested;
         }
         Location loc = e.getLocation();
         String message = e.getMessage() == null ? e.toString() : e.getMessage();
+        if (nested instanceof Utf8Input.MalformedUtf8Exception) {
+            message = nested.getMessage();
+        }
         int marker = message.indexOf("Message: ");
         if (marker >= 0) {
             message = message.substring(marker + "Message: ".length());
@@ -237,8 +250,8 @@ public final class GPXFileReader {
         message = explainNamespaceError(message.strip());
         return new GPXParseException(
                 source,
-                loc == null ? -1 : loc.getLineNumber(),
-                loc == null ? -1 : loc.getColumnNumber(),
+                loc == null || loc.getLineNumber() < 0 ? defaultLine : loc.getLineNumber(),
+                loc == null || loc.getColumnNumber() < 0 ? defaultColumn : loc.getColumnNumber(),
                 "malformed XML: " + message,
                 e);
     }
