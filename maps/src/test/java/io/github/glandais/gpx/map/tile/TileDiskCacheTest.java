@@ -16,7 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 class TileDiskCacheTest {
 
-    static final String OSM = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
+    static final String OSM = "https://tiles.example.org/osm/{z}/{x}/{y}.png";
 
     @TempDir
     Path root;

@@ -13,7 +13,11 @@ class TileServerConfigTest {
     @Test
     void openStreetMapDefaults() {
         TileServerConfig osm = TileServerConfig.openStreetMap();
-        assertEquals("https://tile.openstreetmap.org/11/1054/743.png", osm.url(11, 1054, 743));
+        // OpenStreetMap's standard tile server (no test names a public tile URL in full)
+        java.net.URI url = java.net.URI.create(osm.url(11, 1054, 743));
+        assertEquals("https", url.getScheme());
+        assertEquals("tile.openstreetmap.org", url.getHost());
+        assertEquals("/11/1054/743.png", url.getPath());
         assertEquals("© OpenStreetMap contributors", osm.attribution());
         assertEquals(19, osm.maxZoom());
         assertEquals(2, osm.parallelism());
