@@ -69,6 +69,32 @@ final class CliFiles {
     }
 
     /**
+     * A command of the form {@code IN OUT}: with a folder as IN, {@link #forEachInto} over its files;
+     * with a file, the action once, its failure reported the same way ({@code command: IN: message}).
+     *
+     * @param input a file or a folder
+     * @param output the file, or the folder, to write
+     * @param extension the extension of the outputs in folder mode, e.g. {@code ".png"}
+     * @param err where failures go
+     * @param command the start of error lines
+     * @param action what to do with each file
+     * @return {@link #OK} or {@link #FAILED}
+     */
+    static int inOut(Path input, Path output, String extension, PrintWriter err, String command, IntoAction action) {
+        if (isFolderMode(input, output)) {
+            return forEachInto(input, output, extension, err, command, action);
+        }
+        try {
+            action.apply(input, output);
+            return OK;
+        } catch (IOException | RuntimeException e) {
+            err.println(command + ": " + Cli.failure(input, e));
+            err.flush();
+            return FAILED;
+        }
+    }
+
+    /**
      * The folder mode of the commands {@code IN OUT}: every .gpx/.fit file under IN (or IN itself
      * when it is a file) gives {@code OUT/<sub-folder>/<name><extension>}, in order, with progress and
      * per-file errors as {@link #forEach}.

@@ -4,9 +4,7 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.map.ElevationMapProducer;
-import io.github.glandais.gpx.map.MapImage;
 import io.github.glandais.gpx.map.mercator.Framing;
-import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
@@ -67,30 +65,10 @@ final class ElevationMapCommand implements Callable<Integer> {
             err.println(cmd + Cli.message(e));
             return 2;
         }
-        if (folders) {
-            return CliFiles.forEachInto(input, output, ".png", err, "gpx2web elevation-map", (file, target) -> {
-                GPX gpx = TrackFiles.read(file);
-                MapImage map = producer.produce(gpx, framing);
-                if (MapOutputs.write(map, file, target, cmd, out, err) != 0) {
-                    throw new IOException("cannot write " + target);
-                }
-                return gpx.getPointCount();
-            });
-        }
-        GPX gpx;
-        try {
-            gpx = TrackFiles.read(input);
-        } catch (IOException | RuntimeException e) {
-            err.println(cmd + Cli.failure(input, e));
-            return 1;
-        }
-        MapImage map;
-        try {
-            map = producer.produce(gpx, framing);
-        } catch (IllegalArgumentException e) {
-            err.println(cmd + input + ": " + e.getMessage());
-            return 1;
-        }
-        return MapOutputs.write(map, input, output, cmd, out, err);
+        return CliFiles.inOut(input, output, ".png", err, "gpx2web elevation-map", (file, target) -> {
+            GPX gpx = TrackFiles.read(file);
+            MapOutputs.write(producer.produce(gpx, framing), file, target, cmd, out, err);
+            return gpx.getPointCount();
+        });
     }
 }

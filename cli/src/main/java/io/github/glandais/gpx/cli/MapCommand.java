@@ -3,13 +3,11 @@ package io.github.glandais.gpx.cli;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.io.TrackFiles;
-import io.github.glandais.gpx.map.MapImage;
 import io.github.glandais.gpx.map.TileMapProducer;
 import io.github.glandais.gpx.map.TrackStyle;
 import io.github.glandais.gpx.map.mercator.Framing;
 import io.github.glandais.gpx.map.tile.TileServerConfig;
 import java.awt.Color;
-import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
@@ -131,32 +129,12 @@ final class MapCommand implements Callable<Integer> {
             err.println(cmd + Cli.message(e));
             return 2;
         }
-        if (folders) {
-            TrackStyle trackStyle = style;
-            return CliFiles.forEachInto(input, output, ".png", err, "gpx2web map", (file, target) -> {
-                GPX gpx = TrackFiles.read(file);
-                MapImage map = producer.produce(gpx, framing, trackStyle);
-                if (MapOutputs.write(map, file, target, cmd, out, err) != 0) {
-                    throw new IOException("cannot write " + target);
-                }
-                return gpx.getPointCount();
-            });
-        }
-        GPX gpx;
-        try {
-            gpx = TrackFiles.read(input);
-        } catch (IOException | RuntimeException e) {
-            err.println(cmd + Cli.failure(input, e));
-            return 1;
-        }
-        MapImage map;
-        try {
-            map = producer.produce(gpx, framing, style);
-        } catch (IllegalArgumentException e) {
-            err.println(cmd + input + ": " + e.getMessage());
-            return 1;
-        }
-        return MapOutputs.write(map, input, output, cmd, out, err);
+        TrackStyle trackStyle = style;
+        return CliFiles.inOut(input, output, ".png", err, "gpx2web map", (file, target) -> {
+            GPX gpx = TrackFiles.read(file);
+            MapOutputs.write(producer.produce(gpx, framing, trackStyle), file, target, cmd, out, err);
+            return gpx.getPointCount();
+        });
     }
 
     static Color parseColor(String text) {

@@ -20,16 +20,17 @@ final class MapOutputs {
     }
 
     /**
-     * Writes a map, warns about its missing tiles on stderr and prints a summary on stdout.
+     * Writes a map, warns about its missing tiles on stderr and prints a summary on stdout. A map
+     * with missing tiles is still written (and is not a failure).
      *
-     * @return the exit code: 0 when written (even with missing tiles), 1 when it cannot be written
+     * @throws IOException naming the output when it cannot be written
      */
-    static int write(MapImage map, Path input, Path output, String cmd, PrintWriter out, PrintWriter err) {
+    static void write(MapImage map, Path input, Path output, String cmd, PrintWriter out, PrintWriter err)
+            throws IOException {
         try {
             map.writePng(output);
         } catch (IOException | RuntimeException e) {
-            err.println(cmd + Cli.failure(output, e));
-            return 1;
+            throw new IOException(Cli.failure(output, e), e);
         }
         for (FailedTile t : map.failedTiles()) {
             err.println(cmd + "warning: tile " + t + " (drawn as background)");
@@ -44,6 +45,5 @@ final class MapOutputs {
                 map.isComplete() ? "" : ", " + map.failedTiles().size() + " tile(s) missing",
                 output));
         out.flush();
-        return 0;
     }
 }

@@ -4,8 +4,6 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.map.ElevationProfileProducer;
 import io.github.glandais.gpx.map.Png;
-import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
@@ -59,36 +57,12 @@ final class ProfileCommand implements Callable<Integer> {
             err.println(cmd + e.getMessage());
             return 2;
         }
-        if (folders) {
-            return CliFiles.forEachInto(input, output, ".png", err, "gpx2web profile", (file, target) -> {
-                GPX gpx = TrackFiles.read(file);
-                Png.write(producer.produce(gpx), target);
-                out.println(String.format(Locale.ROOT, "%s: %dx%d px -> %s", file, widthPx, heightPx, target));
-                return gpx.getPointCount();
-            });
-        }
-        GPX gpx;
-        try {
-            gpx = TrackFiles.read(input);
-        } catch (IOException | RuntimeException e) {
-            err.println(cmd + Cli.failure(input, e));
-            return 1;
-        }
-        BufferedImage image;
-        try {
-            image = producer.produce(gpx);
-        } catch (IllegalArgumentException e) {
-            err.println(cmd + input + ": " + e.getMessage());
-            return 1;
-        }
-        try {
-            Png.write(image, output);
-        } catch (IOException | RuntimeException e) {
-            err.println(cmd + Cli.failure(output, e));
-            return 1;
-        }
-        out.println(String.format(Locale.ROOT, "%s: %dx%d px -> %s", input, widthPx, heightPx, output));
-        out.flush();
-        return 0;
+        return CliFiles.inOut(input, output, ".png", err, "gpx2web profile", (file, target) -> {
+            GPX gpx = TrackFiles.read(file);
+            Png.write(producer.produce(gpx), target);
+            out.println(String.format(Locale.ROOT, "%s: %dx%d px -> %s", file, widthPx, heightPx, target));
+            out.flush();
+            return gpx.getPointCount();
+        });
     }
 }
