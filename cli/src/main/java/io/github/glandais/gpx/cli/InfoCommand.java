@@ -6,6 +6,8 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.fit.FitReadResult;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -47,6 +49,15 @@ final class InfoCommand implements Callable<Integer> {
         List<Map<String, Object>> files = new ArrayList<>();
         // folders recursively, a progress bar on stderr for several files, errors per file
         int code = CliFiles.forEach(inputs, err, "gpx2web info", file -> {
+            if (TrackFiles.isFit(file)) {
+                // FIT records without a position cannot become points (indoor rides): say how many
+                FitReadResult r = new FitFileReader().readDetailed(file);
+                Map<String, Object> f = describe(file, r.gpx());
+                f.put("fitRecords", r.recordCount());
+                f.put("skippedRecords", r.skippedRecords());
+                files.add(f);
+                return r.gpx().getPointCount();
+            }
             GPX gpx = TrackFiles.read(file);
             files.add(describe(file, gpx));
             return gpx.getPointCount();
@@ -113,6 +124,13 @@ final class InfoCommand implements Callable<Integer> {
             out.printf(Locale.ROOT, "  name: %s%n", f.get("name"));
         }
         out.printf(Locale.ROOT, "  waypoints: %s%n", f.get("waypoints"));
+        if (f.get("skippedRecords") instanceof Integer skipped && skipped > 0) {
+            out.printf(
+                    Locale.ROOT,
+                    "  skipped: %d of %s FIT records have no position (an indoor ride?) and are not points%n",
+                    skipped,
+                    f.get("fitRecords"));
+        }
         for (Map<String, Object> p : (List<Map<String, Object>>) f.get("paths")) {
             out.printf(Locale.ROOT, "  %s \"%s\"%n", p.get("type").toString().toLowerCase(Locale.ROOT), p.get("name"));
             for (Map.Entry<String, Object> e : p.entrySet()) {

@@ -101,4 +101,17 @@ class InfoCommandTest {
         assertTrue(run.err().contains("broken.gpx: line 2"), run.err());
         assertTrue(run.err().contains("broken.fit: "), run.err());
     }
+
+    @Test
+    void anIndoorRideSaysWhyItHasNoPoints() throws IOException {
+        Path indoor = TestData.file("fit/hr_power/gc_Garmin830_with_Stages.fit");
+        CliRun json = CliRun.of("info", "--json", indoor.toString());
+        assertEquals(0, json.exitCode(), json.err());
+        JsonNode file = new ObjectMapper().readTree(json.out());
+        assertEquals(1798, file.get("fitRecords").asInt());
+        assertEquals(1798, file.get("skippedRecords").asInt());
+        assertEquals(0, file.get("paths").size());
+        CliRun text = CliRun.of("info", indoor.toString());
+        assertTrue(text.out().contains("skipped: 1798 of 1798 FIT records have no position"), text.out());
+    }
 }
