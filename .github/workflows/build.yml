@@ -35,7 +35,7 @@ jobs:
           server-username: REPSY_USERNAME
           server-password: REPSY_PASSWORD
       - name: Set the version from the tag
-        run: mvn -B versions:set -DnewVersion="${GITHUB_REF_NAME#v}" -DgenerateBackupPoms=false
+        run: mvn -B org.codehaus.mojo:versions-maven-plugin:2.18.0:set -DnewVersion="${GITHUB_REF_NAME#v}" -DgenerateBackupPoms=false
       - name: Deploy to Repsy
         run: mvn -B -Prelease deploy -DskipTests
         env:
