@@ -66,6 +66,32 @@ public class GpxReadBenchmark {
         return spikes.detect(bwrPath);
     }
 
+    /** A 10⁶-point timed path whose every leg is an impossible jump (random points in a 1° square). */
+    @State(Scope.Benchmark)
+    public static class HostilePath {
+        GPXPath path;
+
+        @Setup
+        public void setup() {
+            java.util.Random random = new java.util.Random(5);
+            path = new GPXPath("hostile", io.github.glandais.gpx.data.PathType.TRACK);
+            for (int i = 0; i < 1_000_000; i++) {
+                int k = path.addPoint(45 + random.nextDouble(), 6 + random.nextDouble());
+                path.set(io.github.glandais.gpx.data.PropertyKeys.time, k, 1.7e9 + i);
+            }
+            path.computeArrays();
+        }
+    }
+
+    /**
+     * {@link GpsSpikeFilter#detect} on {@link HostilePath}: every point opens a suspected block, the
+     * worst case of the look-ahead; linear, files/s here is passes over 10⁶ points per second.
+     */
+    @Benchmark
+    public Object spikeDetectHostile(HostilePath h) {
+        return spikes.detect(h.path);
+    }
+
     @Benchmark
     public Object jpx(Counters.Bytes b) throws IOException {
         b.bytes += bwr.length;

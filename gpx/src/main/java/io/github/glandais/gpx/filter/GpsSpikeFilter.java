@@ -29,37 +29,49 @@ import java.util.Objects;
  *   <li><b>Spikes, timed.</b> From the last good point P, a point Q is reached at an impossible speed
  *       when the great-circle distance over the time between them (at least {@value #MIN_DT_S} s)
  *       exceeds {@link Options#maxSpeedKmh()} and the leg is longer than {@value #MIN_TIMED_JUMP_M} m:
- *       {@value #DEFAULT_MAX_SPEED_KMH} km/h by default, above
- *       the fastest road descents (120–130 km/h) with room for GPS noise, and far below what real
- *       glitches need (a 500 m jump in one second is 1 800 km/h). Q and up to {@link
- *       Options#maxSpikePoints()} − 1 following points are a spike when leaving them to the next point
- *       R also needs an impossible speed while R is reachable from P and lies closer to P than {@value
- *       #TIMED_RETURN_RATIO} of the shorter leg (the track comes back). The first
- *       point is a spike when leaving it is impossible and the next two points agree; the last point
- *       when reaching it is impossible and the point before was reached at a possible speed.
+ *       {@value #DEFAULT_MAX_SPEED_KMH} km/h by default, above the fastest road descents (120–130
+ *       km/h) with room for GPS noise, and far below what real glitches need (a 500 m jump in one
+ *       second is 1 800 km/h). Q and the points after it are a spike (a <em>displaced block</em>,
+ *       one point or many) when leaving the block for the next point R also needs an impossible
+ *       speed while the track before and after it agree: R is reachable from P and lies closer to P
+ *       than {@value #TIMED_RETURN_RATIO} of the shorter leg. A block holds at most {@link
+ *       Options#maxBlockPoints(int)} points ({@value #DEFAULT_MAX_SPIKE_POINTS}, and at most {@value
+ *       #DEFAULT_MAX_SPIKE_FRACTION} of the path's points, by default); its points may scatter among
+ *       themselves, the first {@value #MAX_BLOCK_EXITS} impossible legs after Q being tried as its
+ *       exit.
  *   <li><b>Spikes, untimed</b> (routes, time-less exports; any of P, Q, R without a usable time). The
- *       same out-and-back shape, by geometry only: both legs P→Q and (last spike point)→R at least
- *       {@link Options#minExcursionM()} ({@value #DEFAULT_MIN_EXCURSION_M} m) long, and P and R close
- *       to each other compared with the legs: {@code d(P, R)} and the local spacing (the steps just
- *       before P and just after R) at most {@link Options#closeRatio()} ({@value
- *       #DEFAULT_CLOSE_RATIO}) of the shorter leg. A sparse route whose points are all far apart is
- *       therefore never cut (its turn-arounds are as long as its steps), and neither are the endpoints
- *       of an untimed path.
+ *       same displaced block, by geometry only: both legs P→Q and (last block point)→R at least {@link
+ *       Options#minExcursionM()} ({@value #DEFAULT_MIN_EXCURSION_M} m) long, and P and R close to each
+ *       other compared with the legs: {@code d(P, R)}, the local spacing (the steps just before P and
+ *       just after R) and, for a block of several points, its own length along the path at most {@link
+ *       Options#closeRatio()} ({@value #DEFAULT_CLOSE_RATIO}) of the shorter leg. A sparse route whose
+ *       points are all far apart is therefore never cut (its turn-arounds are as long as its steps).
+ *   <li><b>Path ends.</b> The first (last) point is a spike only when the {@value
+ *       #END_AGREEING_POINTS} points after (before) it agree with each other and lie far from it:
+ *       timed, its leg and the jumps from it to each of them are impossible while their own steps are
+ *       not; untimed, its leg is at least {@link Options#minExcursionM()} and their steps at most
+ *       {@link Options#closeRatio()} of it, and no other point of the path comes closer to it than
+ *       {@value #END_AWAY_RATIO} of its leg (a loop's start is where it ends). A path of up to {@value
+ *       #END_AGREEING_POINTS} points keeps its ends: an impossible leg there is a jump.
  *   <li><b>Jumps.</b> A point reached at an impossible speed from which the track does not come back
- *       within {@link Options#maxSpikePoints()} points is a jump: reported, never dropped (which side
- *       is right cannot be told), and the walk goes on from it.
+ *       within a block is a jump: reported, never dropped (which side is right cannot be told), and
+ *       the walk goes on from it. A path whose legs are all impossible (which cannot be ridden) is
+ *       therefore reported as jumps, one per leg.
  * </ul>
  *
  * <p>{@link #detect} only reports; {@link #drop} removes the spikes and missing positions and clears
  * (sets to {@code NaN}) the glitched times, then recomputes the derived columns. Recorded data is
  * never changed silently: callers report {@link SpikeReport#describe()}.
  *
- * <p><b>Cost.</b> One pass over the points, O(n): the common case reads the path's {@link
- * PropertyKeys#dist} column (as left by {@link GPXPath#computeArrays()}, which readers and every
- * algorithm changing the geometry call) and the times, with no trigonometry; a suspicious point
- * looks at most {@link Options#maxSpikePoints()} points ahead. About 0.1 % of reading the GPX it comes
- * from (0.2–0.4 ms on a 32 k-point ride, docs/benchmarks.md). It allocates the copies of the columns it reads ({@link GPXPath#rawColumn}) and, when something
- * is found, a few flag arrays.
+ * <p><b>Cost.</b> One pass over the points, O(n) whatever the input: the common case reads the path's
+ * {@link PropertyKeys#dist} column (as left by {@link GPXPath#computeArrays()}, which readers and every
+ * algorithm changing the geometry call) and the times, with no trigonometry; a suspicious point looks
+ * at most {@link Options#maxBlockPoints(int)} points ahead and tries at most {@value
+ * #MAX_BLOCK_EXITS} exits, and an untimed end that looks like a spike costs one more pass. A path of
+ * 10⁶ points that are all jumps takes well under a second (GpsSpikeFilterTest). About 0.1 % of
+ * reading the GPX it comes from (0.2–0.4 ms on a 32 k-point ride, docs/benchmarks.md). It allocates
+ * the copies of the columns it reads ({@link GPXPath#rawColumn}) and, when something is found, a few
+ * flag arrays.
  *
  * <p><b>Elevations</b> outside ({@value #MIN_ELEVATION_M}, {@value #MAX_ELEVATION_M}] m are not
  * physical ({@link #isPlausibleElevation}); the readers turn them into missing values with a warning
@@ -84,8 +96,37 @@ public final class GpsSpikeFilter {
     /** Default largest ratio of the neighbours' distance (and local spacing) to the shorter leg. */
     public static final double DEFAULT_CLOSE_RATIO = 0.1;
 
-    /** Default largest number of consecutive points of one spike. */
-    public static final int DEFAULT_MAX_SPIKE_POINTS = 5;
+    /**
+     * Default largest number of consecutive points of one spike (a displaced block), whatever the
+     * path's length; see also {@link #DEFAULT_MAX_SPIKE_FRACTION}.
+     */
+    public static final int DEFAULT_MAX_SPIKE_POINTS = 50;
+
+    /**
+     * Default largest share of a path's points one spike may hold: a block is at most {@code
+     * max(1, min(maxSpikePoints, floor(maxSpikeFraction × n)))} points of an n-point path, so the
+     * track around it always outweighs it.
+     */
+    public static final double DEFAULT_MAX_SPIKE_FRACTION = 0.2;
+
+    /**
+     * How many impossible legs after a spike's entry are tried as its exit: the points of a block may
+     * scatter among themselves (up to this many − 1 jumps inside it). Bounds the look-ahead of a
+     * suspicious point, so that a path made only of jumps costs O(n).
+     */
+    public static final int MAX_BLOCK_EXITS = 5;
+
+    /**
+     * The first or last point of a path is a spike only when this many points next to it agree with
+     * each other and lie far from it; shorter paths (up to this many points) keep their ends.
+     */
+    public static final int END_AGREEING_POINTS = 5;
+
+    /**
+     * An untimed end point is a spike only when no other point of the path lies closer to it than this
+     * fraction of its leg (a route that comes back to its start keeps it).
+     */
+    public static final double END_AWAY_RATIO = 0.5;
 
     /** Default largest jump of time between consecutive timed points, seconds (365 days). */
     public static final double DEFAULT_MAX_TIME_JUMP_S = 365 * 86_400.0;
@@ -104,6 +145,9 @@ public final class GpsSpikeFilter {
      * timestamp, never a spike.
      */
     public static final double MIN_TIMED_JUMP_M = 100;
+
+    /** Metres per degree of latitude on {@link Geo#EARTH_RADIUS_M}'s sphere. */
+    private static final double M_PER_DEGREE_LAT = Geo.EARTH_RADIUS_M * Math.PI / 180;
 
     /** Shortest time used between two points for a speed, seconds (1 Hz recording). */
     public static final double MIN_DT_S = 1.0;
@@ -126,11 +170,18 @@ public final class GpsSpikeFilter {
      * @param closeRatio largest ratio of the neighbours' distance to the shorter leg (untimed), in (0,
      *     1]
      * @param maxSpikePoints largest number of consecutive points of one spike, {@code >= 1}
+     * @param maxSpikeFraction largest share of a path's points one spike may hold, in (0, 1] (a block
+     *     is at most {@code max(1, min(maxSpikePoints, floor(maxSpikeFraction × n)))} points)
      * @param maxTimeJumpS largest jump of time between consecutive timed points, seconds, finite,
      *     {@code > 0}
      */
     public record Options(
-            double maxSpeedKmh, double minExcursionM, double closeRatio, int maxSpikePoints, double maxTimeJumpS) {
+            double maxSpeedKmh,
+            double minExcursionM,
+            double closeRatio,
+            int maxSpikePoints,
+            double maxSpikeFraction,
+            double maxTimeJumpS) {
 
         /** Validates. */
         public Options {
@@ -138,6 +189,8 @@ public final class GpsSpikeFilter {
             Checks.nonNegative("minExcursionM", minExcursionM);
             Checks.check(closeRatio > 0 && closeRatio <= 1, "closeRatio", "in (0, 1]", closeRatio);
             Checks.atLeast("maxSpikePoints", maxSpikePoints, 1);
+            Checks.check(
+                    maxSpikeFraction > 0 && maxSpikeFraction <= 1, "maxSpikeFraction", "in (0, 1]", maxSpikeFraction);
             Checks.positive("maxTimeJumpS", maxTimeJumpS);
         }
 
@@ -148,6 +201,7 @@ public final class GpsSpikeFilter {
                     DEFAULT_MIN_EXCURSION_M,
                     DEFAULT_CLOSE_RATIO,
                     DEFAULT_MAX_SPIKE_POINTS,
+                    DEFAULT_MAX_SPIKE_FRACTION,
                     DEFAULT_MAX_TIME_JUMP_S);
         }
 
@@ -156,7 +210,24 @@ public final class GpsSpikeFilter {
          * @return these options with another speed limit
          */
         public Options withMaxSpeedKmh(double kmh) {
-            return new Options(kmh, minExcursionM, closeRatio, maxSpikePoints, maxTimeJumpS);
+            return new Options(kmh, minExcursionM, closeRatio, maxSpikePoints, maxSpikeFraction, maxTimeJumpS);
+        }
+
+        /**
+         * @param points the new largest number of consecutive points of one spike, {@code >= 1}
+         * @return these options with another block cap
+         */
+        public Options withMaxSpikePoints(int points) {
+            return new Options(maxSpeedKmh, minExcursionM, closeRatio, points, maxSpikeFraction, maxTimeJumpS);
+        }
+
+        /**
+         * @param pointCount the number of points of a path, {@code >= 0}
+         * @return the largest number of consecutive points one spike of that path may hold: {@code
+         *     max(1, min(maxSpikePoints, floor(maxSpikeFraction × pointCount)))}
+         */
+        public int maxBlockPoints(int pointCount) {
+            return Math.max(1, Math.min(maxSpikePoints, (int) Math.floor(maxSpikeFraction * pointCount)));
         }
     }
 
@@ -567,23 +638,40 @@ public final class GpsSpikeFilter {
             return k;
         }
 
+        /** The previous index before i that is not dropped, or -1. */
+        int previous(int i) {
+            int k = i - 1;
+            while (k >= 0 && isDropped(k)) {
+                k--;
+            }
+            return k;
+        }
+
         /**
-         * Whether the points first..last (reached from p by a jump) are a spike that the track leaves
-         * for r, where it comes back near p.
+         * Whether the block first..last, reached from p by a jump of {@code reach} metres and left for r
+         * by a jump of {@code leave} metres, is a spike: the track before and after it agree.
          */
-        boolean comesBack(int pp, int p, int first, int last, int r) {
-            double leave = distance(last, r);
-            double reach = distance(p, first);
+        boolean comesBack(int pp, int p, int first, int last, int r, double reach, double leave) {
             double shorter = Math.min(reach, leave);
             if (timed(p) && timed(first) && timed(last) && timed(r)) {
+                // R reachable from P: at most max(MIN_TIMED_JUMP_M, speed × time) away
+                double dt = Math.max(Math.abs(time[r] - time[p]), MIN_DT_S);
+                double reachable = Math.max(MIN_TIMED_JUMP_M, maxSpeedMs * dt);
+                if (!within(p, r, Math.min(TIMED_RETURN_RATIO * shorter, reachable))) {
+                    return false;
+                }
                 double back = distance(p, r);
-                return jump(last, r, leave) && !jump(p, r, back) && back <= TIMED_RETURN_RATIO * shorter;
+                return !jump(p, r, back) && back <= TIMED_RETURN_RATIO * shorter;
             }
             if (!(shorter >= options.minExcursionM())) {
                 return false;
             }
             double close = options.closeRatio() * shorter;
-            if (!(distance(p, r) <= close)) {
+            if (!within(p, r, close)) {
+                return false;
+            }
+            // a block lies off the line as a whole: its own extent is small beside its legs
+            if (last != first && !(blockLengthM(first, last) <= close)) {
                 return false;
             }
             if (pp >= 0 && !(distance(pp, p) <= close)) {
@@ -591,6 +679,86 @@ public final class GpsSpikeFilter {
             }
             int rr = next(r);
             return rr >= n || distance(r, rr) <= close;
+        }
+
+        /**
+         * Whether points i and j lie at most {@code boundM} apart; far pairs are told by their latitudes
+         * alone (a great circle is at least as long as its meridian component), without trigonometry.
+         */
+        boolean within(int i, int j, double boundM) {
+            if (Math.abs(lat[i] - lat[j]) * M_PER_DEGREE_LAT > boundM) {
+                return false;
+            }
+            return distance(i, j) <= boundM;
+        }
+
+        /** The length along the path from first to last, metres (an upper bound when points were dropped). */
+        double blockLengthM(int first, int last) {
+            if (dist != null) {
+                return dist[last] - dist[first];
+            }
+            double sum = 0;
+            for (int k = first; k < last; k = next(k)) {
+                sum += distance(k, next(k));
+            }
+            return sum;
+        }
+
+        /**
+         * Whether the end point {@code end} is a spike: the {@value #END_AGREEING_POINTS} points {@code
+         * rest[0..]} next to it (going away from it, rest[0] its neighbour) agree with each other and lie
+         * far from it, at an impossible speed (timed) or far beyond their own spacing (untimed).
+         */
+        boolean endIsSpike(int end, int[] rest, double leg) {
+            boolean timed = timed(end);
+            for (int k : rest) {
+                timed &= timed(k);
+            }
+            if (timed) {
+                if (!jump(end, rest[0], leg)) {
+                    return false;
+                }
+                for (int j = 1; j < rest.length; j++) {
+                    if (jump(rest[j - 1], rest[j], distance(rest[j - 1], rest[j]))) {
+                        return false; // the rest does not agree
+                    }
+                    if (!jump(end, rest[j], distance(end, rest[j]))) {
+                        return false; // the end can be reached from the rest
+                    }
+                }
+                return true;
+            }
+            if (!(leg >= options.minExcursionM())) {
+                return false;
+            }
+            double close = options.closeRatio() * leg;
+            for (int j = 1; j < rest.length; j++) {
+                if (!(distance(rest[j - 1], rest[j]) <= close)) {
+                    return false;
+                }
+            }
+            // the rest of the path lies far from it: no other point (a loop's other end) comes near it
+            double away = END_AWAY_RATIO * leg;
+            for (int k = 0; k < n; k++) {
+                if (k != end && !isDropped(k) && Geo.distanceM(lat[end], lon[end], lat[k], lon[k]) < away) {
+                    return false;
+                }
+            }
+            return true;
+        }
+
+        /** The {@value #END_AGREEING_POINTS} kept points after (or before) end, or null when fewer. */
+        int[] neighbours(int end, boolean after) {
+            int[] rest = new int[END_AGREEING_POINTS];
+            int k = end;
+            for (int j = 0; j < rest.length; j++) {
+                k = after ? next(k) : previous(k);
+                if (k < 0 || k >= n) {
+                    return null;
+                }
+                rest[j] = k;
+            }
+            return rest;
         }
 
         void spikes() {
@@ -605,12 +773,12 @@ public final class GpsSpikeFilter {
                 return;
             }
             int pp = -1;
-            // the first point: leaving it is impossible and the next two points agree (timed only)
+            // the first point: the rest of the path (five points that agree) lies far from it
             int q1 = next(p);
-            int q2 = q1 < n ? next(q1) : n;
-            if (q2 < n && timed(p) && timed(q1) && timed(q2)) {
+            int[] rest = q1 < n ? neighbours(p, true) : null;
+            if (rest != null) {
                 double d01 = distance(p, q1);
-                if (jump(p, q1, d01) && !jump(q1, q2, distance(q1, q2))) {
+                if (endIsSpike(p, rest, d01)) {
                     markDropped(p);
                     spikeCount = 1;
                     spikeFirst = p;
@@ -618,26 +786,37 @@ public final class GpsSpikeFilter {
                     p = q1;
                 }
             }
+            int kept = 0;
+            for (int k = 0; k < n; k++) {
+                kept += isDropped(k) ? 0 : 1;
+            }
+            int maxBlock = options.maxBlockPoints(kept);
             int i = next(p);
-            int max = options.maxSpikePoints();
-            boolean reachedOk = true; // p itself was reached at a possible speed
             while (i < n) {
                 double reach = distance(p, i);
                 if (!jump(p, i, reach)) {
-                    reachedOk = true;
                     pp = p;
                     p = i;
                     i = next(i);
                     continue;
                 }
+                // a block i..last left for r by a jump; at most maxBlock points and MAX_BLOCK_EXITS
+                // jumps looked at, so that the look-ahead is bounded (O(n) overall)
                 int last = i;
-                int members = 1;
                 int r = next(i);
                 int back = -1;
-                while (r < n && members <= max) {
-                    if (comesBack(pp, p, i, last, r)) {
-                        back = r;
-                        break;
+                int exits = 0;
+                int members = 1; // kept points in i..last
+                while (r < n && members <= maxBlock) {
+                    double leave = distance(last, r);
+                    if (jump(last, r, leave)) {
+                        if (comesBack(pp, p, i, last, r, reach, leave)) {
+                            back = r;
+                            break;
+                        }
+                        if (++exits >= MAX_BLOCK_EXITS) {
+                            break;
+                        }
                     }
                     last = r;
                     members++;
@@ -656,14 +835,17 @@ public final class GpsSpikeFilter {
                     i = back;
                     continue; // back is checked from p like any point
                 }
-                if (next(i) >= n && reachedOk && timed(p) && timed(i)) {
-                    // the last point, reached at an impossible speed
-                    markDropped(i);
-                    if (spikeCount++ == 0) {
-                        spikeFirst = i;
-                        spikeAmount = reach;
+                if (next(i) >= n) {
+                    // the last point: the rest of the path (five points that agree) lies far from it
+                    int[] before = neighbours(i, false);
+                    if (before != null && before[0] == p && endIsSpike(i, before, reach)) {
+                        markDropped(i);
+                        if (spikeCount++ == 0) {
+                            spikeFirst = i;
+                            spikeAmount = reach;
+                        }
+                        break;
                     }
-                    break;
                 }
                 if (timed(p) && timed(i)) {
                     if (jumpCount++ == 0) {
@@ -671,7 +853,6 @@ public final class GpsSpikeFilter {
                         jumpAmount = reach;
                     }
                 }
-                reachedOk = false;
                 pp = p;
                 p = i;
                 i = next(i);

@@ -80,15 +80,101 @@ class GpsSpikeFilterTest {
 
     @Test
     void aLongExcursionIsAJumpNotASpike() {
-        GPXPath path = line(100, 10, true);
-        for (int i = 40; i < 40 + GpsSpikeFilter.DEFAULT_MAX_SPIKE_POINTS + 1; i++) {
-            moveEast(path, i, 800);
+        // one point more than the absolute cap, in a path long enough for the fraction not to matter
+        GPXPath path = line(1_000, 10, true);
+        for (int i = 400; i < 400 + GpsSpikeFilter.DEFAULT_MAX_SPIKE_POINTS + 1; i++) {
+            moveEast(path, i, 5_000);
         }
         SpikeReport r = filter.drop(path);
         assertEquals(0, r.spikes().count());
         assertEquals(2, r.jumps().count(), "there and back");
-        assertEquals(40, r.jumps().firstIndex());
-        assertEquals(100, path.size(), "jumps are kept");
+        assertEquals(400, r.jumps().firstIndex());
+        assertEquals(1_000, path.size(), "jumps are kept");
+        // at the cap itself it is a spike
+        GPXPath atCap = line(1_000, 10, true);
+        for (int i = 400; i < 400 + GpsSpikeFilter.DEFAULT_MAX_SPIKE_POINTS; i++) {
+            moveEast(atCap, i, 5_000);
+        }
+        assertEquals(
+                GpsSpikeFilter.DEFAULT_MAX_SPIKE_POINTS,
+                filter.detect(atCap).spikes().count());
+    }
+
+    @Test
+    void aBlockIsAtMostAFifthOfThePath() {
+        GpsSpikeFilter.Options d = GpsSpikeFilter.Options.defaults();
+        assertEquals(20, d.maxBlockPoints(100));
+        assertEquals(50, d.maxBlockPoints(1_000_000));
+        assertEquals(1, d.maxBlockPoints(3));
+        GPXPath path = line(100, 10, true);
+        for (int i = 40; i < 61; i++) {
+            moveEast(path, i, 5_000);
+        }
+        SpikeReport r = filter.detect(path);
+        assertEquals(0, r.spikes().count(), "21 of 100 points: which side is right cannot be told");
+        assertEquals(2, r.jumps().count());
+        GPXPath twenty = line(100, 10, true);
+        for (int i = 40; i < 60; i++) {
+            moveEast(twenty, i, 5_000);
+        }
+        assertEquals(20, filter.detect(twenty).spikes().count());
+    }
+
+    /** A ride of n points, stepM apart at one per second (or untimed), then ten points moved 0.5°/0.5°. */
+    private static GPXPath displacedBlock(int n, double stepM, boolean timed, int from) {
+        GPXPath path = line(n, stepM, timed);
+        for (int i = from; i < from + 10; i++) {
+            path.set(PropertyKeys.lat, i, path.get(PropertyKeys.lat, i) + 0.5);
+            path.set(PropertyKeys.lon, i, path.get(PropertyKeys.lon, i) + 0.5);
+        }
+        path.computeArrays();
+        return path;
+    }
+
+    @Test
+    void aTimedDisplacedBlockOfTenPointsIsOneSpike() {
+        GPXPath clean = line(2_230, 10, true); // 22.3 km at 36 km/h
+        GPXPath path = displacedBlock(2_230, 10, true, 1_000);
+        assertTrue(path.getTotalDistanceM() > 5 * clean.getTotalDistanceM(), "the block adds two long legs");
+        SpikeReport r = filter.drop(path);
+        assertEquals(10, r.spikes().count(), r.describe().toString());
+        assertEquals(1_000, r.spikes().firstIndex());
+        assertEquals(0, r.jumps().count());
+        assertEquals(2_220, path.size());
+        assertEquals(clean.getTotalDistanceM(), path.getTotalDistanceM(), 20);
+        assertTrue(
+                r.describe().get(0).startsWith("10 GPS spikes (first at point 1000"),
+                r.describe().toString());
+    }
+
+    @Test
+    void anUntimedDisplacedBlockOfTenPointsIsOneSpike() {
+        GPXPath clean = line(2_230, 10, false);
+        GPXPath path = displacedBlock(2_230, 10, false, 700);
+        SpikeReport r = filter.drop(path);
+        assertEquals(10, r.spikes().count(), r.describe().toString());
+        assertEquals(700, r.spikes().firstIndex());
+        assertEquals(clean.getTotalDistanceM(), path.getTotalDistanceM(), 20);
+    }
+
+    @Test
+    void anUntimedLollipopIsNotABlock() {
+        // dense road, a 2 km straight leg out, a 1 km loop of 20 points, the same 2 km leg back
+        GPXPath path = new GPXPath("lollipop", PathType.ROUTE);
+        for (int i = 0; i < 100; i++) {
+            path.addPoint(45 + i * 10 / M_PER_DEG, 6);
+        }
+        double lat0 = 45 + 990 / M_PER_DEG;
+        double east = 1 / (M_PER_DEG * Math.cos(Math.toRadians(lat0)));
+        for (int k = 0; k < 20; k++) {
+            double a = 2 * Math.PI * k / 20;
+            path.addPoint(lat0 + 160 * Math.sin(a) / M_PER_DEG, 6 + (2_160 - 160 * Math.cos(a)) * east);
+        }
+        for (int i = 99; i >= 0; i--) {
+            path.addPoint(45 + i * 10 / M_PER_DEG, 6.00001);
+        }
+        path.computeArrays();
+        assertTrue(filter.detect(path).isClean(), filter.detect(path).describe().toString());
     }
 
     @Test
@@ -112,6 +198,154 @@ class GpsSpikeFilterTest {
         assertEquals(0, r.spikes().firstIndex());
         assertEquals(48, path.size());
         assertEquals(470, path.getTotalDistanceM(), 0.01);
+    }
+
+    private static GPXPath sample() throws Exception {
+        return new GPXFileReader()
+                .read(Path.of("../samples/col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
+    }
+
+    private static void moveBy(GPXPath path, int i, double dLat, double dLon) {
+        path.set(PropertyKeys.lat, i, path.get(PropertyKeys.lat, i) + dLat);
+        path.set(PropertyKeys.lon, i, path.get(PropertyKeys.lon, i) + dLon);
+        path.computeArrays();
+    }
+
+    @Test
+    void theUntimedSampleWithItsFirstOrLastPointMovedTenDegreesLosesThatPoint() throws Exception {
+        GPXPath clean = sample();
+        assertEquals(0, clean.count(PropertyKeys.time), "the sample is untimed");
+        assertTrue(
+                filter.detect(clean).isClean(), filter.detect(clean).describe().toString());
+        int n = clean.size();
+        for (int end : new int[] {0, n - 1}) {
+            GPXPath path = clean.copy();
+            moveBy(path, end, 10, 0);
+            assertTrue(path.getTotalDistanceM() > 1_000_000, "the end adds 1 100 km");
+            SpikeReport found = filter.detect(path);
+            assertEquals(1, found.spikes().count(), found.describe().toString());
+            assertEquals(end, found.spikes().firstIndex());
+            assertEquals(1_112_000, found.spikes().firstAmount(), 5_000);
+            SpikeReport r = filter.drop(path);
+            assertEquals(1, r.droppedPoints());
+            assertEquals(n - 1, path.size());
+            // the clean sample without that end point
+            assertEquals(clean.getTotalDistanceM(), path.getTotalDistanceM(), 200);
+        }
+    }
+
+    @Test
+    void timedEndsFarOffTheRestAreSpikes() {
+        for (int end : new int[] {0, 99}) {
+            GPXPath path = line(100, 10, true);
+            moveBy(path, end, 10, 0);
+            SpikeReport r = filter.drop(path);
+            assertEquals(1, r.spikes().count(), r.describe().toString());
+            assertEquals(end, r.spikes().firstIndex());
+            assertEquals(0, r.jumps().count());
+            assertEquals(980, path.getTotalDistanceM(), 0.01);
+        }
+    }
+
+    @Test
+    void anEndBesideAnotherJumpIsKept() {
+        // the five points next to the end do not agree: which one is wrong cannot be told
+        GPXPath path = line(100, 10, true);
+        moveBy(path, 0, 10, 0);
+        moveBy(path, 3, 0, 1);
+        SpikeReport r = filter.detect(path);
+        assertFalse(
+                r.spikes().found() && r.spikes().firstIndex() == 0, r.describe().toString());
+    }
+
+    @Test
+    void pathsOfTwoToFivePointsKeepTheirEnds() {
+        for (int n = 2; n <= GpsSpikeFilter.END_AGREEING_POINTS; n++) {
+            for (boolean timed : new boolean[] {true, false}) {
+                for (int end : new int[] {0, n - 1}) {
+                    GPXPath path = line(n, 10, timed);
+                    moveBy(path, end, 10, 0);
+                    SpikeReport r = filter.drop(path);
+                    String what = n + " points, timed " + timed + ", end " + end + ": " + r.describe();
+                    assertEquals(0, r.spikes().count(), what);
+                    assertEquals(n, path.size(), what);
+                    // a timed one cannot be ridden and says so
+                    assertEquals(timed ? 1 : 0, r.jumps().count(), what);
+                    assertEquals(timed, r.describe().stream().anyMatch(l -> l.contains("impossible speed")), what);
+                }
+            }
+        }
+        // six points: the five others agree, the end goes
+        GPXPath six = line(6, 10, true);
+        moveBy(six, 5, 10, 0);
+        assertEquals(1, filter.drop(six).spikes().count());
+        assertEquals(5, six.size());
+    }
+
+    @Test
+    void anUntimedRouteThatComesBackToAFarStartKeepsIt() {
+        // a 5 km straight first leg, a dense part, and the same 5 km leg back to the start
+        GPXPath path = new GPXPath("back home", PathType.ROUTE);
+        path.addPoint(45, 6);
+        for (int i = 0; i < 50; i++) {
+            path.addPoint(45 + (5_000 + i * 10) / M_PER_DEG, 6);
+        }
+        path.addPoint(45, 6.0001);
+        path.computeArrays();
+        assertTrue(filter.detect(path).isClean(), filter.detect(path).describe().toString());
+    }
+
+    /** Runs detect then drop on a path; fails when it takes longer than a linear pass can. */
+    private void assertFast(GPXPath path, String what) {
+        long t0 = System.nanoTime();
+        SpikeReport found = filter.detect(path);
+        filter.drop(path);
+        double s = (System.nanoTime() - t0) / 1e9;
+        // 0.4-1.7 s for both passes on a 2-core machine at load 15; a quadratic walk would need hours
+        assertTrue(s < 30, what + ": " + s + " s, " + found.describe());
+    }
+
+    @Test
+    void aMillionHostilePointsStayLinear() {
+        int n = 1_000_000;
+        Random random = new Random(5);
+        // every leg impossible, timed and untimed: each point is the entry of a failed block
+        for (boolean timed : new boolean[] {true, false}) {
+            GPXPath zigzag = new GPXPath("zigzag", PathType.TRACK);
+            for (int i = 0; i < n; i++) {
+                int k = zigzag.addPoint(45 + random.nextDouble(), 6 + random.nextDouble());
+                if (timed) {
+                    zigzag.set(PropertyKeys.time, k, T0 + i);
+                }
+            }
+            zigzag.computeArrays();
+            assertFast(zigzag, "random jumps, timed " + timed);
+        }
+        // a jump every 40 points: each look-ahead reads its whole window without finding an exit
+        GPXPath stairs = line(n, 10, true);
+        double[] lon = stairs.rawColumn(PropertyKeys.lon);
+        for (int i = 0; i < n; i++) {
+            lon[i] += (i / 40) * 0.1;
+        }
+        stairs.replaceValues(PropertyKeys.lon, lon);
+        stairs.computeArrays();
+        assertFast(stairs, "stairs");
+        // blocks that come back, one in 100 points (all dropped)
+        GPXPath blocks = line(n, 10, false);
+        double[] lat = blocks.rawColumn(PropertyKeys.lat);
+        for (int i = 0; i < n; i++) {
+            if (i % 100 >= 50 && i % 100 < 60) {
+                lat[i] += 0.5;
+            }
+        }
+        blocks.replaceValues(PropertyKeys.lat, lat);
+        blocks.computeArrays();
+        long t0 = System.nanoTime();
+        SpikeReport r = filter.drop(blocks);
+        assertEquals(n / 10, r.spikes().count());
+        assertTrue((System.nanoTime() - t0) / 1e9 < 30);
     }
 
     @Test
@@ -301,10 +535,13 @@ class GpsSpikeFilterTest {
         GpsSpikeFilter.Options d = GpsSpikeFilter.Options.defaults();
         assertThrows(IllegalArgumentException.class, () -> d.withMaxSpeedKmh(0));
         assertThrows(IllegalArgumentException.class, () -> d.withMaxSpeedKmh(Double.NaN));
-        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, -1, 0.1, 5, 1));
-        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0, 5, 1));
-        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0.1, 0, 1));
-        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0.1, 5, 0));
+        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, -1, 0.1, 5, 0.2, 1));
+        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0, 5, 0.2, 1));
+        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0.1, 0, 0.2, 1));
+        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0.1, 5, 0, 1));
+        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0.1, 5, 1.5, 1));
+        assertThrows(IllegalArgumentException.class, () -> new GpsSpikeFilter.Options(100, 1, 0.1, 5, 0.2, 0));
+        assertThrows(IllegalArgumentException.class, () -> d.withMaxSpikePoints(0));
         // 432 km/h is a series of jumps, unless the limit is raised
         GPXPath path = line(10, 120, true);
         assertEquals(9, filter.detect(path).jumps().count());
@@ -353,5 +590,42 @@ class GpsSpikeFilterTest {
         }
         assertTrue(files > 10);
         assertTrue(spiky < files / 4, spiky + " of " + files + " files have findings");
+    }
+
+    /**
+     * No false positives on the corpus: the spikes found in every readable GPX and FIT file are the
+     * three deliberate glitches of test files (a Kalman-filter edge case, invalid coordinates, a
+     * 128 km jump in a five-point track), as before displaced blocks and path ends were looked for.
+     */
+    @Test
+    void theCorpusSpikesAreOnlyItsKnownGlitches() throws Exception {
+        java.util.List<Path> files = new java.util.ArrayList<>(TestData.files("gpx", "gpx"));
+        files.addAll(TestData.files("fit", "fit"));
+        java.util.Map<String, Integer> spikes = new java.util.TreeMap<>();
+        int paths = 0;
+        for (Path file : files) {
+            io.github.glandais.gpx.data.GPX gpx;
+            try {
+                gpx = file.toString().endsWith(".fit")
+                        ? new io.github.glandais.gpx.io.fit.FitFileReader().read(file)
+                        : GPXFileReader.lenient().read(file);
+            } catch (java.io.IOException e) {
+                continue; // the corpus has deliberately broken files
+            }
+            for (GPXPath p : gpx.getPaths()) {
+                paths++;
+                int found = filter.detect(p).spikes().count();
+                if (found > 0) {
+                    spikes.merge(file.getFileName().toString(), found, Integer::sum);
+                }
+            }
+        }
+        assertTrue(paths > 100, paths + " paths");
+        assertEquals(
+                java.util.Map.of(
+                        "gpsbabel_kalman_prefilter_edge_in.gpx", 1,
+                        "jpx_invalid-latlon.gpx", 1,
+                        "togeojson_north_core.gpx", 1),
+                spikes);
     }
 }

@@ -68,6 +68,32 @@ class QualityReportTest {
     }
 
     @Test
+    void theSampleWithAnEndMovedTenDegreesRidesTheSampleAndSaysSo() throws Exception {
+        GPXPath clean = new GPXFileReader()
+                .read(Path.of("../samples/col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
+        GPXPath cleanRide = clean.copy();
+        enhancer.virtualizeWithReport(Course.getDefault(cleanRide, START), false);
+        RideSummary a = RideSummary.of(cleanRide);
+        for (int end : new int[] {0, clean.size() - 1}) {
+            GPXPath spiked = clean.copy();
+            spiked.set(PropertyKeys.lat, end, spiked.get(PropertyKeys.lat, end) + 10);
+            spiked.computeArrays();
+            assertTrue(spiked.getTotalDistanceM() > 1_000_000, "the end adds 1 100 km");
+            QualityReport r = enhancer.virtualizeWithReport(Course.getDefault(spiked, START), false);
+            assertEquals(1, r.spikesDropped(), r.toString());
+            QualityReport.Finding f = byCheck(r).get(Check.SPIKES);
+            assertEquals(end, f.firstIndex());
+            assertTrue(f.message().contains("1 GPS spike"), f.message());
+            RideSummary b = RideSummary.of(spiked);
+            // one end point fewer: within 1 % of the clean ride, not 1 372 km
+            assertEquals(a.distanceM(), b.distanceM(), a.distanceM() * 0.01);
+            assertEquals(a.totalTimeS(), b.totalTimeS(), a.totalTimeS() * 0.02);
+        }
+    }
+
+    @Test
     void keptSpikesAreRiddenAsGiven() {
         GPXPath path = TestPaths.straight(2_000, 10, 0.0, false);
         path.set(PropertyKeys.lat, 100, 0);
