@@ -565,33 +565,6 @@ class GpsSpikeFilterTest {
         assertEquals(clean.getTotalDistanceM(), spiked.getTotalDistanceM(), clean.getTotalDistanceM() * 0.01);
     }
 
-    @Test
-    void everyCorpusGpxIsCleanOrExplained() throws Exception {
-        int files = 0;
-        int spiky = 0;
-        for (Path file : TestData.files("gpx", "gpx")) {
-            GPXFileReader reader = GPXFileReader.lenient();
-            io.github.glandais.gpx.data.GPX gpx;
-            try {
-                gpx = reader.read(file);
-            } catch (java.io.IOException e) {
-                continue; // the corpus has deliberately broken files
-            }
-            files++;
-            for (GPXPath p : gpx.getPaths()) {
-                GPXPath copy = p.copy();
-                SpikeReport r = filter.drop(copy);
-                // whatever is found, dropping removes at most 1 % of a real ride's points
-                assertTrue(r.droppedPoints() <= Math.max(2, p.size() / 100), file + ": " + r.describe());
-                if (!r.isClean()) {
-                    spiky++;
-                }
-            }
-        }
-        assertTrue(files > 10);
-        assertTrue(spiky < files / 4, spiky + " of " + files + " files have findings");
-    }
-
     /**
      * No false positives on the corpus: the spikes found in every readable GPX and FIT file are the
      * three deliberate glitches of test files (a Kalman-filter edge case, invalid coordinates, a
@@ -603,6 +576,8 @@ class GpsSpikeFilterTest {
         files.addAll(TestData.files("fit", "fit"));
         java.util.Map<String, Integer> spikes = new java.util.TreeMap<>();
         int paths = 0;
+        int readable = 0;
+        int spiky = 0;
         for (Path file : files) {
             io.github.glandais.gpx.data.GPX gpx;
             try {
@@ -612,15 +587,23 @@ class GpsSpikeFilterTest {
             } catch (java.io.IOException e) {
                 continue; // the corpus has deliberately broken files
             }
+            readable++;
+            boolean clean = true;
             for (GPXPath p : gpx.getPaths()) {
                 paths++;
-                int found = filter.detect(p).spikes().count();
-                if (found > 0) {
-                    spikes.merge(file.getFileName().toString(), found, Integer::sum);
+                GPXPath copy = p.copy();
+                SpikeReport r = filter.drop(copy);
+                // whatever is found, dropping removes at most 1 % of a real ride's points
+                assertTrue(r.droppedPoints() <= Math.max(2, p.size() / 100), file + ": " + r.describe());
+                clean &= r.isClean();
+                if (r.spikes().found()) {
+                    spikes.merge(file.getFileName().toString(), r.spikes().count(), Integer::sum);
                 }
             }
+            spiky += clean ? 0 : 1;
         }
-        assertTrue(paths > 100, paths + " paths");
+        assertTrue(readable > 100 && paths > 100, readable + " files, " + paths + " paths");
+        assertTrue(spiky < readable / 10, spiky + " of " + readable + " files have findings");
         assertEquals(
                 java.util.Map.of(
                         "gpsbabel_kalman_prefilter_edge_in.gpx", 1,
