@@ -740,7 +740,7 @@ public final class GpsSpikeFilter {
             // the rest of the path lies far from it: no other point (a loop's other end) comes near it
             double away = END_AWAY_RATIO * leg;
             for (int k = 0; k < n; k++) {
-                if (k != end && !isDropped(k) && Geo.distanceM(lat[end], lon[end], lat[k], lon[k]) < away) {
+                if (k != end && !isDropped(k) && within(end, k, away)) {
                     return false;
                 }
             }

@@ -204,7 +204,8 @@ public final class GPXEnhancer {
      *
      * @param course the course (its path is replaced by the ride)
      * @param filter whether to run step 7 (Douglas-Peucker simplification)
-     * @throws IllegalArgumentException when the path is empty
+     * @throws IllegalArgumentException when the path is empty, or when dropping its spikes leaves fewer
+     *     than 2 of its points (a path that cannot be ridden says so)
      * @throws java.io.UncheckedIOException when the elevation step cannot read its tiles
      */
     public void virtualize(Course course, boolean filter) {
@@ -220,7 +221,8 @@ public final class GPXEnhancer {
      * @param course the course (its path is replaced by the ride)
      * @param filter whether to run step 7
      * @return the report, path index 0
-     * @throws IllegalArgumentException when the path is empty
+     * @throws IllegalArgumentException when the path is empty, or when dropping its spikes leaves fewer
+     *     than 2 of its points (a path that cannot be ridden says so)
      * @throws QualityCheckException in strict mode, at the first failed check
      * @throws java.io.UncheckedIOException when the elevation step cannot read its tiles
      */
@@ -241,7 +243,15 @@ public final class GPXEnhancer {
             q.clearedElevations(cleared);
         }
         if (spikeFilter != null) {
-            q.spikes(spikeFilter.drop(gpxPath));
+            int before = gpxPath.size();
+            SpikeReport spikes = spikeFilter.drop(gpxPath);
+            q.spikes(spikes);
+            if (before >= 2 && gpxPath.size() < 2) {
+                // (0, 0) positions around a single real point: no ride is left, say so
+                throw new IllegalArgumentException(GpsSpikeFilter.label(pathIndex, gpxPath.getName())
+                        + "cannot be ridden: " + gpxPath.size() + " of its " + before
+                        + " points left after " + String.join("; ", spikes.describe()));
+            }
         }
         if (course.getCyclistPowerProvider() instanceof PowerProviderFromData fromData) {
             q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());
@@ -299,6 +309,7 @@ public final class GPXEnhancer {
      * @param filter whether to simplify each ride (step 7)
      * @return the courses ridden, in order (one per non-empty path)
      * @throws java.io.UncheckedIOException when the elevation step cannot read its tiles
+     * @throws IllegalArgumentException when dropping a path's spikes leaves fewer than 2 of its points
      * @throws io.github.glandais.gpx.data.LimitExceededException when a path's ride, or the rides of
      *     the document together, would pass the per-second resampler's {@link
      *     io.github.glandais.gpx.data.Limits#maxPoints()} (the paths ridden so far stay ridden)
@@ -320,6 +331,7 @@ public final class GPXEnhancer {
      * @param filter whether to simplify each ride (step 7)
      * @return the reports, one per non-empty path
      * @throws QualityCheckException in strict mode, at the first failed check
+     * @throws IllegalArgumentException when dropping a path's spikes leaves fewer than 2 of its points
      * @throws io.github.glandais.gpx.data.LimitExceededException when a path's ride, or the rides of
      *     the document together, would pass the per-second resampler's {@link
      *     io.github.glandais.gpx.data.Limits#maxPoints()} (the paths ridden so far stay ridden)

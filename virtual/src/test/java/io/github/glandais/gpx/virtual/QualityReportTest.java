@@ -94,6 +94,22 @@ class QualityReportTest {
     }
 
     @Test
+    void aPathLeftWithOnePointCannotBeRiddenAndSaysSo() {
+        GPXPath path = new GPXPath("lost fix", PathType.TRACK);
+        path.addPoint(45, 6);
+        path.addPoint(0, 0);
+        path.addPoint(0, 0);
+        path.computeArrays();
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> enhancer.virtualizeWithReport(Course.getDefault(path, START), false));
+        assertTrue(
+                e.getMessage().startsWith("path 1 'lost fix': cannot be ridden: 1 of its 3 points left"),
+                e.getMessage());
+        assertTrue(e.getMessage().contains("(0, 0)"), e.getMessage());
+    }
+
+    @Test
     void keptSpikesAreRiddenAsGiven() {
         GPXPath path = TestPaths.straight(2_000, 10, 0.0, false);
         path.set(PropertyKeys.lat, 100, 0);
