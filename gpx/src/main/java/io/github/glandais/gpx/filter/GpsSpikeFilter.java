@@ -55,8 +55,8 @@ import java.util.Objects;
  *       #END_AGREEING_POINTS} points keeps its ends: an impossible leg there is a jump.
  *   <li><b>Jumps.</b> A point reached at an impossible speed from which the track does not come back
  *       within a block is a jump: reported, never dropped (which side is right cannot be told), and
- *       the walk goes on from it. A path whose legs are all impossible (which cannot be ridden) is
- *       therefore reported as jumps, one per leg.
+ *       the walk goes on from it. A path whose legs are impossible (which cannot be ridden as
+ *       recorded) therefore says so with its jumps.
  * </ul>
  *
  * <p>{@link #detect} only reports; {@link #drop} removes the spikes and missing positions and clears
@@ -68,7 +68,8 @@ import java.util.Objects;
  * algorithm changing the geometry call) and the times, with no trigonometry; a suspicious point looks
  * at most {@link Options#maxBlockPoints(int)} points ahead and tries at most {@value
  * #MAX_BLOCK_EXITS} exits, and an untimed end that looks like a spike costs one more pass. A path of
- * 10⁶ points that are all jumps takes well under a second (GpsSpikeFilterTest). About 0.1 % of
+ * 10⁶ points that are all jumps takes about a second for detect and drop on a loaded 2-core machine
+ * (GpsSpikeFilterTest, GpxReadBenchmark.spikeDetectHostile). About 0.1 % of
  * reading the GPX it comes from (0.2–0.4 ms on a 32 k-point ride, docs/benchmarks.md). It allocates
  * the copies of the columns it reads ({@link GPXPath#rawColumn}) and, when something is found, a few
  * flag arrays.

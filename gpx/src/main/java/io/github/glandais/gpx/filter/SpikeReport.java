@@ -12,14 +12,16 @@ import java.util.Locale;
  * @param pathName the path's name, may be {@code null}
  * @param pointCount how many points the path had when examined
  * @param spikes points reached and left at an impossible speed (or, untimed, out-and-back jumps far
- *     off the line of close neighbours); the amount is how far the first one lies from the previous
- *     good point, metres
+ *     off the line of close neighbours), alone or in displaced blocks of consecutive points, and first
+ *     or last points far off the rest of the path; the amount is how far the first one lies from the
+ *     previous (for a first point: the next) good point, metres
  * @param missingPositions points at exactly (0, 0) in a path that is elsewhere; the amount is how far
  *     the first one lies from the previous good point, metres ({@code NaN} when it has none)
  * @param timeGlitches timed points whose time jumps by more than the limit away from the rest of the
  *     path; the amount is the first jump, seconds (negative backwards)
  * @param jumps position jumps at an impossible speed that do not come back (kept: either side may be
- *     the right one); the amount is the first jump, metres
+ *     the right one; a path of up to five points reports its impossible legs here); the amount is the
+ *     first jump, metres
  * @param dropped whether the spikes and missing positions were removed and the glitched times cleared
  */
 public record SpikeReport(

@@ -53,6 +53,7 @@ class EnhancerFuzzTest {
             || (t instanceof IllegalArgumentException
                     && t.getMessage() != null
                     && (t.getMessage().startsWith("cannot virtualize an empty path")
+                            || t.getMessage().contains(": cannot be ridden: ")
                             || t.getMessage().contains("m is not a terrain elevation")));
 
     static void ride(GPX gpx) {
