@@ -155,6 +155,43 @@ class SpikeOptionsTest {
         assertTrue(droppedInfo.get("paths").get(0).get("glitches").isEmpty());
     }
 
+    /** The untimed sample route with its first point moved 10° north (issue 19). */
+    private Path sampleWithFarStart() throws Exception {
+        String xml = Files.readString(Path.of("../samples/col-de-l-exemple.gpx"), StandardCharsets.UTF_8);
+        Matcher m = Pattern.compile("<trkpt lat=\"([^\"]+)\"").matcher(xml);
+        assertTrue(m.find());
+        double lat = Double.parseDouble(m.group(1)) + 10;
+        Path out = dir.resolve("far-start.gpx");
+        Files.writeString(out, xml.substring(0, m.start()) + "<trkpt lat=\"" + lat + "\"" + xml.substring(m.end()));
+        return out;
+    }
+
+    @Test
+    void aFarFirstPointIsDroppedByVirtualizeAndKeptByConvertUnlessAsked() throws Exception {
+        Path far = sampleWithFarStart();
+        CliRun r = CliRun.of(
+                "virtualize", far.toString(), "-o", dir.resolve("v").toString(), "--no-elevation-fix", "--json");
+        assertEquals(0, r.exitCode(), r.err());
+        JsonNode ride = json(r.out()).get(0);
+        assertEquals(1, ride.get("spikesDropped").asInt());
+        double km = ride.get("distanceM").asDouble() / 1000;
+        assertTrue(km > 41 && km < 43, km + " km, not 1 100 km more");
+        assertTrue(
+                r.err().contains("path 1 'Col de l'Exemple': 1 GPS spike (first at point 0, 1113.2 km off the"
+                        + " track), dropped"),
+                r.err());
+
+        Path kept = dir.resolve("kept.gpx");
+        CliRun c = CliRun.of("convert", far.toString(), kept.toString());
+        assertEquals(0, c.exitCode(), c.err());
+        assertTrue(c.err().contains("1 GPS spike (first at point 0, 1113.2 km off the track), kept"), c.err());
+        assertEquals(2163, json(CliRun.of("info", kept.toString(), "--json").out()).get("paths").get(0).get("points").asInt());
+        Path dropped = dir.resolve("dropped.gpx");
+        CliRun d = CliRun.of("convert", far.toString(), dropped.toString(), "--drop-spikes");
+        assertEquals(0, d.exitCode(), d.err());
+        assertEquals(2162, json(CliRun.of("info", dropped.toString(), "--json").out()).get("paths").get(0).get("points").asInt());
+    }
+
     @Test
     void infoReportsTimeGlitchesInTextAndJson() throws Exception {
         Path jump = thirtyYearJump();
