@@ -72,7 +72,7 @@ final class ClimbsCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         if (fixElevation) {
             try {
-                fixer = new GPXElevationFixer(tiles.config(), ElevationFixOptions.defaults());
+                fixer = new GPXElevationFixer(tiles.config(), tiles.apply(ElevationFixOptions.defaults()));
             } catch (IllegalArgumentException e) {
                 err.println("gpx2web climbs: " + e.getMessage());
                 return 2;

@@ -78,7 +78,8 @@ final class FixElevationCommand implements Callable<Integer> {
         ElevationFixOptions options;
         try {
             config = tiles.config();
-            options = ElevationFixOptions.defaults().withSmooth(!noSmooth).withDensifyMaxStepM(densifyM);
+            options = tiles.apply(
+                    ElevationFixOptions.defaults().withSmooth(!noSmooth).withDensifyMaxStepM(densifyM));
         } catch (IllegalArgumentException e) {
             err.println(cmd + e.getMessage());
             return 2;

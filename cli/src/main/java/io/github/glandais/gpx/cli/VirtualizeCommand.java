@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.elevation.GainPreset;
+import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
@@ -222,7 +223,7 @@ final class VirtualizeCommand implements Callable<Integer> {
             return ElevationStep.smoothFileElevations();
         }
         MapterhornConfig config = mapterhorn.config();
-        return new GPXElevationFixer(config)::fixElevation;
+        return new GPXElevationFixer(config, mapterhorn.apply(ElevationFixOptions.defaults()))::fixElevation;
     }
 
     private HeartRateModel heartRateModel() throws IOException {

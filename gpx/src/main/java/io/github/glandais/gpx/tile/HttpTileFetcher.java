@@ -15,6 +15,10 @@ import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.time.Instant;
+import java.time.ZonedDateTime;
+import java.time.format.DateTimeFormatter;
+import java.time.format.DateTimeParseException;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
@@ -33,8 +37,15 @@ import java.util.concurrent.atomic.AtomicReference;
  * elevation fixer and the map producers.
  *
  * <ul>
- *   <li>sends the configured {@code User-Agent}, follows redirects;
- *   <li>a status other than 2xx is a {@link TileFetchException}, and its body is not read;
+ *   <li>sends the configured {@code User-Agent};
+ *   <li>follows redirects (301, 302, 303, 307, 308) only to the same host, at most {@value
+ *       #MAX_REDIRECTS} of them; a redirect to another host is a {@link TileFetchException} naming it;
+ *   <li>retries {@code 429 Too Many Requests} and {@code 503 Service Unavailable} after the time the
+ *       server asks for in {@code Retry-After} (seconds or an HTTP date; 1 s, 2 s, 4 s… when absent),
+ *       at most {@code maxRetries} times (default {@value #DEFAULT_MAX_RETRIES}) and {@code
+ *       maxRetryWait} of waiting in all (default 30 s); a server asking for longer fails the tile at
+ *       once, saying so;
+ *   <li>any other status other than 2xx is a {@link TileFetchException}, and its body is not read;
  *   <li>the whole exchange, connection, headers <em>and body</em>, must complete within the total
  *       timeout, so a server that stalls in the middle of a body times out too;
  *   <li>the body is read as it streams and refused as soon as it exceeds {@code maxBytes} (a
@@ -58,20 +69,51 @@ public final class HttpTileFetcher implements TileFetcher {
     /** Largest accepted {@code maxBytes}: 256 MiB. */
     public static final int MAX_TILE_BYTES_LIMIT = 256 * 1024 * 1024;
 
+    /** Most redirects followed for one tile. */
+    public static final int MAX_REDIRECTS = 5;
+
+    /** Default most retries of a 429 or 503 answer for one tile. */
+    public static final int DEFAULT_MAX_RETRIES = 3;
+
+    /** Default most time spent waiting before retries of one tile, in all. */
+    public static final Duration DEFAULT_MAX_RETRY_WAIT = Duration.ofSeconds(30);
+
     private static final String ACCEPT = "image/webp,image/png,image/jpeg;q=0.9,image/*;q=0.8,*/*;q=0.1";
 
     private final HttpClient client;
     private final String userAgent;
     private final Duration totalTimeout;
     private final int maxBytes;
+    private final int maxRetries;
+    private final Duration maxRetryWait;
 
     /**
+     * A fetcher with the default retry bounds ({@value #DEFAULT_MAX_RETRIES} retries, 30 s of waiting).
+     *
      * @param userAgent the {@code User-Agent} header, one non-blank line
      * @param connectTimeout the maximum time to open a connection, positive
      * @param totalTimeout the maximum time for the whole exchange, body included, positive
      * @param maxBytes the largest accepted body, in [1, {@value #MAX_TILE_BYTES_LIMIT}]
      */
     public HttpTileFetcher(String userAgent, Duration connectTimeout, Duration totalTimeout, int maxBytes) {
+        this(userAgent, connectTimeout, totalTimeout, maxBytes, DEFAULT_MAX_RETRIES, DEFAULT_MAX_RETRY_WAIT);
+    }
+
+    /**
+     * @param userAgent the {@code User-Agent} header, one non-blank line
+     * @param connectTimeout the maximum time to open a connection, positive
+     * @param totalTimeout the maximum time for each exchange, body included, positive
+     * @param maxBytes the largest accepted body, in [1, {@value #MAX_TILE_BYTES_LIMIT}]
+     * @param maxRetries how many times a 429 or 503 answer is retried, in [0, 10]
+     * @param maxRetryWait the most time spent waiting before retries of one tile, in all, {@code >= 0}
+     */
+    public HttpTileFetcher(
+            String userAgent,
+            Duration connectTimeout,
+            Duration totalTimeout,
+            int maxBytes,
+            int maxRetries,
+            Duration maxRetryWait) {
         Objects.requireNonNull(userAgent, "userAgent");
         Checks.check(
                 !userAgent.isBlank() && userAgent.indexOf('\r') < 0 && userAgent.indexOf('\n') < 0,
@@ -81,9 +123,15 @@ public final class HttpTileFetcher implements TileFetcher {
         Checks.positive("connectTimeout", connectTimeout);
         Checks.positive("totalTimeout", totalTimeout);
         checkMaxBytes(maxBytes);
+        Checks.inRange("maxRetries", maxRetries, 0, 10);
+        Objects.requireNonNull(maxRetryWait, "maxRetryWait");
+        Checks.check(!maxRetryWait.isNegative(), "maxRetryWait", ">= 0", maxRetryWait);
+        this.maxRetries = maxRetries;
+        this.maxRetryWait = maxRetryWait;
+        // redirects are followed here, only to the same host
         this.client = HttpClient.newBuilder()
                 .connectTimeout(connectTimeout)
-                .followRedirects(HttpClient.Redirect.NORMAL)
+                .followRedirects(HttpClient.Redirect.NEVER)
                 .build();
         this.userAgent = userAgent;
         this.totalTimeout = totalTimeout;
@@ -118,6 +166,111 @@ public final class HttpTileFetcher implements TileFetcher {
         if (!scheme.equals("http") && !scheme.equals("https")) {
             throw new IOException("unsupported URL scheme \"" + scheme + "\": http, https or file expected");
         }
+        URI current = uri;
+        int redirects = 0;
+        int retries = 0;
+        long waitedMs = 0;
+        while (true) {
+            try {
+                return exchange(current, url);
+            } catch (NotOk e) {
+                int status = e.status;
+                if (isRedirect(status)) {
+                    URI target = e.location == null ? null : resolve(current, e.location);
+                    if (target == null) {
+                        throw new TileFetchException(url, status, "redirect without a valid Location");
+                    }
+                    if (!sameHost(current, target)) {
+                        throw new TileFetchException(
+                                url, status, "redirect to another host refused: " + target.getHost());
+                    }
+                    if (++redirects > MAX_REDIRECTS) {
+                        throw new TileFetchException(url, status, "more than " + MAX_REDIRECTS + " redirects");
+                    }
+                    current = target;
+                    continue;
+                }
+                if (status == 429 || status == 503) {
+                    long waitMs = retryAfterMs(e.retryAfter, retries);
+                    if (retries >= maxRetries) {
+                        throw new TileFetchException(url, status, "given up after " + retries + " retries");
+                    }
+                    if (waitedMs + waitMs > maxRetryWait.toMillis()) {
+                        throw new TileFetchException(
+                                url,
+                                status,
+                                "the server asks to wait " + (waitMs + 999) / 1000 + " s, beyond the "
+                                        + maxRetryWait.toSeconds() + " s of retry waits allowed per tile");
+                    }
+                    try {
+                        Thread.sleep(waitMs);
+                    } catch (InterruptedException ie) {
+                        Thread.currentThread().interrupt();
+                        throw new InterruptedIOException("interrupted while waiting to retry");
+                    }
+                    waitedMs += waitMs;
+                    retries++;
+                    continue;
+                }
+                throw new TileFetchException(url, status);
+            }
+        }
+    }
+
+    private static boolean isRedirect(int status) {
+        return status == 301 || status == 302 || status == 303 || status == 307 || status == 308;
+    }
+
+    private static URI resolve(URI base, String location) {
+        try {
+            URI target = base.resolve(new URI(location.trim()));
+            String scheme = target.getScheme() == null ? "" : target.getScheme().toLowerCase(Locale.ROOT);
+            return (scheme.equals("http") || scheme.equals("https")) && target.getHost() != null ? target : null;
+        } catch (URISyntaxException | IllegalArgumentException e) {
+            return null;
+        }
+    }
+
+    /** Same host name (case-insensitive) and same port, the scheme's default port counted as given. */
+    static boolean sameHost(URI a, URI b) {
+        return a.getHost() != null
+                && a.getHost().equalsIgnoreCase(b.getHost())
+                && (port(a) == port(b) || !a.getScheme().equalsIgnoreCase(b.getScheme()));
+    }
+
+    private static int port(URI u) {
+        if (u.getPort() >= 0) {
+            return u.getPort();
+        }
+        return "https".equalsIgnoreCase(u.getScheme()) ? 443 : 80;
+    }
+
+    /**
+     * @param retryAfter the {@code Retry-After} header, or {@code null}
+     * @param retries the retries made so far
+     * @return how long to wait, ms: the header's seconds or date (at least 0), else 1 s, 2 s, 4 s…
+     */
+    static long retryAfterMs(String retryAfter, int retries) {
+        long fallback = 1000L << Math.min(retries, 10);
+        if (retryAfter == null || retryAfter.isBlank()) {
+            return fallback;
+        }
+        String v = retryAfter.trim();
+        try {
+            long seconds = Long.parseLong(v);
+            return seconds < 0 ? fallback : Math.min(seconds, 86_400L * 365) * 1000L;
+        } catch (NumberFormatException e) {
+            try {
+                ZonedDateTime when = ZonedDateTime.parse(v, DateTimeFormatter.RFC_1123_DATE_TIME);
+                return Math.max(
+                        0, Duration.between(Instant.now(), when.toInstant()).toMillis());
+            } catch (DateTimeParseException d) {
+                return fallback;
+            }
+        }
+    }
+
+    private byte[] exchange(URI uri, String url) throws IOException {
         HttpRequest request = HttpRequest.newBuilder(uri)
                 .timeout(totalTimeout)
                 .header("User-Agent", userAgent)
@@ -142,13 +295,28 @@ public final class HttpTileFetcher implements TileFetcher {
             throw new InterruptedIOException("interrupted while fetching");
         } catch (ExecutionException e) {
             Throwable cause = unwrap(e.getCause());
-            if (cause instanceof TileFetchException || cause instanceof TooLarge) {
+            if (cause instanceof NotOk || cause instanceof TooLarge) {
                 throw (IOException) cause;
             }
             if (cause instanceof HttpTimeoutException) {
                 throw new HttpTimeoutException("timed out: " + describe(cause));
             }
             throw new IOException(describe(cause), cause);
+        }
+    }
+
+    /** A status other than 2xx, with the headers that decide what to do next. */
+    private static final class NotOk extends IOException {
+        private static final long serialVersionUID = 1L;
+        final int status;
+        final String location;
+        final String retryAfter;
+
+        NotOk(int status, String location, String retryAfter) {
+            super("HTTP status " + status);
+            this.status = status;
+            this.location = location;
+            this.retryAfter = retryAfter;
         }
     }
 
@@ -205,6 +373,8 @@ public final class HttpTileFetcher implements TileFetcher {
         private final int status;
         private final long declared;
         private final int maxBytes;
+        private final String location;
+        private final String retryAfter;
         private final ByteArrayOutputStream buffer;
         private volatile Flow.Subscription subscription;
         private long received;
@@ -215,6 +385,8 @@ public final class HttpTileFetcher implements TileFetcher {
             OptionalLong length = info.headers().firstValueAsLong("Content-Length");
             this.declared = length.orElse(-1);
             this.maxBytes = maxBytes;
+            this.location = info.headers().firstValue("Location").orElse(null);
+            this.retryAfter = info.headers().firstValue("Retry-After").orElse(null);
             this.buffer = new ByteArrayOutputStream(
                     declared >= 0 && declared <= maxBytes ? (int) declared : Math.min(maxBytes, 64 * 1024));
         }
@@ -224,7 +396,7 @@ public final class HttpTileFetcher implements TileFetcher {
             subscription = s;
             if (status < 200 || status > 299) {
                 s.cancel();
-                result.completeExceptionally(new TileFetchException(url, status));
+                result.completeExceptionally(new NotOk(status, location, retryAfter));
             } else if (declared > maxBytes) {
                 s.cancel();
                 result.completeExceptionally(new TooLarge(maxBytes, "Content-Length " + declared + " exceeds"));

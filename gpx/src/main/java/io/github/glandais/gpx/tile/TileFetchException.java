@@ -15,7 +15,16 @@ public final class TileFetchException extends IOException {
      * @param statusCode the HTTP status received
      */
     public TileFetchException(String url, int statusCode) {
-        super("HTTP status " + statusCode);
+        this(url, statusCode, null);
+    }
+
+    /**
+     * @param url the requested URL
+     * @param statusCode the HTTP status received
+     * @param detail what was tried (retries, a refused redirect), or {@code null}
+     */
+    public TileFetchException(String url, int statusCode, String detail) {
+        super("HTTP status " + statusCode + (detail == null ? "" : " (" + detail + ")"));
         this.url = url;
         this.statusCode = statusCode;
     }

@@ -4,6 +4,7 @@ import com.github.benmanes.caffeine.cache.Cache;
 import com.github.benmanes.caffeine.cache.Caffeine;
 import io.github.glandais.gpx.util.Checks;
 import java.io.IOException;
+import java.net.http.HttpTimeoutException;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -23,6 +24,8 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.Semaphore;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
@@ -227,23 +230,87 @@ public final class TileLoader<T> {
      * @return the tiles obtained and the failures, in the order asked
      */
     public Batch<T> getAll(Collection<TileKey> tiles, int parallelism, boolean stopAtFirstFailure) {
-        Checks.atLeast("parallelism", parallelism, 1);
-        List<TileKey> keys = new ArrayList<>(new LinkedHashSet<>(tiles));
+        return getAll(tiles, parallelism, stopAtFirstFailure, null);
+    }
+
+    /**
+     * {@link #getAll(Collection, int, boolean)} within a deadline: once it passes, the tiles not yet
+     * obtained are failures saying so ({@link FetchDeadline#describe()}) and the fetches still running
+     * are interrupted (their connections closed).
+     *
+     * @param tiles the tiles
+     * @param parallelism how many threads load tiles, {@code >= 1}
+     * @param stopAtFirstFailure whether to start no new tile once one failed
+     * @param deadline the deadline, or {@code null} for none (each tile still has its own timeout)
+     * @return the tiles obtained and the failures, in the order asked
+     */
+    public Batch<T> getAll(
+            Collection<TileKey> tiles, int parallelism, boolean stopAtFirstFailure, FetchDeadline deadline) {
         Map<TileKey, T> ok = new LinkedHashMap<>();
         Map<TileKey, TileException> failed = new LinkedHashMap<>();
+        List<TileKey> keys = load(tiles, parallelism, stopAtFirstFailure, deadline, ok, failed);
+        return ordered(keys, ok, failed);
+    }
+
+    /**
+     * Loads tiles into the memory cache (and the disk cache) without keeping them: the decoded tiles
+     * stay only in the bounded memory cache, so a caller warming the cache for a stretch of a path
+     * holds no tile itself. Stops at the first failure.
+     *
+     * @param tiles the tiles
+     * @param parallelism how many threads load tiles, {@code >= 1}
+     * @param deadline the deadline, or {@code null} for none
+     * @throws TileException the first failure (the deadline passing included)
+     */
+    public void prefetch(Collection<TileKey> tiles, int parallelism, FetchDeadline deadline) {
+        Map<TileKey, TileException> failed = new LinkedHashMap<>();
+        List<TileKey> keys = load(tiles, parallelism, true, deadline, null, failed);
+        for (TileKey k : keys) {
+            TileException e = failed.get(k);
+            if (e != null) {
+                throw new TileException(e);
+            }
+        }
+    }
+
+    /** Loads the tiles; puts them in {@code ok} unless it is {@code null}, failures in {@code failed}. */
+    private List<TileKey> load(
+            Collection<TileKey> tiles,
+            int parallelism,
+            boolean stopAtFirstFailure,
+            FetchDeadline deadline,
+            Map<TileKey, T> ok,
+            Map<TileKey, TileException> failed) {
+        Checks.atLeast("parallelism", parallelism, 1);
+        List<TileKey> keys = new ArrayList<>(new LinkedHashSet<>(tiles));
         List<TileKey> missing = new ArrayList<>();
         for (TileKey k : keys) {
             T data = memory.getIfPresent(k);
-            if (data != null) {
-                ok.put(k, data);
-            } else {
+            if (data == null) {
                 missing.add(k);
+            } else if (ok != null) {
+                ok.put(k, data);
             }
         }
-        if (missing.size() == 1 || (parallelism == 1 && !missing.isEmpty())) {
+        if (missing.isEmpty()) {
+            return keys;
+        }
+        if (deadline != null && deadline.passed()) {
+            for (TileKey k : missing) {
+                failed.put(k, failure(k, urls.url(k.z(), k.x(), k.y()), deadline.describe(), deadlineCause(deadline)));
+                if (stopAtFirstFailure) {
+                    break;
+                }
+            }
+            return keys;
+        }
+        if (deadline == null && (missing.size() == 1 || parallelism == 1)) {
             for (TileKey k : missing) {
                 try {
-                    ok.put(k, get(k));
+                    T data = get(k);
+                    if (ok != null) {
+                        ok.put(k, data);
+                    }
                 } catch (TileException e) {
                     failed.put(k, e);
                     if (stopAtFirstFailure) {
@@ -251,12 +318,10 @@ public final class TileLoader<T> {
                     }
                 }
             }
-            return ordered(keys, ok, failed);
-        }
-        if (missing.isEmpty()) {
-            return new Batch<>(ok, failed);
+            return keys;
         }
         AtomicBoolean stop = new AtomicBoolean();
+        boolean keep = ok != null;
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(parallelism, missing.size()), r -> {
             Thread t = new Thread(r, "gpx2web-tiles-" + THREADS.incrementAndGet());
             t.setDaemon(true);
@@ -265,15 +330,44 @@ public final class TileLoader<T> {
         try {
             Map<TileKey, Future<T>> futures = new LinkedHashMap<>();
             for (TileKey k : missing) {
-                futures.put(k, pool.submit(() -> stop.get() ? null : getOrStop(k, stop, stopAtFirstFailure)));
+                // without keep the task returns nothing: the futures must not hold the decoded tiles
+                futures.put(k, pool.submit(() -> {
+                    if (stop.get()) {
+                        return null;
+                    }
+                    T data = getOrStop(k, stop, stopAtFirstFailure);
+                    return keep ? data : null;
+                }));
             }
+            boolean late = false;
             for (Map.Entry<TileKey, Future<T>> e : futures.entrySet()) {
                 TileKey k = e.getKey();
+                if (late) {
+                    if (!stopAtFirstFailure) {
+                        failed.put(
+                                k,
+                                failure(
+                                        k,
+                                        urls.url(k.z(), k.x(), k.y()),
+                                        deadline.describe(),
+                                        deadlineCause(deadline)));
+                    }
+                    continue;
+                }
                 try {
-                    T data = e.getValue().get();
+                    T data = deadline == null
+                            ? e.getValue().get()
+                            : e.getValue().get(Math.max(0, deadline.remainingNanos()), TimeUnit.NANOSECONDS);
                     if (data != null) {
                         ok.put(k, data);
                     }
+                } catch (TimeoutException te) {
+                    stop.set(true);
+                    late = true;
+                    failed.put(
+                            k, failure(k, urls.url(k.z(), k.x(), k.y()), deadline.describe(), deadlineCause(deadline)));
+                    // the running fetches are interrupted: their connections are closed now
+                    pool.shutdownNow();
                 } catch (InterruptedException ie) {
                     Thread.currentThread().interrupt();
                     failed.put(
@@ -297,7 +391,11 @@ public final class TileLoader<T> {
         } finally {
             pool.shutdownNow();
         }
-        return ordered(keys, ok, failed);
+        return keys;
+    }
+
+    private static IOException deadlineCause(FetchDeadline deadline) {
+        return new HttpTimeoutException(deadline.describe());
     }
 
     private T getOrStop(TileKey k, AtomicBoolean stop, boolean stopAtFirstFailure) {

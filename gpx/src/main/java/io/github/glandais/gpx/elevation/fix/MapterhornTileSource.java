@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.elevation.fix;
 
+import io.github.glandais.gpx.tile.FetchDeadline;
 import io.github.glandais.gpx.tile.HttpTileFetcher;
 import io.github.glandais.gpx.tile.TileDiskCache;
 import io.github.glandais.gpx.tile.TileFetcher;
@@ -9,9 +10,9 @@ import io.github.glandais.gpx.util.Checks;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.Collection;
-import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
+import java.util.concurrent.Semaphore;
 
 /**
  * Mapterhorn Terrarium elevation tiles, with a disk cache and a bounded in-memory cache of decoded
@@ -41,6 +42,7 @@ public final class MapterhornTileSource {
     private final MapterhornConfig config;
     private final TileLoader<float[]> loader;
     private final Shared shared;
+    private final Semaphore stretchPermits;
 
     /**
      * A source fetching with the JDK HTTP client (or from files for a {@code file:} template): the
@@ -74,6 +76,7 @@ public final class MapterhornTileSource {
                 config.maxTileBytes(),
                 bytes -> TerrariumDecoder.decode(bytes, size));
         this.shared = new Shared(this);
+        this.stretchPermits = new Semaphore(config.memoryCacheTiles(), true);
     }
 
     private static HttpTileFetcher httpFetcher(MapterhornConfig config) {
@@ -166,17 +169,24 @@ public final class MapterhornTileSource {
     }
 
     /**
-     * Loads tiles concurrently ({@link MapterhornConfig#maxConcurrentFetches()} at a time), stopping
-     * at the first failure.
+     * Loads tiles concurrently ({@link MapterhornConfig#maxConcurrentFetches()} at a time) into the
+     * memory cache, stopping at the first failure; nothing is kept beside the cache.
      *
      * @param tiles the tiles, in the order they will be used
-     * @return the decoded tiles, kept by the caller while it uses them (the memory cache may evict them)
+     * @param deadline the caller's deadline, or {@code null}
      * @throws UncheckedIOException the first failure, naming the tile and its URL
      */
-    Map<TileKey, float[]> prefetch(Collection<TileKey> tiles) {
-        TileLoader.Batch<float[]> batch = loader.getAll(tiles, config.maxConcurrentFetches(), true);
-        batch.throwFirstFailure();
-        return batch.tiles();
+    void prefetch(Collection<TileKey> tiles, FetchDeadline deadline) {
+        loader.prefetch(tiles, config.maxConcurrentFetches(), deadline);
+    }
+
+    /**
+     * The share of the memory cache a caller may fill before it samples: every concurrent fix of this
+     * source takes permits for the tiles of its current stretch, so together they never prefetch more
+     * tiles than the cache holds (and never evict each other's tiles before they are sampled).
+     */
+    Semaphore stretchPermits() {
+        return stretchPermits;
     }
 
     /**

@@ -3,9 +3,9 @@ package io.github.glandais.gpx.elevation.fix;
 import io.github.glandais.gpx.tile.TileKey;
 import io.github.glandais.gpx.util.Checks;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
 
 /**
@@ -143,16 +143,14 @@ abstract class TerrainSampler {
         private final int[] ys = new int[SLOTS];
         private final float[][] tiles = new float[SLOTS][];
 
-        private Map<TileKey, float[]> preloaded = Map.of();
-
         Memo(MapterhornTileSource source) {
             super(source.getConfig().zoom(), source.getConfig().tileSize());
             this.source = source;
         }
 
-        /** Tiles already loaded (by {@link MapterhornTileSource#prefetch}), looked at before the source. */
-        void preload(Map<TileKey, float[]> tiles) {
-            this.preloaded = tiles;
+        /** Forgets the remembered tiles (so they are only in the shared, bounded cache). */
+        void forget() {
+            Arrays.fill(tiles, null);
         }
 
         @Override
@@ -162,10 +160,7 @@ abstract class TerrainSampler {
             if (t != null && xs[slot] == tx && ys[slot] == ty) {
                 return t;
             }
-            t = preloaded.get(new TileKey(zoom, tx, ty));
-            if (t == null) {
-                t = source.tileData(zoom, tx, ty);
-            }
+            t = source.tileData(zoom, tx, ty);
             tiles[slot] = t;
             xs[slot] = tx;
             ys[slot] = ty;
