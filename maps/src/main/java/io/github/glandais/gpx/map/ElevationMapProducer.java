@@ -12,6 +12,7 @@ import io.github.glandais.gpx.map.mercator.WebMercator;
 import io.github.glandais.gpx.map.terrain.ElevationColorRamp;
 import io.github.glandais.gpx.map.terrain.HornHillshade;
 import io.github.glandais.gpx.map.terrain.TerrainTileSource;
+import io.github.glandais.gpx.map.tile.TileServerConfig;
 import io.github.glandais.gpx.util.Checks;
 import java.awt.BasicStroke;
 import java.awt.Color;
@@ -20,6 +21,7 @@ import java.awt.font.TextLayout;
 import java.awt.geom.Line2D;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -58,6 +60,7 @@ public final class ElevationMapProducer {
     private final int maxTerrainZoom;
     private final String attribution;
     private final int parallelism;
+    private final Duration mapDeadline;
     private final HornHillshade light = HornHillshade.northWest();
 
     /**
@@ -70,6 +73,27 @@ public final class ElevationMapProducer {
      */
     public ElevationMapProducer(
             TerrainTileSource source, int tileSizePx, int maxTerrainZoom, String attribution, int parallelism) {
+        this(source, tileSizePx, maxTerrainZoom, attribution, parallelism, TileServerConfig.DEFAULT_MAP_DEADLINE);
+    }
+
+    /**
+     * @param source the terrain tiles, e.g. {@code mapterhornTileSource::getTile}
+     * @param tileSizePx their size, a power of two in [64, 4096] (Mapterhorn: 512)
+     * @param maxTerrainZoom the largest zoom the source has (Mapterhorn in the elevation fixer: 12)
+     * @param attribution the credit drawn on the map; empty for none
+     * @param parallelism how many tiles are loaded at once, in [1, 16]
+     * @param mapDeadline the longest time loading the terrain tiles of one map may take, positive
+     *     (default 60 s); the tiles not loaded by then are missing tiles of the map
+     */
+    public ElevationMapProducer(
+            TerrainTileSource source,
+            int tileSizePx,
+            int maxTerrainZoom,
+            String attribution,
+            int parallelism,
+            Duration mapDeadline) {
+        this.mapDeadline = Objects.requireNonNull(mapDeadline, "mapDeadline");
+        Checks.positive("mapDeadline", mapDeadline);
         this.source = Objects.requireNonNull(source, "source");
         Checks.check(
                 tileSizePx >= 64 && tileSizePx <= 4096 && Integer.bitCount(tileSizePx) == 1,
@@ -119,11 +143,15 @@ public final class ElevationMapProducer {
      * @param gpx the document to draw (may be empty: then only the terrain and its legend)
      * @param frame the window
      * @return the map and the terrain tiles that failed
+     * @throws io.github.glandais.gpx.data.LimitExceededException when the frame has more than {@link
+     *     PixelBudget#ELEVATION_MAP_MAX_PIXELS} pixels or needs more than {@link
+     *     PixelBudget#ELEVATION_MAP_MAX_TERRAIN_PIXELS} terrain pixels (nothing fetched)
      */
     public MapImage render(GPX gpx, MapFrame frame) {
         int w = frame.widthPx();
         int h = frame.heightPx();
-        TerrainGrid grid = TerrainGrid.load(source, tileSizePx, maxTerrainZoom, frame, parallelism);
+        PixelBudget.check("elevation map", w, h, PixelBudget.ELEVATION_MAP_MAX_PIXELS, "ELEVATION_MAP_MAX_PIXELS");
+        TerrainGrid grid = TerrainGrid.load(source, tileSizePx, maxTerrainZoom, frame, parallelism, mapDeadline);
         double[] ele = grid.sampleWithBorder(w, h);
         double[] cell = new double[h];
         for (int r = 0; r < h; r++) {

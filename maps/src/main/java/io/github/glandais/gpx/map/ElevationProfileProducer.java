@@ -77,10 +77,13 @@ public final class ElevationProfileProducer {
     /**
      * @param widthPx chart width, pixels, in [300, 16384]
      * @param heightPx chart height, pixels, in [150, 16384]
+     * @throws io.github.glandais.gpx.data.LimitExceededException when {@code widthPx × heightPx} is more
+     *     than {@link PixelBudget#PROFILE_MAX_PIXELS}
      */
     public ElevationProfileProducer(int widthPx, int heightPx) {
         Checks.inRange("profile width (px)", widthPx, 300, 16_384);
         Checks.inRange("profile height (px)", heightPx, 150, 16_384);
+        PixelBudget.check("profile", widthPx, heightPx, PixelBudget.PROFILE_MAX_PIXELS, "PROFILE_MAX_PIXELS");
         this.widthPx = widthPx;
         this.heightPx = heightPx;
     }

@@ -6,9 +6,17 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Path;
+import java.util.Iterator;
+import javax.imageio.IIOException;
 import javax.imageio.ImageIO;
+import javax.imageio.ImageWriter;
+import javax.imageio.stream.MemoryCacheImageOutputStream;
 
-/** PNG output of the producers' images (ImageIO's PNG writer). */
+/**
+ * PNG output of the producers' images: ImageIO's PNG writer on an in-memory cache of the target stream
+ * (never ImageIO's disk cache, whose global switch {@code ImageIO.setUseCache} is left alone), so a
+ * failing disk gives one {@link IOException} with the system's message ("No space left on device").
+ */
 public final class Png {
 
     private Png() {}
@@ -31,9 +39,30 @@ public final class Png {
      * @throws IOException when writing fails
      */
     public static void write(BufferedImage image, OutputStream out) throws IOException {
-        if (!ImageIO.write(image, "png", out)) {
+        Iterator<ImageWriter> writers = ImageIO.getImageWritersByFormatName("png");
+        if (!writers.hasNext()) {
             throw new IOException("no PNG writer available in ImageIO");
         }
+        ImageWriter writer = writers.next();
+        // an in-memory cache on the target stream: ImageIO's default file cache (a temporary file and
+        // its "StreamCloser" shutdown hook) is never used, and a write error reaches the caller as is
+        try (MemoryCacheImageOutputStream stream = new MemoryCacheImageOutputStream(out)) {
+            writer.setOutput(stream);
+            writer.write(image);
+            stream.flush();
+        } catch (IIOException e) {
+            Throwable cause = e.getCause();
+            while (cause instanceof IIOException && cause.getCause() != null) {
+                cause = cause.getCause();
+            }
+            if (cause instanceof IOException && cause != e) {
+                throw (IOException) cause;
+            }
+            throw e;
+        } finally {
+            writer.dispose();
+        }
+        out.flush();
     }
 
     /**

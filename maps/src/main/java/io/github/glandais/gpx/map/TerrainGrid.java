@@ -1,8 +1,11 @@
 package io.github.glandais.gpx.map;
 
+import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.map.mercator.MapFrame;
 import io.github.glandais.gpx.map.mercator.WebMercator;
 import io.github.glandais.gpx.map.terrain.TerrainTileSource;
+import io.github.glandais.gpx.tile.FetchDeadline;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
@@ -12,6 +15,8 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 
 /**
  * The terrain tiles under a map frame, loaded in parallel, sampled bilinearly over pixel centres in
@@ -58,9 +63,17 @@ final class TerrainGrid {
      * @param maxTerrainZoom the largest zoom the source has
      * @param frame the map
      * @param parallelism how many tiles to load at once
+     * @param mapDeadline the longest time loading the tiles may take; those not loaded by then fail
+     * @throws LimitExceededException when the tiles hold more than {@link
+     *     PixelBudget#ELEVATION_MAP_MAX_TERRAIN_PIXELS} pixels
      */
     static TerrainGrid load(
-            TerrainTileSource source, int tileSizePx, int maxTerrainZoom, MapFrame frame, int parallelism) {
+            TerrainTileSource source,
+            int tileSizePx,
+            int maxTerrainZoom,
+            MapFrame frame,
+            int parallelism,
+            Duration mapDeadline) {
         int shift = Integer.numberOfTrailingZeros(tileSizePx) - 8; // log2(tileSize / 256)
         int zt = Math.max(0, Math.min(maxTerrainZoom, frame.zoom() - shift));
         double scale = tileSizePx * Math.pow(2, zt) / (WebMercator.TILE_SIZE_PX * Math.pow(2, frame.zoom()));
@@ -77,6 +90,19 @@ final class TerrainGrid {
                 wanted.putIfAbsent(key(x, (int) ty), new int[] {x, (int) ty});
             }
         }
+        long terrainPixels = (long) wanted.size() * tileSizePx * tileSizePx;
+        if (terrainPixels > PixelBudget.ELEVATION_MAP_MAX_TERRAIN_PIXELS) {
+            throw new LimitExceededException(
+                    "elevation map at zoom " + frame.zoom() + ": " + wanted.size() + " terrain tiles of " + tileSizePx
+                            + " px at zoom " + zt + ", " + LimitExceededException.amountOf(terrainPixels)
+                            + " terrain pixels, more than the limit of "
+                            + LimitExceededException.amountOf(PixelBudget.ELEVATION_MAP_MAX_TERRAIN_PIXELS)
+                            + " (PixelBudget.ELEVATION_MAP_MAX_TERRAIN_PIXELS; lower --width/--height or --zoom)",
+                    "pixels",
+                    terrainPixels,
+                    PixelBudget.ELEVATION_MAP_MAX_TERRAIN_PIXELS);
+        }
+        FetchDeadline deadline = FetchDeadline.start("the elevation map", mapDeadline);
         Map<Long, float[]> tiles = new HashMap<>();
         List<FailedTile> failed = new ArrayList<>();
         if (!wanted.isEmpty() && gy0 <= gy1) {
@@ -93,10 +119,15 @@ final class TerrainGrid {
                     futures.put(e.getKey(), pool.submit(() -> source.getTile(zt, x, y)));
                 }
                 int expected = tileSizePx * tileSizePx;
+                boolean late = false;
                 for (Map.Entry<Long, Future<float[]>> e : futures.entrySet()) {
                     int[] xy = wanted.get(e.getKey());
+                    if (late) {
+                        failed.add(new FailedTile(zt, xy[0], xy[1], deadline.describe()));
+                        continue;
+                    }
                     try {
-                        float[] tile = e.getValue().get();
+                        float[] tile = e.getValue().get(Math.max(0, deadline.remainingNanos()), TimeUnit.NANOSECONDS);
                         if (tile == null || tile.length != expected) {
                             failed.add(new FailedTile(
                                     zt,
@@ -109,6 +140,11 @@ final class TerrainGrid {
                         } else {
                             tiles.put(e.getKey(), tile);
                         }
+                    } catch (TimeoutException te) {
+                        late = true;
+                        failed.add(new FailedTile(zt, xy[0], xy[1], deadline.describe()));
+                        // interrupts the loads still running
+                        pool.shutdownNow();
                     } catch (InterruptedException ie) {
                         Thread.currentThread().interrupt();
                         failed.add(new FailedTile(zt, xy[0], xy[1], "interrupted"));

@@ -8,6 +8,7 @@ import io.github.glandais.gpx.map.mercator.GeoBounds;
 import io.github.glandais.gpx.map.mercator.MapFrame;
 import io.github.glandais.gpx.map.mercator.WebMercator;
 import io.github.glandais.gpx.map.tile.TileServerConfig;
+import io.github.glandais.gpx.tile.FetchDeadline;
 import io.github.glandais.gpx.tile.HttpTileFetcher;
 import io.github.glandais.gpx.tile.TileDiskCache;
 import io.github.glandais.gpx.tile.TileException;
@@ -150,9 +151,13 @@ public final class TileMapProducer {
      * @param gpx the document to draw (may be empty: then only the tiles are drawn)
      * @param frame the window to draw
      * @param style how to draw the track
-     * @return the map and the tiles that failed
+     * @return the map and the tiles that failed (those not obtained within {@link
+     *     TileServerConfig#mapDeadline()} among them)
+     * @throws io.github.glandais.gpx.data.LimitExceededException when the frame has more than {@link
+     *     PixelBudget#MAP_MAX_PIXELS} pixels (nothing fetched)
      */
     public MapImage render(GPX gpx, MapFrame frame, TrackStyle style) {
+        PixelBudget.check("map", frame.widthPx(), frame.heightPx(), PixelBudget.MAP_MAX_PIXELS, "MAP_MAX_PIXELS");
         BufferedImage image = new BufferedImage(frame.widthPx(), frame.heightPx(), BufferedImage.TYPE_INT_RGB);
         Graphics2D g = Painter.graphics(image);
         try {
@@ -175,22 +180,23 @@ public final class TileMapProducer {
         long tx1 = Math.floorDiv(frame.leftPx() + frame.widthPx() - 1, size);
         long ty0 = Math.max(0, Math.floorDiv(frame.topPx(), size));
         long ty1 = Math.min(count - 1L, Math.floorDiv(frame.topPx() + frame.heightPx() - 1, size));
-        // unique tiles (a map wider than the world shows some twice)
-        Map<Long, int[]> unique = new LinkedHashMap<>();
+        // one row of tiles at a time: the map holds at most a row of decoded tiles beside the cache;
+        // a tile shown twice (a map wider than the world) is fetched once per row
+        FetchDeadline deadline = FetchDeadline.start("the map", config.mapDeadline());
+        List<FailedTile> failed = new ArrayList<>();
+        java.util.Set<Long> reported = new java.util.HashSet<>();
         for (long ty = ty0; ty <= ty1; ty++) {
+            Map<Long, int[]> unique = new LinkedHashMap<>();
             for (long tx = tx0; tx <= tx1; tx++) {
                 int x = WebMercator.wrapTileX(tx, zoom);
                 unique.putIfAbsent(((long) x << 32) | ty, new int[] {x, (int) ty});
             }
-        }
-        Map<Long, Result> results = fetchAll(zoom, unique);
-        List<FailedTile> failed = new ArrayList<>();
-        for (Result r : results.values()) {
-            if (r.failure != null) {
-                failed.add(r.failure);
+            Map<Long, Result> results = fetchAll(zoom, unique, deadline);
+            for (Map.Entry<Long, Result> e : results.entrySet()) {
+                if (e.getValue().failure != null && reported.add(e.getKey())) {
+                    failed.add(e.getValue().failure);
+                }
             }
-        }
-        for (long ty = ty0; ty <= ty1; ty++) {
             for (long tx = tx0; tx <= tx1; tx++) {
                 int x = WebMercator.wrapTileX(tx, zoom);
                 Result r = results.get(((long) x << 32) | ty);
@@ -204,7 +210,7 @@ public final class TileMapProducer {
         return failed;
     }
 
-    private Map<Long, Result> fetchAll(int zoom, Map<Long, int[]> tiles) {
+    private Map<Long, Result> fetchAll(int zoom, Map<Long, int[]> tiles, FetchDeadline deadline) {
         Map<Long, Result> results = new LinkedHashMap<>();
         if (tiles.isEmpty()) {
             return results;
@@ -213,7 +219,7 @@ public final class TileMapProducer {
         for (int[] xy : tiles.values()) {
             keys.add(new TileKey(zoom, xy[0], xy[1]));
         }
-        TileLoader.Batch<BufferedImage> batch = loader.getAll(keys, config.parallelism(), false);
+        TileLoader.Batch<BufferedImage> batch = loader.getAll(keys, config.parallelism(), false, deadline);
         for (Map.Entry<Long, int[]> e : tiles.entrySet()) {
             TileKey k = new TileKey(zoom, e.getValue()[0], e.getValue()[1]);
             BufferedImage img = batch.tiles().get(k);

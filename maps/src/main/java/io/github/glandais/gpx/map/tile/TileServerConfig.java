@@ -32,6 +32,9 @@ import java.util.Objects;
  * @param maxTileBytes the largest accepted tile body or cached file, bytes (default {@value
  *     io.github.glandais.gpx.tile.HttpTileFetcher#DEFAULT_MAX_TILE_BYTES}, 4 MiB); a tile image must
  *     also declare at most {@value io.github.glandais.gpx.tile.TileImages#MAX_SIDE_PX} px a side
+ * @param mapDeadline the longest time getting all the tiles of one map may take, positive (default
+ *     60 s): each tile has its own timeout, this bounds the map, so a server that drips bytes cannot
+ *     hold it for minutes; the tiles not obtained by then are missing tiles of the map
  */
 public record TileServerConfig(
         String urlTemplate,
@@ -45,7 +48,11 @@ public record TileServerConfig(
         int parallelism,
         Path cacheDir,
         boolean offline,
-        int maxTileBytes) {
+        int maxTileBytes,
+        Duration mapDeadline) {
+
+    /** Default {@link #mapDeadline()}: 60 s for all the tiles of one map. */
+    public static final Duration DEFAULT_MAP_DEADLINE = Duration.ofSeconds(60);
 
     /** The OpenStreetMap standard tile layer. */
     public static final String OSM_URL_TEMPLATE = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
@@ -84,6 +91,38 @@ public record TileServerConfig(
             throw new IllegalArgumentException("offline mode needs a cache directory");
         }
         HttpTileFetcher.checkMaxBytes(maxTileBytes);
+        Objects.requireNonNull(mapDeadline, "mapDeadline");
+        Checks.positive("mapDeadline", mapDeadline);
+    }
+
+    /** The settings of earlier versions (before the map deadline): 60 s per map. */
+    public TileServerConfig(
+            String urlTemplate,
+            List<String> subdomains,
+            String userAgent,
+            String attribution,
+            int minZoom,
+            int maxZoom,
+            Duration connectTimeout,
+            Duration requestTimeout,
+            int parallelism,
+            Path cacheDir,
+            boolean offline,
+            int maxTileBytes) {
+        this(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                offline,
+                maxTileBytes,
+                DEFAULT_MAP_DEADLINE);
     }
 
     /**
@@ -135,7 +174,8 @@ public record TileServerConfig(
                 2,
                 null,
                 false,
-                HttpTileFetcher.DEFAULT_MAX_TILE_BYTES);
+                HttpTileFetcher.DEFAULT_MAX_TILE_BYTES,
+                DEFAULT_MAP_DEADLINE);
     }
 
     /**
@@ -175,7 +215,8 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy with that User-Agent */
@@ -192,7 +233,8 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy with that attribution text ({@code ""} for none) */
@@ -209,7 +251,8 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy with that zoom range */
@@ -226,7 +269,8 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy with those timeouts */
@@ -243,7 +287,8 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy fetching that many tiles at once */
@@ -260,7 +305,8 @@ public record TileServerConfig(
                 threads,
                 cacheDir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy with that disk cache root ({@code null} for none) */
@@ -277,7 +323,8 @@ public record TileServerConfig(
                 parallelism,
                 dir,
                 offline,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy in or out of offline mode */
@@ -294,7 +341,8 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 off,
-                maxTileBytes);
+                maxTileBytes,
+                mapDeadline);
     }
 
     /** @return a copy refusing tile bodies and cached files larger than that many bytes */
@@ -311,6 +359,25 @@ public record TileServerConfig(
                 parallelism,
                 cacheDir,
                 offline,
-                bytes);
+                bytes,
+                mapDeadline);
+    }
+
+    /** @return a copy with another deadline for the tiles of one map, positive */
+    public TileServerConfig withMapDeadline(Duration deadline) {
+        return new TileServerConfig(
+                urlTemplate,
+                subdomains,
+                userAgent,
+                attribution,
+                minZoom,
+                maxZoom,
+                connectTimeout,
+                requestTimeout,
+                parallelism,
+                cacheDir,
+                offline,
+                maxTileBytes,
+                deadline);
     }
 }
