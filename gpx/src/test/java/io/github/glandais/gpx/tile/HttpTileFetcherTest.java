@@ -9,13 +9,18 @@ import com.sun.net.httpserver.HttpServer;
 import io.github.glandais.gpx.testsupport.LocalTileServer;
 import io.github.glandais.gpx.testsupport.LocalTileServer.Fault;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.http.HttpTimeoutException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.time.ZoneOffset;
+import java.time.ZonedDateTime;
+import java.time.format.DateTimeFormatter;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -56,9 +61,9 @@ class HttpTileFetcherTest {
                 "HTTP status 304",
                 assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a")))
                         .getMessage());
-        server.setFault("/a", Fault.status(503));
+        server.setFault("/a", Fault.status(500));
         assertEquals(
-                "HTTP status 503",
+                "HTTP status 500",
                 assertThrows(IOException.class, () -> fetcher.fetch(server.url("/a")))
                         .getMessage());
     }
@@ -72,6 +77,104 @@ class HttpTileFetcherTest {
             ex.close();
         });
         assertArrayEquals(new byte[] {9}, fetcher.fetch(server.url("/a")));
+    }
+
+    /** Answers with {@code status} and these headers the first {@code times} requests, then normally. */
+    private static Fault first(int times, int status, String header, String value) {
+        AtomicInteger n = new AtomicInteger();
+        return (ex, body) -> {
+            if (n.getAndIncrement() < times) {
+                if (header != null) {
+                    ex.getResponseHeaders().set(header, value);
+                }
+                ex.sendResponseHeaders(status, -1);
+                ex.close();
+            } else {
+                ex.sendResponseHeaders(200, body.length);
+                try (OutputStream out = ex.getResponseBody()) {
+                    out.write(body);
+                }
+            }
+        };
+    }
+
+    @Test
+    void a429WithRetryAfterSecondsIsRetriedAfterThatTime() throws IOException {
+        server.put("/a", new byte[] {7});
+        server.setFault("/a", first(1, 429, "Retry-After", "1"));
+        long t0 = System.nanoTime();
+        assertArrayEquals(new byte[] {7}, fetcher.fetch(server.url("/a")));
+        long ms = (System.nanoTime() - t0) / 1_000_000;
+        assertTrue(ms >= 950, "waited " + ms + " ms");
+        assertEquals(2, server.requestCount("/a"));
+    }
+
+    @Test
+    void a503WithRetryAfterAnHttpDateIsRetried() throws IOException {
+        server.put("/a", new byte[] {8});
+        String date = DateTimeFormatter.RFC_1123_DATE_TIME.format(
+                ZonedDateTime.now(ZoneOffset.UTC).plusSeconds(1));
+        server.setFault("/a", first(1, 503, "Retry-After", date));
+        assertArrayEquals(new byte[] {8}, fetcher.fetch(server.url("/a")));
+        assertEquals(2, server.requestCount("/a"));
+    }
+
+    @Test
+    void aRetryAfterBeyondTheBoundFailsAtOnceSayingSo() {
+        server.put("/a", new byte[] {8});
+        server.setFault("/a", first(10, 429, "Retry-After", "3600"));
+        long t0 = System.nanoTime();
+        IOException e = assertThrows(TileFetchException.class, () -> fetcher.fetch(server.url("/a")));
+        assertEquals(
+                "HTTP status 429 (the server asks to wait 3600 s, beyond the 30 s of retry waits allowed per tile)",
+                e.getMessage());
+        assertTrue(System.nanoTime() - t0 < 3_000_000_000L);
+        assertEquals(1, server.requestCount("/a"));
+    }
+
+    @Test
+    void retriesAreBoundedInCount() {
+        HttpTileFetcher once = new HttpTileFetcher(
+                "ua-test/2", Duration.ofMillis(500), Duration.ofMillis(1200), 1024, 1, Duration.ofSeconds(30));
+        server.put("/a", new byte[] {8});
+        // no Retry-After: 1 s before the first retry
+        server.setFault("/a", first(10, 503, null, null));
+        IOException e = assertThrows(TileFetchException.class, () -> once.fetch(server.url("/a")));
+        assertEquals("HTTP status 503 (given up after 1 retries)", e.getMessage());
+        assertEquals(2, server.requestCount("/a"));
+    }
+
+    @Test
+    void retryAfterParsing() {
+        assertEquals(2000, HttpTileFetcher.retryAfterMs("2", 0));
+        assertEquals(1000, HttpTileFetcher.retryAfterMs(null, 0));
+        assertEquals(4000, HttpTileFetcher.retryAfterMs("soon", 2));
+        assertEquals(0, HttpTileFetcher.retryAfterMs("Wed, 21 Oct 2015 07:28:00 GMT", 0));
+    }
+
+    @Test
+    void aRedirectToAnotherHostIsNotFollowed() {
+        server.put("/b", new byte[] {9});
+        server.setFault("/a", (ex, body) -> {
+            ex.getResponseHeaders().set("Location", "http://localhost:" + server.port() + "/b");
+            ex.sendResponseHeaders(302, -1);
+            ex.close();
+        });
+        IOException e = assertThrows(TileFetchException.class, () -> fetcher.fetch(server.url("/a")));
+        assertEquals("HTTP status 302 (redirect to another host refused: localhost)", e.getMessage());
+        assertEquals(0, server.requestCount("/b"));
+    }
+
+    @Test
+    void aRedirectLoopStops() {
+        server.setFault("/a", (ex, body) -> {
+            ex.getResponseHeaders().set("Location", "/a");
+            ex.sendResponseHeaders(301, -1);
+            ex.close();
+        });
+        IOException e = assertThrows(TileFetchException.class, () -> fetcher.fetch(server.url("/a")));
+        assertEquals("HTTP status 301 (more than 5 redirects)", e.getMessage());
+        assertEquals(6, server.requestCount("/a"));
     }
 
     @Test

@@ -398,7 +398,8 @@ class MapterhornTileSourceTest {
 
         @Test
         void aFailureIsNotCachedTheNextRequestTriesAgain() {
-            server.setFault(path(Surface.PLANE, X0, Y0), Fault.status(503));
+            // 500, not 503: a 503 is retried (HttpTileFetcherTest)
+            server.setFault(path(Surface.PLANE, X0, Y0), Fault.status(500));
             MapterhornTileSource src = source(Surface.PLANE);
             fails(src, X0, Y0);
             server.setFault(path(Surface.PLANE, X0, Y0), null);
