@@ -152,6 +152,31 @@ public final class LocalTileServer implements AutoCloseable {
             };
         }
 
+        /**
+         * @return sends the headers announcing the whole body, then one byte every {@code perByte}
+         *     (a server that drips: each read makes progress, the body takes minutes); stops when the
+         *     client goes away or the server closes; a path without a body gets 4 KiB of zeros
+         */
+        static Fault drip(Duration perByte) {
+            return (ex, served) -> {
+                byte[] body = served == null ? new byte[4096] : served;
+                ex.sendResponseHeaders(200, body.length);
+                OutputStream out = ex.getResponseBody();
+                try {
+                    for (int i = 0; i < body.length; i++) {
+                        out.write(body[i]);
+                        out.flush();
+                        Thread.sleep(perByte.toMillis());
+                    }
+                    out.close();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                } catch (IOException clientGone) {
+                    // the client gave up
+                }
+            };
+        }
+
         /** @return answers 200 with this body instead */
         static Fault body(byte[] replacement) {
             return (ex, body) -> serve(ex, replacement);
