@@ -64,6 +64,9 @@ final class ClimbsCommand implements Callable<Integer> {
     @Mixin
     private MapterhornOptions tiles;
 
+    @Mixin
+    private TileBudgetOptions tileBudget;
+
     private GPXElevationFixer fixer;
 
     @Override
@@ -72,7 +75,7 @@ final class ClimbsCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         if (fixElevation) {
             try {
-                fixer = new GPXElevationFixer(tiles.config(), tiles.apply(ElevationFixOptions.defaults()));
+                fixer = new GPXElevationFixer(tiles.config(), tileBudget.apply(ElevationFixOptions.defaults()));
             } catch (IllegalArgumentException e) {
                 err.println("gpx2web climbs: " + e.getMessage());
                 return 2;

@@ -49,8 +49,15 @@ final class ElevationMapCommand implements Callable<Integer> {
         Framing framing;
         try {
             files.check();
-            framing = frame.framing();
-            producer = new ElevationMapProducer(new MapterhornTileSource(tiles.config()));
+            framing = frame.framing(MapFramingOptions.DEFAULT_ELEVATION_MAX_SIZE_AT_ZOOM_PX);
+            MapterhornTileSource source = new MapterhornTileSource(tiles.config());
+            producer = new ElevationMapProducer(
+                    source::getTile,
+                    source.getConfig().tileSize(),
+                    source.getConfig().zoom(),
+                    ElevationMapProducer.MAPTERHORN_ATTRIBUTION,
+                    4,
+                    frame.mapDeadline());
         } catch (IllegalArgumentException | java.io.UncheckedIOException e) {
             err.println(cmd + Cli.message(e));
             return 2;

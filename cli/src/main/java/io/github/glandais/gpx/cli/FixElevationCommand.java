@@ -51,6 +51,9 @@ final class FixElevationCommand implements Callable<Integer> {
     @Mixin
     private MapterhornOptions tiles;
 
+    @Mixin
+    private TileBudgetOptions tileBudget;
+
     @Option(names = "--no-smooth", description = "keep the raw terrain elevations (no 150 m smoothing)")
     private boolean noSmooth;
 
@@ -78,7 +81,7 @@ final class FixElevationCommand implements Callable<Integer> {
         ElevationFixOptions options;
         try {
             config = tiles.config();
-            options = tiles.apply(
+            options = tileBudget.apply(
                     ElevationFixOptions.defaults().withSmooth(!noSmooth).withDensifyMaxStepM(densifyM));
         } catch (IllegalArgumentException e) {
             err.println(cmd + e.getMessage());

@@ -108,7 +108,7 @@ final class MapCommand implements Callable<Integer> {
             if (attribution != null) {
                 config = config.withAttribution(attribution);
             }
-            producer = new TileMapProducer(config.withOffline(offline));
+            producer = new TileMapProducer(config.withOffline(offline).withMapDeadline(frame.mapDeadline()));
             style = TrackStyle.defaults();
             if (color != null) {
                 style = style.withColor(parseColor(color));

@@ -1,11 +1,13 @@
 package io.github.glandais.gpx.cli;
 
 import io.github.glandais.gpx.map.mercator.Framing;
+import io.github.glandais.gpx.map.tile.TileServerConfig;
+import java.time.Duration;
 import picocli.CommandLine.Option;
 
 /**
  * The options framing a map ({@code --width W --height H | --max-size PX}, {@code --zoom Z},
- * {@code --margin PX}), shared by {@code map} and {@code elevation-map} ({@code @Mixin}).
+ * {@code --margin PX}) and the deadline of its tiles ({@code --tiles-deadline}), shared by {@code map} and {@code elevation-map} ({@code @Mixin}).
  */
 final class MapFramingOptions {
 
@@ -14,6 +16,16 @@ final class MapFramingOptions {
 
     /** Default maximum size of a map at a fixed zoom, pixels. */
     static final int DEFAULT_MAX_SIZE_AT_ZOOM_PX = 4096;
+
+    /** Default maximum size of an elevation map at a fixed zoom, pixels (its pixel budget's side). */
+    static final int DEFAULT_ELEVATION_MAX_SIZE_AT_ZOOM_PX = 2048;
+
+    @Option(
+            names = "--tiles-deadline",
+            paramLabel = "SECONDS",
+            description = "longest time getting one map's tiles may take, seconds; the tiles not obtained by then"
+                    + " are missing (default: 60)")
+    Long tilesDeadlineS;
 
     @Option(names = "--width", paramLabel = "W", description = "exact image width, pixels (with --height)")
     Integer widthPx;
@@ -25,7 +37,8 @@ final class MapFramingOptions {
             names = "--max-size",
             paramLabel = "PX",
             description = "largest width and height, pixels; the image is as large as the track needs (default: "
-                    + DEFAULT_MAX_SIZE_PX + ", or " + DEFAULT_MAX_SIZE_AT_ZOOM_PX + " with --zoom)")
+                    + DEFAULT_MAX_SIZE_PX + ", or " + DEFAULT_MAX_SIZE_AT_ZOOM_PX + " with --zoom; "
+                    + DEFAULT_ELEVATION_MAX_SIZE_AT_ZOOM_PX + " for elevation-map)")
     Integer maxSizePx;
 
     @Option(
@@ -46,6 +59,29 @@ final class MapFramingOptions {
      * @throws IllegalArgumentException when they are inconsistent or out of range
      */
     Framing framing() {
+        return framing(DEFAULT_MAX_SIZE_AT_ZOOM_PX);
+    }
+
+    /**
+     * @return the deadline for the tiles of one map ({@code --tiles-deadline}, default 60 s)
+     * @throws IllegalArgumentException when it is below 1 s
+     */
+    Duration mapDeadline() {
+        if (tilesDeadlineS == null) {
+            return TileServerConfig.DEFAULT_MAP_DEADLINE;
+        }
+        if (tilesDeadlineS < 1) {
+            throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
+        }
+        return Duration.ofSeconds(tilesDeadlineS);
+    }
+
+    /**
+     * @param defaultMaxAtZoomPx the largest side with {@code --zoom} and no {@code --max-size}
+     * @return the framing these options describe
+     * @throws IllegalArgumentException when they are inconsistent or out of range
+     */
+    Framing framing(int defaultMaxAtZoomPx) {
         if ((widthPx == null) != (heightPx == null)) {
             throw new IllegalArgumentException("--width and --height go together");
         }
@@ -58,7 +94,7 @@ final class MapFramingOptions {
             if (exact) {
                 return new Framing.AtZoomInto(zoom, widthPx, heightPx);
             }
-            int max = maxSizePx == null ? DEFAULT_MAX_SIZE_AT_ZOOM_PX : maxSizePx;
+            int max = maxSizePx == null ? defaultMaxAtZoomPx : maxSizePx;
             return new Framing.AtZoom(zoom, max, max, margin);
         }
         if (exact) {

@@ -1,14 +1,12 @@
 package io.github.glandais.gpx.cli;
 
-import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import java.nio.file.Path;
-import java.time.Duration;
 import picocli.CommandLine.Option;
 
 /**
  * The options choosing where Mapterhorn elevation tiles come from ({@code --tiles}, {@code --cache},
- * {@code --offline}) and the tile budget of a file ({@code --max-tiles}, {@code --tiles-deadline}), shared by the commands that fix elevations ({@code @Mixin}).
+ * {@code --offline}), shared by the commands that fix elevations ({@code @Mixin}).
  */
 final class MapterhornOptions {
 
@@ -28,39 +26,6 @@ final class MapterhornOptions {
 
     @Option(names = "--offline", description = "never download: use the tiles already in the cache folder")
     boolean offline;
-
-    @Option(
-            names = "--max-tiles",
-            paramLabel = "N",
-            description = "most distinct elevation tiles one file may need (default: "
-                    + ElevationFixOptions.DEFAULT_MAX_TILES_PER_DOCUMENT + ", a 2 000 km ride at zoom 12)")
-    Integer maxTiles;
-
-    @Option(
-            names = "--tiles-deadline",
-            paramLabel = "SECONDS",
-            description = "longest time getting one file's elevation tiles may take (default: "
-                    + "300 s)")
-    Long tilesDeadlineS;
-
-    /**
-     * @param options the command's fix options
-     * @return them with the tile cap and deadline of these options
-     * @throws IllegalArgumentException when a value is out of range
-     */
-    ElevationFixOptions apply(ElevationFixOptions options) {
-        ElevationFixOptions o = options;
-        if (maxTiles != null) {
-            o = o.withMaxTilesPerDocument(maxTiles);
-        }
-        if (tilesDeadlineS != null) {
-            if (tilesDeadlineS < 1) {
-                throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
-            }
-            o = o.withDocumentDeadline(Duration.ofSeconds(tilesDeadlineS));
-        }
-        return o;
-    }
 
     /**
      * @return the configuration these options describe

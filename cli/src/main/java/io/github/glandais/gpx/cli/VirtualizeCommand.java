@@ -128,6 +128,9 @@ final class VirtualizeCommand implements Callable<Integer> {
     private MapterhornOptions mapterhorn;
 
     @Mixin
+    private TileBudgetOptions tileBudget;
+
+    @Mixin
     private StravaPowerOption gpxPower;
 
     /** What the FIT output of a ride is. */
@@ -223,7 +226,7 @@ final class VirtualizeCommand implements Callable<Integer> {
             return ElevationStep.smoothFileElevations();
         }
         MapterhornConfig config = mapterhorn.config();
-        return new GPXElevationFixer(config, mapterhorn.apply(ElevationFixOptions.defaults()))::fixElevation;
+        return new GPXElevationFixer(config, tileBudget.apply(ElevationFixOptions.defaults()))::fixElevation;
     }
 
     private HeartRateModel heartRateModel() throws IOException {

@@ -48,7 +48,8 @@ public final class PixelBudget {
             throw new LimitExceededException(
                     what + " of " + widthPx + " × " + heightPx + " px: " + LimitExceededException.amountOf(pixels)
                             + " pixels, more than the limit of " + LimitExceededException.amountOf(maxPixels)
-                            + " (PixelBudget." + constant + "; lower --width/--height or --max-size)",
+                            + " (PixelBudget." + constant + "; lower --width/--height"
+                            + ("profile".equals(what) ? ")" : " or --max-size)"),
                     "pixels",
                     pixels,
                     maxPixels);

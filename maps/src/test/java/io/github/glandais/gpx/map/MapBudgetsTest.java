@@ -102,7 +102,10 @@ class MapBudgetsTest {
     void aProfilePastThePixelBudgetIsRefused() {
         LimitExceededException e =
                 assertThrows(LimitExceededException.class, () -> new ElevationProfileProducer(16_384, 16_384));
-        assertTrue(e.getMessage().startsWith("profile of 16384 × 16384 px: 268 435 456 pixels"), e.getMessage());
+        assertEquals(
+                "profile of 16384 × 16384 px: 268 435 456 pixels, more than the limit of 16 777 216"
+                        + " (PixelBudget.PROFILE_MAX_PIXELS; lower --width/--height)",
+                e.getMessage());
         new ElevationProfileProducer(4096, 4096);
     }
 

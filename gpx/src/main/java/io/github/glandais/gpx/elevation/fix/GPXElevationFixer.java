@@ -307,7 +307,7 @@ public final class GPXElevationFixer {
             wLat[k] = waypoints.get(k).latDeg();
             wLon[k] = waypoints.get(k).lonDeg();
         }
-        String what = "document " + quoted(gpx.getName());
+        String what = gpx.getName() == null ? "the document" : "document " + quoted(gpx.getName());
         checkTileBudget(what, paths, wLat, wLon);
         FetchDeadline deadline = FetchDeadline.start("the elevation fix of " + what, options.documentDeadline());
         gpx.markRewritten();
