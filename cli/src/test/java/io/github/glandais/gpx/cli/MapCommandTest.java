@@ -137,6 +137,55 @@ class MapCommandTest {
     }
 
     @Test
+    void aMapPastThePixelBudgetIsOneLineAndNoTile() throws IOException {
+        Path png = dir.resolve("huge.png");
+        CliRun r = CliRun.of(
+                "map",
+                MapCommandsFixtures.climbGpx(dir).toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--width",
+                "8192",
+                "--height",
+                "8192");
+        assertEquals(1, r.exitCode(), r.err());
+        assertTrue(
+                r.err()
+                        .strip()
+                        .endsWith("map of 8192 × 8192 px: 67 108 864 pixels, more than the limit of 16 777 216"
+                                + " (PixelBudget.MAP_MAX_PIXELS; lower --width/--height or --max-size)"),
+                r.err());
+        assertEquals(1, r.err().strip().lines().count(), r.err());
+        assertEquals(0, server.totalRequests());
+        assertTrue(!Files.exists(png));
+    }
+
+    @Test
+    void aDrippingServerIsCutAtTheMapDeadline() throws IOException {
+        server.setDefaultFault(LocalTileServer.Fault.drip(java.time.Duration.ofMillis(200)));
+        Path png = dir.resolve("drip.png");
+        long t0 = System.nanoTime();
+        CliRun r = CliRun.of(
+                "map",
+                MapCommandsFixtures.climbGpx(dir).toString(),
+                png.toString(),
+                "--tiles",
+                template(),
+                "--cache",
+                dir.resolve("cache").toString(),
+                "--tiles-deadline",
+                "2");
+        long ms = (System.nanoTime() - t0) / 1_000_000;
+        assertEquals(0, r.exitCode(), r.err());
+        assertTrue(ms < 8_000, "took " + ms + " ms");
+        assertTrue(r.err().contains("the deadline of 2 s for the map passed"), r.err());
+        assertTrue(Files.exists(png));
+    }
+
+    @Test
     void errorsNameTheFileWithoutAStackTrace() throws IOException {
         Path png = dir.resolve("x.png");
         CliRun missing = CliRun.of(

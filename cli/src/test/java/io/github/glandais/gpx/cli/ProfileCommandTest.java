@@ -42,4 +42,23 @@ class ProfileCommandTest {
         assertTrue(r.err().contains("empty.gpx") && r.err().contains("elevation"), r.err());
         assertEquals(2, CliRun.of("profile", "a.gpx", "b.svg").exitCode());
     }
+
+    @Test
+    void aProfilePastThePixelBudgetIsOneLine() throws IOException {
+        Path png = dir.resolve("huge.png");
+        CliRun r = CliRun.of(
+                "profile",
+                MapCommandsFixtures.climbGpx(dir).toString(),
+                png.toString(),
+                "--width",
+                "16384",
+                "--height",
+                "16384");
+        assertEquals(2, r.exitCode(), r.err());
+        assertEquals(
+                "gpx2web profile: profile of 16384 × 16384 px: 268 435 456 pixels, more than the limit of"
+                        + " 16 777 216 (PixelBudget.PROFILE_MAX_PIXELS; lower --width/--height)",
+                r.err().strip());
+        assertTrue(!png.toFile().exists());
+    }
 }
