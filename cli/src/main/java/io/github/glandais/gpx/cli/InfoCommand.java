@@ -55,19 +55,28 @@ final class InfoCommand implements Callable<Integer> {
         List<Map<String, Object>> files = new ArrayList<>();
         // folders recursively, a progress bar on stderr for several files, errors per file
         int code = CliFiles.forEach(inputs, err, "gpx2web info", file -> {
-            if (TrackFiles.isFit(file)) {
+            // content decides the format; a name saying the other one is a warning
+            TrackFiles.Format format = TrackFiles.detect(file);
+            List<String> warnings = new ArrayList<>();
+            String nameWarning = TrackFiles.extensionWarning(file, format);
+            if (nameWarning != null) {
+                warnings.add(nameWarning);
+            }
+            if (format == TrackFiles.Format.FIT) {
                 // FIT records without a position cannot become points (indoor rides): say how many
                 FitReadResult r = new FitFileReader().readDetailed(file);
-                Map<String, Object> f = describe(file, r.gpx());
+                Map<String, Object> f = describe(file, format, r.gpx());
                 f.put("fitRecords", r.recordCount());
                 f.put("skippedRecords", r.skippedRecords());
-                f.put("warnings", r.warnings());
+                warnings.addAll(r.warnings());
+                f.put("warnings", warnings);
                 files.add(f);
                 return r.gpx().getPointCount();
             }
             GPXReadResult r = new GPXFileReader().readDetailed(file);
-            Map<String, Object> f = describe(file, r.gpx());
-            f.put("warnings", r.warnings());
+            Map<String, Object> f = describe(file, format, r.gpx());
+            warnings.addAll(r.warnings());
+            f.put("warnings", warnings);
             files.add(f);
             return r.gpx().getPointCount();
         });
@@ -83,9 +92,10 @@ final class InfoCommand implements Callable<Integer> {
         return code;
     }
 
-    static Map<String, Object> describe(Path file, GPX gpx) {
+    static Map<String, Object> describe(Path file, TrackFiles.Format format, GPX gpx) {
         Map<String, Object> f = new LinkedHashMap<>();
         f.put("file", file.toString());
+        f.put("format", format.name());
         f.put("name", gpx.getName());
         f.put("waypoints", gpx.getWaypoints().size());
         List<Map<String, Object>> paths = new ArrayList<>();
@@ -106,8 +116,8 @@ final class InfoCommand implements Callable<Integer> {
         Elevations.describe(path, p);
         Instant start = path.getStartTime().orElse(null);
         Instant end = path.getEndTime().orElse(null);
-        p.put("start", start == null ? null : start.toString());
-        p.put("end", end == null ? null : end.toString());
+        p.put("start", formatTime(start));
+        p.put("end", formatTime(end));
         p.put(
                 "durationS",
                 start == null ? null : round1(Duration.between(start, end).toMillis() / 1000.0));
@@ -129,6 +139,19 @@ final class InfoCommand implements Callable<Integer> {
         return p;
     }
 
+    /**
+     * @param t an instant held as double epoch seconds (sub-microsecond binary noise), may be null
+     * @return it rounded to the millisecond (GPX and FIT times carry at most milliseconds), in ISO-8601
+     *     with no fraction when whole ({@code 2014-01-16T18:48:44.340Z}), or {@code null}
+     */
+    static String formatTime(Instant t) {
+        if (t == null) {
+            return null;
+        }
+        long ms = Math.round(t.getEpochSecond() * 1000.0 + t.getNano() / 1e6);
+        return Instant.ofEpochMilli(ms).toString();
+    }
+
     private static void finding(Map<String, Object> to, String name, String amount, SpikeReport.Finding f) {
         if (f.found()) {
             Map<String, Object> m = new LinkedHashMap<>();
@@ -146,6 +169,7 @@ final class InfoCommand implements Callable<Integer> {
     @SuppressWarnings("unchecked")
     private static void printText(PrintWriter out, Map<String, Object> f) {
         out.printf(Locale.ROOT, "%s%n", f.get("file"));
+        out.printf(Locale.ROOT, "  format: %s%n", f.get("format"));
         if (f.get("name") != null) {
             out.printf(Locale.ROOT, "  name: %s%n", f.get("name"));
         }
@@ -163,7 +187,12 @@ final class InfoCommand implements Callable<Integer> {
             }
         }
         for (Map<String, Object> p : (List<Map<String, Object>>) f.get("paths")) {
-            out.printf(Locale.ROOT, "  %s \"%s\"%n", p.get("type").toString().toLowerCase(Locale.ROOT), p.get("name"));
+            String type = p.get("type").toString().toLowerCase(Locale.ROOT);
+            if (p.get("name") == null) {
+                out.printf(Locale.ROOT, "  %s (unnamed)%n", type);
+            } else {
+                out.printf(Locale.ROOT, "  %s \"%s\"%n", type, p.get("name"));
+            }
             for (Map.Entry<String, Object> e : p.entrySet()) {
                 if (e.getKey().equals("name")
                         || e.getKey().equals("type")

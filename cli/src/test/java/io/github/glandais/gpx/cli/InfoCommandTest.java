@@ -114,4 +114,62 @@ class InfoCommandTest {
         CliRun text = CliRun.of("info", indoor.toString());
         assertTrue(text.out().contains("skipped: 1798 of 1798 FIT records have no position"), text.out());
     }
+
+    @Test
+    void anEmptyFileSaysEmptyFileWhateverItsName(@TempDir Path dir) throws IOException {
+        Path fit = Files.createFile(dir.resolve("empty.fit"));
+        Path gpx = Files.createFile(dir.resolve("empty.gpx"));
+        CliRun run = CliRun.of("info", fit.toString(), gpx.toString());
+        assertEquals(1, run.exitCode());
+        assertTrue(run.err().contains("empty.fit: empty file"), run.err());
+        assertTrue(run.err().contains("empty.gpx: empty file"), run.err());
+        assertTrue(!run.err().contains("XML"), "not an XML error: " + run.err());
+    }
+
+    @Test
+    void contentDecidesAndAWrongExtensionIsAWarning(@TempDir Path dir) throws IOException {
+        Path gpxNamedFit = dir.resolve("route.fit");
+        Files.copy(SAMPLE, gpxNamedFit);
+        CliRun json = CliRun.of("info", "--json", gpxNamedFit.toString());
+        assertEquals(0, json.exitCode(), json.err());
+        JsonNode file = new ObjectMapper().readTree(json.out());
+        assertEquals("GPX", file.get("format").asText());
+        assertEquals(2163, file.get("paths").get(0).get("points").asInt());
+        assertTrue(file.get("warnings").toString().contains("named .fit but its content is not FIT"), json.out());
+        CliRun text = CliRun.of("info", gpxNamedFit.toString());
+        assertTrue(text.out().contains("  format: GPX"), text.out());
+        assertTrue(text.out().contains("warning: named .fit but its content is not FIT"), text.out());
+    }
+
+    @Test
+    void timesAsTheSourceGaveThemAndUnnamedPathsAsUnnamed(@TempDir Path dir) throws IOException {
+        Path gpx = dir.resolve("t.gpx");
+        Files.writeString(
+                gpx,
+                "<gpx version=\"1.1\" creator=\"t\" xmlns=\"http://www.topografix.com/GPX/1/1\"><trk><trkseg>"
+                        + "<trkpt lat=\"45\" lon=\"5\"><time>2014-01-16T18:48:44.340Z</time></trkpt>"
+                        + "<trkpt lat=\"45.0001\" lon=\"5\"><time>2014-01-16T18:48:45.001Z</time></trkpt>"
+                        + "<trkpt lat=\"45.0002\" lon=\"5\"><time>2014-01-16T18:48:47Z</time></trkpt>"
+                        + "</trkseg></trk></gpx>",
+                StandardCharsets.UTF_8);
+        CliRun json = CliRun.of("info", "--json", gpx.toString());
+        assertEquals(0, json.exitCode(), json.err());
+        JsonNode path = new ObjectMapper().readTree(json.out()).get("paths").get(0);
+        assertEquals("2014-01-16T18:48:44.340Z", path.get("start").asText());
+        assertEquals("2014-01-16T18:48:47Z", path.get("end").asText());
+        assertTrue(path.get("name").isNull());
+        CliRun text = CliRun.of("info", gpx.toString());
+        assertTrue(text.out().contains("  track (unnamed)"), text.out());
+        assertTrue(!text.out().contains("\"null\""), text.out());
+        assertTrue(text.out().contains("2014-01-16T18:48:44.340Z"), text.out());
+    }
+
+    @Test
+    void formatTimeRoundsBinaryNoiseToTheMillisecond() {
+        assertEquals(
+                "2014-01-16T18:48:44.340Z",
+                InfoCommand.formatTime(java.time.Instant.parse("2014-01-16T18:48:44.339999914Z")));
+        assertEquals("1969-12-31T23:59:59.500Z", InfoCommand.formatTime(java.time.Instant.ofEpochMilli(-500)));
+        assertEquals(null, InfoCommand.formatTime(null));
+    }
 }

@@ -102,15 +102,14 @@ public final class RideFiles {
     }
 
     /**
-     * Reads a GPX or FIT file (by extension, else by content).
+     * Reads a GPX or FIT file, recognised by content ({@link TrackFiles#detect}), not by name.
      *
      * @param file the file
      * @return its tracks
      * @throws IOException if it cannot be read or parsed
      */
     public static GPX read(Path file) throws IOException {
-        String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
-        if (n.endsWith(".fit") || (!n.endsWith(".gpx") && TrackFiles.isFit(file))) {
+        if (TrackFiles.isFit(file)) {
             return new FitFileReader()
                     .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
                     .read(file);

@@ -5,6 +5,7 @@ import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.Limits;
 import io.github.glandais.gpx.data.Point;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.virtual.power.PowerProvider;
 import java.util.Arrays;
 import java.util.Map;
 import java.util.Objects;
@@ -34,6 +35,13 @@ import java.util.Objects;
  * unstable where the power falls fast with speed (on a 40 % ramp the time constant is 0.25 s: the
  * explicit ride oscillates between 2 km/h and 10 km/h instead of settling at 3.3 km/h); the implicit
  * rule is stable. A steady state is unchanged (P = 0 at both ends).
+ *
+ * <p>The start: the ride begins at {@link Constants#MINIMAL_SPEED}, where a speed-dependent rule
+ * such as {@link io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant}'s gives its
+ * standstill power (3·P*), which would make the first second the ride's maximum power. So from the
+ * first step the cyclist provider's power is capped at its {@link PowerProvider#getStartPowerW}
+ * (1.5·P* for the constant providers) until the rule itself gives no more than that at the speed
+ * reached; from then on the rule alone decides, as everywhere else in the ride.
  *
  * <p>Other differences from the original, on purpose: every input point is a stop (the original stopped
  * only at the last input point a step crossed, so it dropped points above 10 m/s on a 10 m path);
@@ -261,6 +269,10 @@ public final class VirtualizeService {
         double startEpoch = GPXPath.toEpochSeconds(course.getStart());
         Point current = new Point();
 
+        // the start: the cyclist's power capped at the provider's start power until its rule gives less
+        PowerProvider cyclist = course.getCyclistPowerProvider();
+        double startCapW = cyclist.getStartPowerW(course) * course.getBike().getEfficiency();
+        boolean starting = startCapW < Double.POSITIVE_INFINITY;
         int seg = 0;
         double coef = 0;
         double x = dist[0];
@@ -287,10 +299,13 @@ public final class VirtualizeService {
             fill(current, in, seg, coef, x, startEpoch, t, v);
             double next = dist[seg + 1];
             // the specification's power at the start of the step, and its slope with speed
-            double p1 = powerComputer.getNewPower(course, current, true);
+            if (starting && !(cyclist.getPowerW(course, current) > startCapW)) {
+                starting = false; // up to speed: from now on the provider's rule alone
+            }
+            double p1 = netPowerW(course, current, cyclist, starting, startCapW);
             double h = SLOPE_STEP * (1 + v);
             current.setSpeed(v + h);
-            double slope = (powerComputer.getNewPower(course, current, true) - p1) / h;
+            double slope = (netPowerW(course, current, cyclist, starting, startCapW) - p1) / h;
             // implicit trapezoid, linearised: the step's power is the mean of the start and end ones
             double sEnd = implicitEndSpeed(v, p1, slope, Constants.DT, equivalentMass);
             double dxTry = (v + sEnd) * Constants.DT / 2;
@@ -344,6 +359,21 @@ public final class VirtualizeService {
             }
         }
         return ride;
+    }
+
+    /**
+     * The net power at a location: the resistances plus the cyclist's power at the wheel, the latter
+     * at most {@code startCapW} while {@code starting}.
+     */
+    private double netPowerW(Course course, Point current, PowerProvider cyclist, boolean starting, double startCapW) {
+        double cyclistW = cyclist.getPowerW(course, current);
+        if (Double.isNaN(cyclistW)) {
+            throw new IllegalStateException(cyclist.getClass().getName() + " returned NaN watts at " + current);
+        }
+        if (starting && cyclistW > startCapW) {
+            cyclistW = startCapW;
+        }
+        return powerComputer.getNewPower(course, current, false) + cyclistW;
     }
 
     /**

@@ -213,6 +213,102 @@ class VirtualizeServiceTest {
         assertTrue(checked > 50, "checked " + checked);
     }
 
+    private static double maxPowerW(GPXPath path) {
+        double max = 0;
+        for (int i = 0; i < path.size(); i++) {
+            max = Math.max(max, path.get(PropertyKeys.power, i));
+        }
+        return max;
+    }
+
+    private static double durationS(GPXPath path) {
+        return path.get(PropertyKeys.time, path.size() - 1) - path.get(PropertyKeys.time, 0);
+    }
+
+    /** The same ride with the power rule but no start cap (the behaviour before the cap). */
+    private void rideWithoutStartCap(GPXPath path) {
+        PowerProviderConstant rule = new PowerProviderConstant();
+        PowerProvider noCap = rule::getPowerW; // default start power: the unknown maximum, no cap
+        service.virtualizeTrack(new Course(
+                path,
+                START,
+                Cyclist.getDefault(),
+                Bike.getDefault(),
+                noCap,
+                new WindProviderNone(),
+                new AeroProviderConstant()));
+    }
+
+    @ParameterizedTest
+    @ValueSource(doubles = {0.0, 0.06})
+    void theStartIsRiddenAtMostAtTheStartCap(double grade) {
+        double capW = PowerProviderConstant.START_FACTOR * 280;
+        GPXPath capped = TestPaths.straight(10_000, 10, grade, true);
+        service.virtualizeTrack(defaultCourse(capped));
+        assertEquals(capW, new PowerProviderConstant().getStartPowerW(defaultCourse(capped)), 1e-9);
+        double max = maxPowerW(capped);
+        // within 1 %: the pedal power is back-computed over 1 s steps whose speed changes a lot
+        assertTrue(max <= capW * 1.01, "max power " + max + " W, cap " + capW + " W");
+        // the first second is at the cap, not at the rule's standstill 3·P* (2.5·P* back-computed)
+        assertEquals(capW, capped.get(PropertyKeys.power, 0), capW * 0.01);
+
+        GPXPath uncapped = TestPaths.straight(10_000, 10, grade, true);
+        rideWithoutStartCap(uncapped);
+        assertTrue(maxPowerW(uncapped) > 2 * 280, "without the cap the start spikes: " + maxPowerW(uncapped));
+        // the ride's time changes little: a second or two over 10 km
+        double lostS = durationS(capped) - durationS(uncapped);
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "grade %.2f: max %.1f W (was %.1f W), %.2f s (was %.2f s)%n",
+                grade,
+                max,
+                maxPowerW(uncapped),
+                durationS(capped),
+                durationS(uncapped));
+        assertTrue(lostS >= 0 && lostS < 3, "start cap costs " + lostS + " s at grade " + grade);
+    }
+
+    @Test
+    void theBundledSampleRideHasNoStartSpike() throws java.io.IOException {
+        GPXPath capped = io.github.glandais.gpx.io.TrackFiles.read(
+                        java.nio.file.Path.of("../samples/col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
+        GPXPath uncapped = io.github.glandais.gpx.io.TrackFiles.read(
+                        java.nio.file.Path.of("../samples/col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
+        service.virtualizeTrack(defaultCourse(capped));
+        rideWithoutStartCap(uncapped);
+        double firstMinuteMax = 0;
+        double firstMinuteMaxBefore = 0;
+        for (int i = 0;
+                i < capped.size() && capped.get(PropertyKeys.time, i) - capped.get(PropertyKeys.time, 0) < 60;
+                i++) {
+            firstMinuteMax = Math.max(firstMinuteMax, capped.get(PropertyKeys.power, i));
+        }
+        for (int i = 0;
+                i < uncapped.size() && uncapped.get(PropertyKeys.time, i) - uncapped.get(PropertyKeys.time, 0) < 60;
+                i++) {
+            firstMinuteMaxBefore = Math.max(firstMinuteMaxBefore, uncapped.get(PropertyKeys.power, i));
+        }
+        assertTrue(firstMinuteMax <= 1.5 * 280 * 1.01, "first minute max power " + firstMinuteMax + " W");
+        assertTrue(firstMinuteMaxBefore > 2 * 280, "the spike the cap removes: " + firstMinuteMaxBefore + " W");
+        // elsewhere the rule may still exceed the start cap (out of a hairpin, onto a ramp), never 2.5·P*
+        assertTrue(maxPowerW(capped) < maxPowerW(uncapped), maxPowerW(capped) + " W vs " + maxPowerW(uncapped));
+        double lostS = durationS(capped) - durationS(uncapped);
+        System.out.printf(
+                java.util.Locale.ROOT,
+                "sample ride: first minute max %.1f W (was %.1f W), ride max %.1f W (was %.1f W), %.1f s (was %.1f s)%n",
+                firstMinuteMax,
+                firstMinuteMaxBefore,
+                maxPowerW(capped),
+                maxPowerW(uncapped),
+                durationS(capped),
+                durationS(uncapped));
+        assertTrue(Math.abs(lostS) < 5, "start cap changes the ride by " + lostS + " s");
+    }
+
     @Test
     void outputHasEveryInputPointAndAboutOnePointPerSecond() {
         GPXPath path = TestPaths.straight(2_000, 25, 0.02, true);

@@ -34,4 +34,18 @@ public interface PowerProvider {
     default double getMaxPowerW(Course course) {
         return Double.POSITIVE_INFINITY;
     }
+
+    /**
+     * The most this provider gives while the rider gets up to speed from the start of a ride, at the
+     * pedals: {@link io.github.glandais.gpx.virtual.VirtualizeService} caps the provider's power at
+     * this value from the first second until the provider's own power at the speed reached falls to
+     * it (then the provider rules alone). A rider does not sprint away from a standstill at the power
+     * a rule gives for pushing out of a hairpin.
+     *
+     * @param course the course
+     * @return watts at the pedals, {@code >= 0}; {@link #getMaxPowerW} by default (no start cap)
+     */
+    default double getStartPowerW(Course course) {
+        return getMaxPowerW(course);
+    }
 }

@@ -22,6 +22,10 @@ import io.github.glandais.gpx.virtual.power.PowerProvider;
  *
  * multiplied by the bike's drivetrain efficiency, since providers return power at the wheel. On a
  * constant grade the ride settles exactly at v*, i.e. where {@code η·P*} equals the resistances.
+ *
+ * <p>The start of a ride is ridden at most at {@value #START_FACTOR}·P* ({@link #getStartPowerW}):
+ * from standstill the rule would give 3·P*, a sprint no rider opens a ride with; the cap holds until
+ * the speed reaches about 0.71·v*, where the rule itself gives 1.5·P*.
  */
 public final class PowerProviderConstant implements PowerProvider {
 
@@ -33,6 +37,9 @@ public final class PowerProviderConstant implements PowerProvider {
     public static final double STANDSTILL_FACTOR = 3.0;
     /** Speed, as a fraction of v*, at which the power reaches 0. */
     public static final double COAST_RATIO = 2.1;
+
+    /** The most the rider gives while getting up to speed at the start of a ride, as a multiple of P*. */
+    public static final double START_FACTOR = 1.5;
 
     private final double powerW;
 
@@ -69,6 +76,12 @@ public final class PowerProviderConstant implements PowerProvider {
     @Override
     public double getMaxPowerW(Course course) {
         return STANDSTILL_FACTOR * getOptimalPowerW(course);
+    }
+
+    /** @return {@value #START_FACTOR}·P*, the start cap, watts at the pedals */
+    @Override
+    public double getStartPowerW(Course course) {
+        return START_FACTOR * getOptimalPowerW(course);
     }
 
     /**

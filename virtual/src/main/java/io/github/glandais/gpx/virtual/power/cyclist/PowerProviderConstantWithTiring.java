@@ -65,4 +65,11 @@ public final class PowerProviderConstantWithTiring implements PowerProvider {
         double fresh = Double.isNaN(powerW) ? course.getCyclist().getPowerW() : powerW;
         return PowerProviderConstant.STANDSTILL_FACTOR * fresh;
     }
+
+    /** @return {@link PowerProviderConstant#START_FACTOR}·P* (fresh), the start cap, watts at the pedals */
+    @Override
+    public double getStartPowerW(Course course) {
+        double fresh = Double.isNaN(powerW) ? course.getCyclist().getPowerW() : powerW;
+        return PowerProviderConstant.START_FACTOR * fresh;
+    }
 }
