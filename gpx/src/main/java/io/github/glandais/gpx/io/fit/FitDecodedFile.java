@@ -18,6 +18,7 @@ import com.garmin.fit.SessionMesg;
 import com.garmin.fit.Sport;
 import com.garmin.fit.TimestampCorrelationMesg;
 import com.garmin.fit.plugins.HrToRecordMesgBroadcastPlugin;
+import io.github.glandais.gpx.data.GPXWaypoint;
 import java.io.ByteArrayInputStream;
 import java.util.ArrayList;
 import java.util.List;
@@ -40,7 +41,7 @@ final class FitDecodedFile implements MesgListener {
     record TimerEvent(long fitTime, boolean start) {}
 
     /** A course point: a named place of a course. */
-    record CoursePoint(String name, int latSc, int lonSc, long fitTime) {}
+    record CoursePoint(String name, int latSc, int lonSc, long fitTime, String symbol) {}
 
     /** The SDK's own error position, "Error at byte: N" (from the start of the decoded stream). */
     private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
@@ -48,6 +49,7 @@ final class FitDecodedFile implements MesgListener {
     private final FitRecords records = new FitRecords();
     private final List<Session> sessions = new ArrayList<>();
     private final List<CoursePoint> coursePoints = new ArrayList<>();
+    private final List<GPXWaypoint> locations = new ArrayList<>();
     private final List<TimerEvent> timerEvents = new ArrayList<>();
     private final List<DeviceInfoMesg> deviceInfos = new ArrayList<>();
     private Long localOffsetS;
@@ -175,6 +177,12 @@ final class FitDecodedFile implements MesgListener {
                 break;
             case MesgNum.COURSE_POINT:
                 onCoursePoint(new CoursePointMesg(mesg));
+                break;
+            case FitLocations.LOCATION_MESG_NUM:
+                GPXWaypoint location = FitLocations.fromLocation(mesg);
+                if (location != null) {
+                    locations.add(location);
+                }
                 break;
             case MesgNum.DEVICE_INFO:
                 deviceInfos.add(new DeviceInfoMesg(mesg));
@@ -313,7 +321,12 @@ final class FitDecodedFile implements MesgListener {
             return;
         }
         DateTime t = p.getTimestamp();
-        coursePoints.add(new CoursePoint(p.getName(), lat, lon, t == null ? FitRecords.NO_TIME : t.getTimestamp()));
+        coursePoints.add(new CoursePoint(
+                p.getName(),
+                lat,
+                lon,
+                t == null ? FitRecords.NO_TIME : t.getTimestamp(),
+                FitLocations.symbol(p.getType())));
     }
 
     private void onTimestampCorrelation(TimestampCorrelationMesg m) {
@@ -400,6 +413,11 @@ final class FitDecodedFile implements MesgListener {
     /** @return the course points */
     List<CoursePoint> coursePoints() {
         return coursePoints;
+    }
+
+    /** @return the {@code location} messages with a position, as waypoints ({@link FitLocations}) */
+    List<GPXWaypoint> locations() {
+        return locations;
     }
 
     /** @return the file_id type, {@code null} when absent */

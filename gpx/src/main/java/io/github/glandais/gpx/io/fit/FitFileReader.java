@@ -47,7 +47,10 @@ import java.util.Objects;
  *   <li><b>Device time.</b> Timestamps below 0x10000000 are device-relative; they are converted with
  *       the file's {@code timestamp_correlation} message when there is one, and otherwise left
  *       missing (never a 1990 date).
- *   <li><b>Course points</b> become {@link GPXWaypoint}s.
+ *   <li><b>Course points</b> become {@link GPXWaypoint}s (name, position, time; the course point
+ *       type, e.g. {@code summit}, as the symbol).
+ *   <li><b>Locations</b> (message {@code location} of a FIT Locations file: a device's saved places)
+ *       become {@link GPXWaypoint}s (name, position, altitude, time, description).
  * </ul>
  *
  * <p>Glitches (both modes): FIT's invalid position (0x7FFFFFFF) or one outside the globe is a
@@ -211,9 +214,11 @@ public final class FitFileReader {
                 if (lat >= -90 && lat <= 90 && lon >= -180 && lon <= 180) {
                     double t = f.unixSeconds(cp.fitTime());
                     Instant time = Double.isNaN(t) ? null : GPXPath.toInstant(t);
-                    gpx.getWaypoints().add(new GPXWaypoint(cp.name(), lat, lon, Double.NaN, time, null, null));
+                    gpx.getWaypoints().add(new GPXWaypoint(cp.name(), lat, lon, Double.NaN, time, null, cp.symbol()));
                 }
             }
+            // a Locations file's saved places (message location)
+            gpx.getWaypoints().addAll(f.locations());
         }
         return new FitReadResult(gpx, recordCount, counts[0], counts[1], hr, warnings, sources);
     }
