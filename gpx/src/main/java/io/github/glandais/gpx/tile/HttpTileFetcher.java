@@ -172,7 +172,7 @@ public final class HttpTileFetcher implements TileFetcher {
         long waitedMs = 0;
         while (true) {
             try {
-                return exchange(current, url);
+                return exchange(current);
             } catch (NotOk e) {
                 int status = e.status;
                 if (isRedirect(status)) {
@@ -270,7 +270,7 @@ public final class HttpTileFetcher implements TileFetcher {
         }
     }
 
-    private byte[] exchange(URI uri, String url) throws IOException {
+    private byte[] exchange(URI uri) throws IOException {
         HttpRequest request = HttpRequest.newBuilder(uri)
                 .timeout(totalTimeout)
                 .header("User-Agent", userAgent)
@@ -279,7 +279,7 @@ public final class HttpTileFetcher implements TileFetcher {
                 .build();
         AtomicReference<CappedBody> body = new AtomicReference<>();
         CompletableFuture<HttpResponse<byte[]>> future = client.sendAsync(request, info -> {
-            CappedBody b = new CappedBody(url, info, maxBytes);
+            CappedBody b = new CappedBody(info, maxBytes);
             body.set(b);
             return b;
         });
@@ -369,7 +369,6 @@ public final class HttpTileFetcher implements TileFetcher {
      */
     private static final class CappedBody implements HttpResponse.BodySubscriber<byte[]> {
         private final CompletableFuture<byte[]> result = new CompletableFuture<>();
-        private final String url;
         private final int status;
         private final long declared;
         private final int maxBytes;
@@ -379,8 +378,7 @@ public final class HttpTileFetcher implements TileFetcher {
         private volatile Flow.Subscription subscription;
         private long received;
 
-        CappedBody(String url, HttpResponse.ResponseInfo info, int maxBytes) {
-            this.url = url;
+        CappedBody(HttpResponse.ResponseInfo info, int maxBytes) {
             this.status = info.statusCode();
             OptionalLong length = info.headers().firstValueAsLong("Content-Length");
             this.declared = length.orElse(-1);

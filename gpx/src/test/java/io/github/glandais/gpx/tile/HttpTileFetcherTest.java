@@ -79,6 +79,10 @@ class HttpTileFetcherTest {
         assertArrayEquals(new byte[] {9}, fetcher.fetch(server.url("/a")));
     }
 
+    /** For the retry and redirect tests: a timeout a loaded build machine cannot miss. */
+    private final HttpTileFetcher patient =
+            new HttpTileFetcher("ua-test/2", Duration.ofSeconds(5), Duration.ofSeconds(20), 64 * 1024);
+
     /** Answers with {@code status} and these headers the first {@code times} requests, then normally. */
     private static Fault first(int times, int status, String header, String value) {
         AtomicInteger n = new AtomicInteger();
@@ -103,7 +107,7 @@ class HttpTileFetcherTest {
         server.put("/a", new byte[] {7});
         server.setFault("/a", first(1, 429, "Retry-After", "1"));
         long t0 = System.nanoTime();
-        assertArrayEquals(new byte[] {7}, fetcher.fetch(server.url("/a")));
+        assertArrayEquals(new byte[] {7}, patient.fetch(server.url("/a")));
         long ms = (System.nanoTime() - t0) / 1_000_000;
         assertTrue(ms >= 950, "waited " + ms + " ms");
         assertEquals(2, server.requestCount("/a"));
@@ -115,7 +119,7 @@ class HttpTileFetcherTest {
         String date = DateTimeFormatter.RFC_1123_DATE_TIME.format(
                 ZonedDateTime.now(ZoneOffset.UTC).plusSeconds(1));
         server.setFault("/a", first(1, 503, "Retry-After", date));
-        assertArrayEquals(new byte[] {8}, fetcher.fetch(server.url("/a")));
+        assertArrayEquals(new byte[] {8}, patient.fetch(server.url("/a")));
         assertEquals(2, server.requestCount("/a"));
     }
 
@@ -124,7 +128,7 @@ class HttpTileFetcherTest {
         server.put("/a", new byte[] {8});
         server.setFault("/a", first(10, 429, "Retry-After", "3600"));
         long t0 = System.nanoTime();
-        IOException e = assertThrows(TileFetchException.class, () -> fetcher.fetch(server.url("/a")));
+        IOException e = assertThrows(TileFetchException.class, () -> patient.fetch(server.url("/a")));
         assertEquals(
                 "HTTP status 429 (the server asks to wait 3600 s, beyond the 30 s of retry waits allowed per tile)",
                 e.getMessage());
@@ -135,7 +139,7 @@ class HttpTileFetcherTest {
     @Test
     void retriesAreBoundedInCount() {
         HttpTileFetcher once = new HttpTileFetcher(
-                "ua-test/2", Duration.ofMillis(500), Duration.ofMillis(1200), 1024, 1, Duration.ofSeconds(30));
+                "ua-test/2", Duration.ofSeconds(5), Duration.ofSeconds(20), 1024, 1, Duration.ofSeconds(30));
         server.put("/a", new byte[] {8});
         // no Retry-After: 1 s before the first retry
         server.setFault("/a", first(10, 503, null, null));
@@ -160,7 +164,7 @@ class HttpTileFetcherTest {
             ex.sendResponseHeaders(302, -1);
             ex.close();
         });
-        IOException e = assertThrows(TileFetchException.class, () -> fetcher.fetch(server.url("/a")));
+        IOException e = assertThrows(TileFetchException.class, () -> patient.fetch(server.url("/a")));
         assertEquals("HTTP status 302 (redirect to another host refused: localhost)", e.getMessage());
         assertEquals(0, server.requestCount("/b"));
     }
@@ -172,7 +176,7 @@ class HttpTileFetcherTest {
             ex.sendResponseHeaders(301, -1);
             ex.close();
         });
-        IOException e = assertThrows(TileFetchException.class, () -> fetcher.fetch(server.url("/a")));
+        IOException e = assertThrows(TileFetchException.class, () -> patient.fetch(server.url("/a")));
         assertEquals("HTTP status 301 (more than 5 redirects)", e.getMessage());
         assertEquals(6, server.requestCount("/a"));
     }

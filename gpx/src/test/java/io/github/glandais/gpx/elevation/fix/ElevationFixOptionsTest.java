@@ -30,4 +30,20 @@ class ElevationFixOptionsTest {
         assertThrows(IllegalArgumentException.class, () -> o.withDensifyMaxStepM(Double.NaN));
         assertThrows(IllegalArgumentException.class, () -> o.withDensifyMaxStepM(0.1));
     }
+
+    @Test
+    void theTileBudgetDefaultsTo1200TilesAndFiveMinutes() {
+        ElevationFixOptions o = ElevationFixOptions.defaults();
+        assertEquals(1200, o.maxTilesPerDocument());
+        assertEquals(java.time.Duration.ofMinutes(5), o.documentDeadline());
+        assertEquals(1200, new ElevationFixOptions(true, 150, 0).maxTilesPerDocument());
+        assertEquals(5000, o.withMaxTilesPerDocument(5000).maxTilesPerDocument());
+        assertEquals(
+                java.time.Duration.ofSeconds(9),
+                o.withDocumentDeadline(java.time.Duration.ofSeconds(9)).documentDeadline());
+        assertThrows(IllegalArgumentException.class, () -> o.withMaxTilesPerDocument(0));
+        assertThrows(IllegalArgumentException.class, () -> o.withMaxTilesPerDocument(1_000_001));
+        assertThrows(IllegalArgumentException.class, () -> o.withDocumentDeadline(java.time.Duration.ZERO));
+        assertThrows(NullPointerException.class, () -> o.withDocumentDeadline(null));
+    }
 }
