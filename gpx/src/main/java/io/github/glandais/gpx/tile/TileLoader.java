@@ -49,6 +49,11 @@ import org.slf4j.LoggerFactory;
  * TileException} (an {@link java.io.UncheckedIOException}) naming the tile and its URL. Nothing is
  * cached for a failed tile: the next request tries again.
  *
+ * <p>A batch ({@link #getAll(Collection, int, boolean, FetchDeadline)}, {@link #prefetch}) may have a
+ * {@link FetchDeadline}: once it passes, the fetches still running are interrupted and the tiles not
+ * obtained are failures saying so. {@link #prefetch} loads tiles into the memory cache without
+ * keeping them, so decoded tiles live only in the bounded cache.
+ *
  * <p>Thread-safe.
  *
  * @param <T> the decoded tile (elevations, an image)

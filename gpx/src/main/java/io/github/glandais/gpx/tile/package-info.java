@@ -15,5 +15,10 @@
  * most {@value io.github.glandais.gpx.tile.TileImages#MAX_SIDE_PX} px a side, checked before any
  * pixel is decoded. Either gives a {@link io.github.glandais.gpx.tile.TileException} naming the tile
  * and its URL, never an {@link OutOfMemoryError}.
+ *
+ * <p><b>Deadlines and manners.</b> A batch of tiles (a map, a document's elevation fix) has a {@link
+ * io.github.glandais.gpx.tile.FetchDeadline} on top of each tile's timeout; {@code 429} and {@code 503}
+ * are retried after {@code Retry-After} a bounded number of times; redirects are followed only to the
+ * same host.
  */
 package io.github.glandais.gpx.tile;
