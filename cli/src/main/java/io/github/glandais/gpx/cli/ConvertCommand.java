@@ -79,8 +79,9 @@ final class ConvertCommand implements Callable<Integer> {
 
     @Option(
             names = "--drop-spikes",
-            description = "drop GPS spikes and positions at (0, 0), clear timestamps jumping years (by default the"
-                    + " data is converted as recorded; what was found is said on stderr)")
+            description = "drop GPS spikes and positions at (0, 0), clear timestamps jumping years and power values"
+                    + " no rider produces (over 2500 W, or 1000 W below 20 rpm); by default the data is converted"
+                    + " as recorded, what was found is said on stderr, and FIT summaries leave power spikes out")
     private boolean dropSpikes;
 
     @Mixin

@@ -6,8 +6,8 @@ import java.time.ZoneId;
 import picocli.CommandLine.Option;
 
 /**
- * How the FIT output is written beyond the path: course points, course speed, pauses, time zone and
- * sub-sport, declared once and shared by {@code convert} and {@code virtualize} ({@code @Mixin}).
+ * How the FIT output is written beyond the path: course points, course speed, pauses, time zone,
+ * sub-sport, threshold power and power averaging, declared once and shared by {@code convert} and {@code virtualize} ({@code @Mixin}).
  */
 final class FitOutputOptions {
 
@@ -43,6 +43,19 @@ final class FitOutputOptions {
                     + " virtual_activity for the activity type VirtualRide, generic otherwise")
     String subSport;
 
+    @Option(
+            names = "--ftp",
+            paramLabel = "W",
+            description = "FIT activity: the rider's threshold power, W: the session gets threshold_power, intensity"
+                    + " factor (NP / FTP) and TSS (default: a FIT source's threshold_power, else none)")
+    Double ftpW;
+
+    @Option(
+            names = "--exclude-power-zeros",
+            description = "FIT activity: average power over the non-zero values only (by default zeros count, as"
+                    + " Garmin devices and Strava average)")
+    boolean excludePowerZeros;
+
     /**
      * @param defaultZone the zone when {@code --time-zone} is not given, may be null
      * @return the writer options these flags choose
@@ -71,6 +84,13 @@ final class FitOutputOptions {
             }
         }
         o = o.withZone(zone);
+        if (ftpW != null) {
+            if (!(ftpW > 0 && ftpW < FitWriteOptions.MAX_THRESHOLD_POWER_W)) {
+                throw new IllegalArgumentException("--ftp must be > 0 and < 65535 W, got " + ftpW);
+            }
+            o = o.withThresholdPowerW(ftpW);
+        }
+        o = o.withAveragePowerIncludingZeros(!excludePowerZeros);
         if (subSport != null) {
             try {
                 o = o.withSubSport(subSport);

@@ -4,6 +4,7 @@ import io.github.glandais.gpx.batch.BatchOperations;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitFileReader;
@@ -21,16 +22,19 @@ import picocli.CommandLine.Option;
 /**
  * {@code --keep-spikes}, shared by the commands that analyse or ride a track ({@code @Mixin}): by
  * default the GPS spikes and (0, 0) positions of every path are dropped and its glitched timestamps
- * cleared ({@link GpsSpikeFilter}), with one warning line per finding on stderr ({@code gpx2web
+ * cleared ({@link GpsSpikeFilter}) and its power spikes cleared ({@link PowerSpikeFilter}), with one
+ * warning line per finding on stderr ({@code gpx2web
  * climbs: FILE: path 1 'name': 1 GPS spike (first at point 812, 4953.1 km off the track), dropped}).
  */
 final class SpikeOptions {
 
     private static final GpsSpikeFilter FILTER = new GpsSpikeFilter();
+    private static final PowerSpikeFilter POWER = new PowerSpikeFilter();
 
     @Option(
             names = "--keep-spikes",
-            description = "keep GPS spikes, positions at (0, 0) and timestamps jumping years (by default they are"
+            description = "keep GPS spikes, positions at (0, 0), timestamps jumping years and power spikes (by default"
+                    + " they are"
                     + " dropped, with a warning on stderr)")
     boolean keepSpikes;
 
@@ -105,6 +109,7 @@ final class SpikeOptions {
             SpikeReport r = FILTER.drop(paths.get(k));
             reports.add(r);
             warn(r, k, file, err, command);
+            warn(POWER.drop(paths.get(k)), k, file, err, command);
         }
         err.flush();
         return reports;
@@ -122,8 +127,15 @@ final class SpikeOptions {
         List<GPXPath> paths = gpx.getPaths();
         for (int k = 0; k < paths.size(); k++) {
             warn(FILTER.detect(paths.get(k)), k, file, err, command);
+            warn(POWER.detect(paths.get(k)), k, file, err, command);
         }
         err.flush();
+    }
+
+    private static void warn(PowerSpikeFilter.Report r, int k, Path file, PrintWriter err, String command) {
+        for (String line : r.describe()) {
+            err.println(command + ": " + file + ": " + GpsSpikeFilter.label(k, r.pathName()) + line);
+        }
     }
 
     private static void warn(SpikeReport r, int k, Path file, PrintWriter err, String command) {

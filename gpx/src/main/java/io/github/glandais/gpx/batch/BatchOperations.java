@@ -5,6 +5,7 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.read.GPXFileReader;
@@ -134,7 +135,8 @@ public final class BatchOperations {
 
     /**
      * A reader that drops the GPS spikes and (0, 0) positions of every path and clears its glitched
-     * timestamps ({@link GpsSpikeFilter#drop(GPXPath)}, default thresholds), and says so: one SLF4J
+     * timestamps ({@link GpsSpikeFilter#drop(GPXPath)}, default thresholds) and clears its power spikes
+     * ({@link PowerSpikeFilter#drop(GPXPath)}), and says so: one SLF4J
      * WARN line per finding, naming the file and the path. {@link #simplify(double)} and {@link
      * #fixElevation(GPXElevationFixer)} read through it; {@link #convert} keeps the data as read.
      *
@@ -144,6 +146,7 @@ public final class BatchOperations {
     public static Reader dropSpikes(Reader reader) {
         Objects.requireNonNull(reader, "reader");
         GpsSpikeFilter filter = new GpsSpikeFilter();
+        PowerSpikeFilter powerFilter = new PowerSpikeFilter();
         return file -> {
             GPX gpx = reader.read(file);
             List<GPXPath> paths = gpx.getPaths();
@@ -153,6 +156,14 @@ public final class BatchOperations {
                     for (String line : r.describe()) {
                         LOG.warn("{}: {}{}", file, GpsSpikeFilter.label(k, r.pathName()), line);
                     }
+                }
+                PowerSpikeFilter.Report p = powerFilter.drop(paths.get(k));
+                if (!p.isClean() && LOG.isWarnEnabled()) {
+                    LOG.warn(
+                            "{}: {}{}",
+                            file,
+                            GpsSpikeFilter.label(k, p.pathName()),
+                            p.describe().get(0));
                 }
             }
             return gpx;

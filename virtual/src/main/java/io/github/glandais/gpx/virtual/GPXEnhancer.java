@@ -9,6 +9,7 @@ import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.filter.GPXPerSecond;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.hr.HRSimulator;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
@@ -57,6 +58,9 @@ import org.slf4j.LoggerFactory;
  * }</pre>
  */
 public final class GPXEnhancer {
+
+    /** Recorded power values no rider produces, cleared with the GPS spikes (before dropouts are bridged). */
+    private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
     /** Resampling step before the ride, metres: the one of {@link ClimbAnalysis#STEP_M}. */
     public static final double STEP_M = ClimbAnalysis.STEP_M;
@@ -242,6 +246,7 @@ public final class GPXEnhancer {
         }
         if (spikeFilter != null) {
             q.spikes(spikeFilter.drop(gpxPath));
+            q.powerSpikes(POWER_SPIKES.drop(gpxPath));
         }
         if (course.getCyclistPowerProvider() instanceof PowerProviderFromData fromData) {
             q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());

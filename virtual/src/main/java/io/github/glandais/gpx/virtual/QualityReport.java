@@ -3,6 +3,7 @@ package io.github.glandais.gpx.virtual;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import java.util.ArrayList;
@@ -21,7 +22,8 @@ import java.util.function.IntToDoubleFunction;
  * <ul>
  *   <li>before step 1, informational: {@link Check#IMPLAUSIBLE_ELEVATIONS} read as missing (a path
  *       built in code; the readers already do it), {@link Check#SPIKES} dropped, {@link Check#TIME_GLITCHES}
- *       cleared, {@link Check#POSITION_JUMPS} kept ({@link GpsSpikeFilter}); with recorded power,
+ *       cleared, {@link Check#POSITION_JUMPS} kept ({@link GpsSpikeFilter}), {@link Check#POWER_SPIKES}
+ *       cleared ({@link PowerSpikeFilter}, with the GPS spikes); with recorded power,
  *       {@link Check#POWER_BRIDGED} dropouts interpolated and {@link Check#POWER_FALLBACK} points
  *       ridden by the fallback rider ({@link PowerProviderFromData});
  *   <li>after step 1, {@link Check#POINT_SPACING}: no step longer than {@link GPXEnhancer#STEP_M} m
@@ -58,6 +60,8 @@ public final class QualityReport {
         TIME_GLITCHES("time-glitches", false),
         /** Position jumps without return, kept (informational). */
         POSITION_JUMPS("position-jumps", false),
+        /** Recorded power values no rider produces, cleared before the ride (informational). */
+        POWER_SPIKES("power-spikes", false),
         /** Recorded power dropouts filled by interpolation (informational). */
         POWER_BRIDGED("power-bridged", false),
         /** Points without recorded power ridden by the fallback rider (informational). */
@@ -228,6 +232,17 @@ public final class QualityReport {
                         r.jumps().firstIndex(),
                         r.jumps().firstAmount(),
                         lines.get(line));
+            }
+        }
+
+        void powerSpikes(PowerSpikeFilter.Report r) {
+            if (!r.isClean()) {
+                add(
+                        Check.POWER_SPIKES,
+                        r.spikes().count(),
+                        r.spikes().firstIndex(),
+                        r.spikes().firstAmount(),
+                        r.describe().get(0));
             }
         }
 

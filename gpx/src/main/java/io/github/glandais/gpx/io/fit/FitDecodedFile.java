@@ -55,6 +55,8 @@ final class FitDecodedFile implements MesgListener {
     private File fileType;
     private String courseName;
     private String courseSport;
+    private String creatorName;
+    private String sessionName;
     private int hrMessageCount;
     private int messageCount;
     private long systemTimeOffsetS = Long.MIN_VALUE;
@@ -156,7 +158,9 @@ final class FitDecodedFile implements MesgListener {
                 break;
             case MesgNum.FILE_ID:
                 if (fileType == null) {
-                    fileType = new FileIdMesg(mesg).getType();
+                    FileIdMesg id = new FileIdMesg(mesg);
+                    fileType = id.getType();
+                    creatorName = FitDevices.creatorName(id.getManufacturer(), id.getProduct(), id.getProductName());
                 }
                 hrPlugin.onIncomingMesg(mesg);
                 break;
@@ -265,6 +269,11 @@ final class FitDecodedFile implements MesgListener {
     }
 
     private void onSession(SessionMesg s) {
+        if (sessionName == null
+                && s.getSportProfileName() != null
+                && !s.getSportProfileName().isBlank()) {
+            sessionName = s.getSportProfileName().trim();
+        }
         DateTime start = s.getStartTime();
         if (start == null) {
             start = s.getTimestamp();
@@ -289,7 +298,12 @@ final class FitDecodedFile implements MesgListener {
                 num(s.getAvgCadence()),
                 num(s.getAvgPower()),
                 num(s.getAvgHeartRate()),
-                num(s.getTotalCalories()));
+                num(s.getTotalCalories()),
+                num(s.getMaxPower()),
+                num(s.getNormalizedPower()),
+                num(s.getThresholdPower()),
+                num(s.getIntensityFactor()),
+                num(s.getTrainingStressScore()));
     }
 
     private static double num(Number n) {
@@ -410,6 +424,16 @@ final class FitDecodedFile implements MesgListener {
     /** @return the course name, {@code null} when absent */
     String courseName() {
         return courseName;
+    }
+
+    /** @return the device that made the file, from file_id ({@link FitDevices#creatorName}), or null */
+    String creatorName() {
+        return creatorName;
+    }
+
+    /** @return the first session's sport profile name ("Road", "Zwift"), {@code null} when absent */
+    String sessionName() {
+        return sessionName;
     }
 
     /** @return the course sport in lower case, {@code null} when absent */

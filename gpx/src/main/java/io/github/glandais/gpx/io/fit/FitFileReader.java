@@ -6,6 +6,7 @@ import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.IOException;
 import java.io.InputStream;
@@ -72,6 +73,7 @@ import java.util.Objects;
 public final class FitFileReader {
 
     private static final GpsSpikeFilter SPIKES = new GpsSpikeFilter();
+    private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
     /** Data-quality warnings are no longer added once the warnings hold this many. */
     private static final int MAX_QUALITY_WARNINGS = 100;
@@ -204,6 +206,11 @@ public final class FitFileReader {
                         warnings.add(w);
                     }
                 }
+                for (String w : POWER_SPIKES.detect(path).describe()) {
+                    if (warnings.size() < MAX_QUALITY_WARNINGS) {
+                        warnings.add(GpsSpikeFilter.label(k, path.getName()) + w);
+                    }
+                }
             }
             for (FitDecodedFile.CoursePoint cp : f.coursePoints()) {
                 double lat = FitUnits.semicirclesToDeg(cp.latSc());
@@ -215,7 +222,45 @@ public final class FitFileReader {
                 }
             }
         }
+        describe(gpx, files);
         return new FitReadResult(gpx, recordCount, counts[0], counts[1], hr, warnings, sources);
+    }
+
+    /**
+     * The document's metadata from the file: creator = the device of {@code file_id} ({@link
+     * FitDevices#creatorName}), time = the start of the first path, name = the course name, else the
+     * session's sport profile name (else the sport) and the start date.
+     */
+    private static void describe(GPX gpx, List<FitDecodedFile> files) {
+        if (files.isEmpty()) {
+            return;
+        }
+        FitDecodedFile first = files.get(0);
+        if (first.creatorName() != null) {
+            gpx.setCreator(first.creatorName());
+        }
+        Instant start = null;
+        String sport = null;
+        for (GPXPath p : gpx.getPaths()) {
+            Instant t = p.getStartTime().orElse(null);
+            if (t != null && (start == null || t.isBefore(start))) {
+                start = t;
+                sport = p.getActivityType();
+            }
+        }
+        if (start != null) {
+            gpx.setTime(start);
+        }
+        if (gpx.getName() == null && start != null) {
+            String what = first.sessionName() != null ? first.sessionName() : sport;
+            if (what != null && !what.isBlank()) {
+                Long offset = first.localOffsetS();
+                Instant local = offset == null ? start : start.plusSeconds(offset);
+                String label = what.substring(0, 1).toUpperCase(java.util.Locale.ROOT) + what.substring(1);
+                gpx.setName(label.replace('_', ' ') + " "
+                        + local.atOffset(ZoneOffset.UTC).toLocalDate());
+            }
+        }
     }
 
     /** Checks the container and decodes every chained file (package access for tests). */

@@ -434,7 +434,11 @@ public final class FitFileWriter {
             GainPreset gain = options.gainPreset() != null ? options.gainPreset() : defaultGain(source);
             double[] ownSpeed = source != null && source.recordsHaveSpeed() ? source.recordSpeedsMs(n) : null;
             FitSummary summary = FitSummary.of(
-                    new FitSummary.Columns(fitTime, dist, ele, speed, hr, cad, power, temp), timer, gain, ownSpeed);
+                    new FitSummary.Columns(fitTime, dist, ele, speed, hr, cad, power, temp),
+                    timer,
+                    gain,
+                    ownSpeed,
+                    new FitSummary.PowerRules(thresholdPowerW(source), options.averagePowerIncludesZeros()));
             Sport sport = sport(path.getActivityType());
             SubSport subSport = subSport(path.getActivityType(), options.subSport());
 
@@ -498,6 +502,18 @@ public final class FitFileWriter {
                 encoder.write(activity);
             }
             return encoder.close();
+        }
+
+        /** The option's threshold power, else the FIT source's session {@code threshold_power}, else NaN. */
+        private double thresholdPowerW(FitSource source) {
+            if (!Double.isNaN(options.thresholdPowerW())) {
+                return options.thresholdPowerW();
+            }
+            if (source != null && source.deviceSession().isPresent()) {
+                double w = source.deviceSession().get().thresholdPowerW();
+                return w > 0 ? w : Double.NaN;
+            }
+            return Double.NaN;
         }
 
         /**
@@ -785,6 +801,12 @@ public final class FitFileWriter {
                 lap.setAvgPower(FitUnits.uint16(s.avgPowerW));
                 lap.setMaxPower(FitUnits.uint16(s.maxPowerW));
             }
+            if (!Double.isNaN(s.normalizedPowerW)) {
+                lap.setNormalizedPower(FitUnits.uint16(s.normalizedPowerW));
+            }
+            if (!Double.isNaN(s.workKj)) {
+                lap.setTotalWork(Math.round(s.workKj * 1000));
+            }
             if (!Double.isNaN(s.avgTemperatureC)) {
                 lap.setAvgTemperature(FitUnits.sint8(s.avgTemperatureC));
                 lap.setMaxTemperature(FitUnits.sint8(s.maxTemperatureC));
@@ -835,6 +857,20 @@ public final class FitFileWriter {
             if (!Double.isNaN(s.avgPowerW)) {
                 session.setAvgPower(FitUnits.uint16(s.avgPowerW));
                 session.setMaxPower(FitUnits.uint16(s.maxPowerW));
+            }
+            if (!Double.isNaN(s.normalizedPowerW)) {
+                session.setNormalizedPower(FitUnits.uint16(s.normalizedPowerW));
+            }
+            if (!Double.isNaN(s.thresholdPowerW)) {
+                session.setThresholdPower(FitUnits.uint16(s.thresholdPowerW));
+            }
+            if (!Double.isNaN(s.intensityFactor)) {
+                session.setIntensityFactor((float) Math.min(s.intensityFactor, FitUnits.MAX_INTENSITY_FACTOR));
+                session.setTrainingStressScore(
+                        (float) Math.min(s.trainingStressScore, FitUnits.MAX_TRAINING_STRESS_SCORE));
+            }
+            if (!Double.isNaN(s.workKj)) {
+                session.setTotalWork(Math.round(s.workKj * 1000));
             }
             if (!Double.isNaN(s.avgTemperatureC)) {
                 session.setAvgTemperature(FitUnits.sint8(s.avgTemperatureC));

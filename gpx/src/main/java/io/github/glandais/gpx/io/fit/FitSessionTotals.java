@@ -15,6 +15,11 @@ package io.github.glandais.gpx.io.fit;
  * @param avgPowerW average power, W
  * @param avgHeartRateBpm average heart rate, bpm
  * @param caloriesKcal total calories, kcal
+ * @param maxPowerW maximum power, W
+ * @param normalizedPowerW normalized power, W
+ * @param thresholdPowerW the threshold power (FTP) the device used, W
+ * @param intensityFactor intensity factor (normalized power over threshold power)
+ * @param trainingStressScore training stress score
  */
 public record FitSessionTotals(
         double timerS,
@@ -26,4 +31,53 @@ public record FitSessionTotals(
         double avgCadenceRpm,
         double avgPowerW,
         double avgHeartRateBpm,
-        double caloriesKcal) {}
+        double caloriesKcal,
+        double maxPowerW,
+        double normalizedPowerW,
+        double thresholdPowerW,
+        double intensityFactor,
+        double trainingStressScore) {
+
+    /**
+     * Totals without the power summary (max, normalized, threshold power, IF, TSS all {@code NaN}).
+     *
+     * @param timerS total timer time, seconds
+     * @param elapsedS total elapsed time, seconds
+     * @param distanceM total distance, metres
+     * @param ascentM total ascent, metres
+     * @param descentM total descent, metres
+     * @param maxSpeedMs maximum speed, m/s
+     * @param avgCadenceRpm average cadence, rpm
+     * @param avgPowerW average power, W
+     * @param avgHeartRateBpm average heart rate, bpm
+     * @param caloriesKcal total calories, kcal
+     */
+    public FitSessionTotals(
+            double timerS,
+            double elapsedS,
+            double distanceM,
+            double ascentM,
+            double descentM,
+            double maxSpeedMs,
+            double avgCadenceRpm,
+            double avgPowerW,
+            double avgHeartRateBpm,
+            double caloriesKcal) {
+        this(
+                timerS,
+                elapsedS,
+                distanceM,
+                ascentM,
+                descentM,
+                maxSpeedMs,
+                avgCadenceRpm,
+                avgPowerW,
+                avgHeartRateBpm,
+                caloriesKcal,
+                Double.NaN,
+                Double.NaN,
+                Double.NaN,
+                Double.NaN,
+                Double.NaN);
+    }
+}

@@ -3,6 +3,8 @@ package io.github.glandais.gpx.io.fit;
 import io.github.glandais.gpx.elevation.ElevationGain;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.SmoothService;
+import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import java.util.Arrays;
 
 /**
@@ -10,13 +12,30 @@ import java.util.Arrays;
  * units), the way devices compute them (see {@code docs/fit.md}, "Summaries"): timer time from the
  * {@link FitTimer}, ascent/descent with a hysteresis {@link GainPreset}, max speed from the records'
  * own speed or else the best {@value #MAX_SPEED_WINDOW_S} s average, averages over the points
- * recorded while the timer ran (cadence without zeros, power with them), calories from the work.
- * {@code NaN} where no point has the value.
+ * recorded while the timer ran (cadence without zeros, power with them unless the options say
+ * otherwise), normalized power ({@link #normalizedPowerW}), intensity factor and training stress
+ * score when a threshold power is known, calories from the work. Power values the {@link
+ * PowerSpikeFilter} flags, and position steps {@link GpsSpikeFilter} calls impossible, are left out
+ * of every figure. {@code NaN} where no point has the value.
  */
 final class FitSummary {
 
     /** Window of the max-speed average when the records have no speed of their own, seconds. */
     static final double MAX_SPEED_WINDOW_S = 3.0;
+
+    /** Window of the rolling mean of normalized power, seconds (samples of the 1 Hz series). */
+    static final int NP_WINDOW_S = 30;
+
+    /**
+     * Longest stretch before a record that the record's power stands for in the 1 Hz series of
+     * normalized power, seconds: a longer gap while the timer runs is left out beyond it.
+     */
+    static final long NP_MAX_HOLD_S = 30;
+
+    /** A speed above this is impossible ({@link GpsSpikeFilter#DEFAULT_MAX_SPEED_KMH}), m/s. */
+    static final double MAX_PLAUSIBLE_SPEED_MS = GpsSpikeFilter.DEFAULT_MAX_SPEED_KMH / 3.6;
+
+    private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
     long startFitS = FitRecords.NO_TIME;
     long endFitS = FitRecords.NO_TIME;
@@ -38,6 +57,16 @@ final class FitSummary {
     double maxPowerW = Double.NaN;
     double avgTemperatureC = Double.NaN;
     double maxTemperatureC = Double.NaN;
+    /** Normalized power, W. */
+    double normalizedPowerW = Double.NaN;
+    /** The threshold power the intensity factor and stress score are computed from, W. */
+    double thresholdPowerW = Double.NaN;
+    /** Normalized power over the threshold power. */
+    double intensityFactor = Double.NaN;
+    /** Training stress score: timer time × NP × IF / (FTP × 3600) × 100. */
+    double trainingStressScore = Double.NaN;
+    /** How many power values were left out as spikes. */
+    int powerSpikes;
     /** Mechanical work while the timer ran, kJ. */
     double workKj = Double.NaN;
 
@@ -55,6 +84,17 @@ final class FitSummary {
             double[] temp) {}
 
     /**
+     * How power is summarised.
+     *
+     * @param thresholdPowerW the rider's threshold power (FTP), W, {@code NaN} when unknown (no IF,
+     *     no TSS)
+     * @param averageIncludesZeros whether zero power counts in the average power
+     */
+    record PowerRules(double thresholdPowerW, boolean averageIncludesZeros) {
+        static final PowerRules DEFAULT = new PowerRules(Double.NaN, true);
+    }
+
+    /**
      * @param c the columns
      * @param timer when the timer ran
      * @param gain the elevation-gain rule
@@ -62,6 +102,18 @@ final class FitSummary {
      *     {@code null}: the best 3 s average
      */
     static FitSummary of(Columns c, FitTimer timer, GainPreset gain, double[] ownSpeed) {
+        return of(c, timer, gain, ownSpeed, PowerRules.DEFAULT);
+    }
+
+    /**
+     * @param c the columns
+     * @param timer when the timer ran
+     * @param gain the elevation-gain rule
+     * @param ownSpeed the records' own speed per point (a FIT source's), whose max is the max speed;
+     *     {@code null}: the best 3 s average
+     * @param rules threshold power and zero averaging
+     */
+    static FitSummary of(Columns c, FitTimer timer, GainPreset gain, double[] ownSpeed, PowerRules rules) {
         FitSummary s = new FitSummary();
         long[] t = c.fitTime();
         int n = t.length;
@@ -79,7 +131,8 @@ final class FitSummary {
             s.descentM = g.descentM();
         }
         int[] iv = timer.intervalOf(t);
-        s.maxSpeedMs = ownSpeed != null ? stats(ownSpeed, iv, false)[1] : bestAverageSpeed(t, c.distM(), iv);
+        s.maxSpeedMs =
+                ownSpeed != null ? stats(plausibleSpeeds(ownSpeed), iv, false)[1] : bestAverageSpeed(t, c.distM(), iv);
         if (Double.isNaN(s.avgSpeedMs)) {
             s.avgSpeedMs = stats(c.speedMs(), iv, false)[0];
         }
@@ -89,15 +142,106 @@ final class FitSummary {
         st = stats(c.cad(), iv, true);
         s.avgCadenceRpm = st[0];
         s.maxCadenceRpm = st[1];
-        st = stats(c.power(), iv, false);
+        double[] power = c.power();
+        boolean[] spikes = POWER_SPIKES.flags(power, c.cad());
+        if (spikes != null) {
+            power = power.clone();
+            for (int i = 0; i < power.length; i++) {
+                if (spikes[i]) {
+                    power[i] = Double.NaN;
+                    s.powerSpikes++;
+                }
+            }
+        }
+        st = stats(power, iv, !rules.averageIncludesZeros());
         s.avgPowerW = st[0];
         s.maxPowerW = st[1];
         st = stats(c.temp(), iv, false);
         s.avgTemperatureC = st[0];
         s.maxTemperatureC = st[1];
-        s.workKj = workKj(t, c.power(), iv);
+        s.workKj = workKj(t, power, iv);
         s.caloriesKcal = FitUnits.workKjToKcal(s.workKj);
+        s.normalizedPowerW = normalizedPowerW(t, power, iv);
+        double ftp = rules.thresholdPowerW();
+        if (ftp > 0 && !Double.isNaN(s.normalizedPowerW)) {
+            s.thresholdPowerW = ftp;
+            s.intensityFactor = s.normalizedPowerW / ftp;
+            s.trainingStressScore = trainingStressScore(s.timerS, s.normalizedPowerW, ftp);
+        } else if (ftp > 0) {
+            s.thresholdPowerW = ftp;
+        }
         return s;
+    }
+
+    /**
+     * Normalized power, W: the 1 Hz power series of the time the timer ran, its {@value #NP_WINDOW_S} s
+     * rolling mean (full windows only), the mean of that mean's fourth power, its fourth root.
+     *
+     * <p>The 1 Hz series: a record stands for the whole seconds since the previous record of the same
+     * timer interval ({@code t[i-1] < s <= t[i]}, at most {@value #NP_MAX_HOLD_S} of them; the first
+     * record of an interval for its own second), with its power, so a sparser recording (smart
+     * recording, 2–10 s) is held as a device's 1 Hz samples would have been, and a duplicate timestamp
+     * adds nothing. Pauses (the timer stopped) are left out and the running stretches joined, as a
+     * device that does not sample while paused. Seconds whose record has no power ({@code NaN}: a
+     * sensor drop-out, a spike left out) are left out too, never taken as 0 W.
+     *
+     * @param t point times, seconds, ascending
+     * @param power power per point, W, {@code NaN} where missing or excluded
+     * @param iv per point the timer interval, {@code -1} while stopped ({@link FitTimer#intervalOf})
+     * @return the normalized power, {@code NaN} with fewer than {@value #NP_WINDOW_S} seconds of power
+     */
+    static double normalizedPowerW(long[] t, double[] power, int[] iv) {
+        double[] ring = new double[NP_WINDOW_S];
+        long samples = 0;
+        double windowSum = 0;
+        double fourthSum = 0;
+        long windows = 0;
+        for (int i = 0; i < t.length; i++) {
+            double p = power[i];
+            if (iv[i] < 0 || Double.isNaN(p)) {
+                continue;
+            }
+            long seconds = i > 0 && iv[i - 1] == iv[i] ? Math.min(t[i] - t[i - 1], NP_MAX_HOLD_S) : 1;
+            for (long k = 0; k < seconds; k++) {
+                int slot = (int) (samples % NP_WINDOW_S);
+                windowSum += p - ring[slot];
+                ring[slot] = p;
+                samples++;
+                if (samples >= NP_WINDOW_S) {
+                    double mean = Math.max(0, windowSum / NP_WINDOW_S);
+                    double sq = mean * mean;
+                    fourthSum += sq * sq;
+                    windows++;
+                }
+            }
+        }
+        return windows == 0 ? Double.NaN : Math.sqrt(Math.sqrt(fourthSum / windows));
+    }
+
+    /**
+     * @param timerS the time the timer ran, seconds
+     * @param normalizedPowerW normalized power, W
+     * @param thresholdPowerW threshold power, W, {@code > 0}
+     * @return the training stress score, {@code timerS · NP · IF / (FTP · 3600) · 100} with {@code IF =
+     *     NP / FTP}
+     */
+    static double trainingStressScore(double timerS, double normalizedPowerW, double thresholdPowerW) {
+        double intensity = normalizedPowerW / thresholdPowerW;
+        return timerS * normalizedPowerW * intensity / (thresholdPowerW * 3600) * 100;
+    }
+
+    /** The records' own speeds with the impossible ones (above {@link #MAX_PLAUSIBLE_SPEED_MS}) as NaN. */
+    private static double[] plausibleSpeeds(double[] speedMs) {
+        double[] out = speedMs;
+        for (int i = 0; i < speedMs.length; i++) {
+            if (speedMs[i] > MAX_PLAUSIBLE_SPEED_MS) {
+                if (out == speedMs) {
+                    out = speedMs.clone();
+                }
+                out[i] = Double.NaN;
+            }
+        }
+        return out;
     }
 
     /** Ascent and descent of the points with an elevation, by the preset; null when none has one. */
@@ -127,10 +271,21 @@ final class FitSummary {
     /**
      * The best average speed over {@value #MAX_SPEED_WINDOW_S} s: for every point, the distance to
      * the first later point at least that much later in the same timer interval, over the time.
+     * Windows that contain a step {@link GpsSpikeFilter} calls impossible (longer than {@link
+     * GpsSpikeFilter#MIN_TIMED_JUMP_M} at more than {@link GpsSpikeFilter#DEFAULT_MAX_SPEED_KMH} over
+     * at least {@link GpsSpikeFilter#MIN_DT_S}), or whose own average is above that speed, are left
+     * out: a GPS jump is not a speed.
      */
     static double bestAverageSpeed(long[] t, double[] d, int[] iv) {
         double best = Double.NaN;
         int n = t.length;
+        int[] badSteps = new int[n]; // badSteps[i]: impossible steps among (0,1) ... (i-1,i)
+        for (int i = 1; i < n; i++) {
+            double step = d[i] - d[i - 1];
+            boolean bad = step > GpsSpikeFilter.MIN_TIMED_JUMP_M
+                    && step / Math.max(t[i] - t[i - 1], GpsSpikeFilter.MIN_DT_S) > MAX_PLAUSIBLE_SPEED_MS;
+            badSteps[i] = badSteps[i - 1] + (bad ? 1 : 0);
+        }
         int j = 0;
         for (int i = 0; i < n; i++) {
             j = Math.max(j, i + 1);
@@ -144,6 +299,9 @@ final class FitSummary {
                 continue;
             }
             double v = (d[j] - d[i]) / (t[j] - t[i]);
+            if (badSteps[j] != badSteps[i] || v > MAX_PLAUSIBLE_SPEED_MS) {
+                continue;
+            }
             if (!Double.isNaN(v) && (Double.isNaN(best) || v > best)) {
                 best = v;
             }

@@ -35,6 +35,12 @@ final class FitUnits {
     /** The largest speed a 16-bit {@code speed}/{@code avg_speed}/{@code max_speed} holds, m/s. */
     static final double MAX_SPEED16_MS = 0xFFFE / SPEED_SCALE;
 
+    /** Largest {@code intensity_factor} FIT holds (uint16, scale 1000). */
+    static final double MAX_INTENSITY_FACTOR = 0xFFFE / 1000.0;
+
+    /** Largest {@code training_stress_score} FIT holds (uint16, scale 10). */
+    static final double MAX_TRAINING_STRESS_SCORE = 0xFFFE / 10.0;
+
     /** The longest {@code total_elapsed_time}/{@code total_timer_time} (uint32, ms): about 49.7 days, seconds. */
     static final double MAX_DURATION_S = 0xFFFFFFFEL / 1000.0;
 

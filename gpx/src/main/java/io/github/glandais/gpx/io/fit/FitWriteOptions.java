@@ -30,6 +30,9 @@ import java.util.Objects;
  *   <tr><td>{@link #withSubSport(String) sub-sport}</td><td>{@code virtual_activity} when the path's
  *       activity type is {@code VirtualRide}, else {@code generic}</td></tr>
  *   <tr><td>{@link #withSource(FitSource) source}</td><td>none</td></tr>
+ *   <tr><td>{@link #withThresholdPowerW(double) threshold power}</td><td>none ({@code NaN}): the FIT
+ *       source's {@code threshold_power} when it has one, else no IF/TSS</td></tr>
+ *   <tr><td>{@link #withAveragePowerIncludingZeros(boolean) average power}</td><td>zeros included</td></tr>
  * </table>
  */
 public final class FitWriteOptions {
@@ -43,8 +46,21 @@ public final class FitWriteOptions {
      */
     public static final double DEFAULT_PAUSE_THRESHOLD_S = 30.0;
 
+    /** Upper bound of a threshold power, W (FIT's {@code threshold_power} is a uint16). */
+    public static final double MAX_THRESHOLD_POWER_W = 65_535;
+
     private static final FitWriteOptions DEFAULTS = new FitWriteOptions(
-            List.of(), false, DEFAULT_COURSE_SPEED_MS, null, DEFAULT_PAUSE_THRESHOLD_S, null, null, null, null);
+            List.of(),
+            false,
+            DEFAULT_COURSE_SPEED_MS,
+            null,
+            DEFAULT_PAUSE_THRESHOLD_S,
+            null,
+            null,
+            null,
+            null,
+            Double.NaN,
+            true);
 
     private final List<GPXWaypoint> waypoints;
     private final boolean climbCoursePoints;
@@ -55,6 +71,8 @@ public final class FitWriteOptions {
     private final ZoneId zone;
     private final String subSport;
     private final FitSource source;
+    private final double thresholdPowerW;
+    private final boolean averagePowerIncludesZeros;
 
     private FitWriteOptions(
             List<GPXWaypoint> waypoints,
@@ -65,7 +83,9 @@ public final class FitWriteOptions {
             GainPreset gainPreset,
             ZoneId zone,
             String subSport,
-            FitSource source) {
+            FitSource source,
+            double thresholdPowerW,
+            boolean averagePowerIncludesZeros) {
         this.waypoints = List.copyOf(waypoints);
         this.climbCoursePoints = climbCoursePoints;
         this.courseSpeedMs = courseSpeedMs;
@@ -75,6 +95,8 @@ public final class FitWriteOptions {
         this.zone = zone;
         this.subSport = subSport;
         this.source = source;
+        this.thresholdPowerW = thresholdPowerW;
+        this.averagePowerIncludesZeros = averagePowerIncludesZeros;
     }
 
     /** @return the defaults (see the class documentation) */
@@ -98,7 +120,9 @@ public final class FitWriteOptions {
                 gainPreset,
                 zone,
                 subSport,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -108,7 +132,17 @@ public final class FitWriteOptions {
      */
     public FitWriteOptions withClimbCoursePoints(boolean on) {
         return new FitWriteOptions(
-                waypoints, on, courseSpeedMs, courseStart, pauseThresholdS, gainPreset, zone, subSport, source);
+                waypoints,
+                on,
+                courseSpeedMs,
+                courseStart,
+                pauseThresholdS,
+                gainPreset,
+                zone,
+                subSport,
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -130,7 +164,9 @@ public final class FitWriteOptions {
                 gainPreset,
                 zone,
                 subSport,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -147,7 +183,9 @@ public final class FitWriteOptions {
                 gainPreset,
                 zone,
                 subSport,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -161,7 +199,17 @@ public final class FitWriteOptions {
             throw new IllegalArgumentException("pause threshold must be > 0 s, got " + seconds);
         }
         return new FitWriteOptions(
-                waypoints, climbCoursePoints, courseSpeedMs, courseStart, seconds, gainPreset, zone, subSport, source);
+                waypoints,
+                climbCoursePoints,
+                courseSpeedMs,
+                courseStart,
+                seconds,
+                gainPreset,
+                zone,
+                subSport,
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -179,7 +227,9 @@ public final class FitWriteOptions {
                 preset,
                 zone,
                 subSport,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -197,7 +247,9 @@ public final class FitWriteOptions {
                 gainPreset,
                 zone,
                 subSport,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -217,7 +269,9 @@ public final class FitWriteOptions {
                 gainPreset,
                 zone,
                 key,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
     }
 
     /**
@@ -235,7 +289,68 @@ public final class FitWriteOptions {
                 gainPreset,
                 zone,
                 subSport,
-                source);
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros);
+    }
+
+    /**
+     * @param watts the rider's threshold power (FTP), W, finite and {@code > 0}, or {@code NaN} for
+     *     none (the default: a FIT source's session {@code threshold_power} when it has one); with one,
+     *     an activity's session gets {@code threshold_power}, {@code intensity_factor} (NP / FTP) and
+     *     {@code training_stress_score}
+     * @return a copy
+     * @throws IllegalArgumentException when not {@code NaN} and not finite and positive
+     */
+    public FitWriteOptions withThresholdPowerW(double watts) {
+        if (!Double.isNaN(watts) && !(watts > 0 && watts < MAX_THRESHOLD_POWER_W)) {
+            throw new IllegalArgumentException(
+                    "threshold power must be > 0 and < " + (int) MAX_THRESHOLD_POWER_W + " W, got " + watts);
+        }
+        return new FitWriteOptions(
+                waypoints,
+                climbCoursePoints,
+                courseSpeedMs,
+                courseStart,
+                pauseThresholdS,
+                gainPreset,
+                zone,
+                subSport,
+                source,
+                watts,
+                averagePowerIncludesZeros);
+    }
+
+    /**
+     * @param includeZeros whether zero power (coasting) counts in the summaries' average power
+     *     (default {@code true}, as Garmin devices by default and Strava; {@code false}: the mean of
+     *     the non-zero values, a device's "exclude zeros" setting). Max power, normalized power and
+     *     work are the same either way.
+     * @return a copy
+     */
+    public FitWriteOptions withAveragePowerIncludingZeros(boolean includeZeros) {
+        return new FitWriteOptions(
+                waypoints,
+                climbCoursePoints,
+                courseSpeedMs,
+                courseStart,
+                pauseThresholdS,
+                gainPreset,
+                zone,
+                subSport,
+                source,
+                thresholdPowerW,
+                includeZeros);
+    }
+
+    /** @return the threshold power, W, {@code NaN} when none was given */
+    public double thresholdPowerW() {
+        return thresholdPowerW;
+    }
+
+    /** @return whether zero power counts in the average power */
+    public boolean averagePowerIncludesZeros() {
+        return averagePowerIncludesZeros;
     }
 
     /** @return the waypoints to write as course points */
@@ -299,6 +414,7 @@ public final class FitWriteOptions {
         return "FitWriteOptions{waypoints=" + waypoints.size() + ", climbCoursePoints=" + climbCoursePoints
                 + ", courseSpeedMs=" + courseSpeedMs + ", courseStart=" + courseStart + ", pauseThresholdS="
                 + pauseThresholdS + ", gainPreset=" + gainPreset + ", zone=" + zone + ", subSport=" + subSport
-                + ", source=" + source + '}';
+                + ", source=" + source + ", thresholdPowerW=" + thresholdPowerW + ", averagePowerIncludesZeros="
+                + averagePowerIncludesZeros + '}';
     }
 }

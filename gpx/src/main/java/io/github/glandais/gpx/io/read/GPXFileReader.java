@@ -3,6 +3,7 @@ package io.github.glandais.gpx.io.read;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
@@ -100,6 +101,7 @@ public final class GPXFileReader {
     }
 
     private static final GpsSpikeFilter SPIKES = new GpsSpikeFilter();
+    private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
     private final boolean lenient;
 
@@ -244,6 +246,11 @@ public final class GPXFileReader {
             for (String w : GpsSpikeFilter.readerWarnings(k, ele, SPIKES.detect(path))) {
                 if (warnings.size() < GPXReadResult.MAX_WARNINGS) {
                     warnings.add(w);
+                }
+            }
+            for (String w : POWER_SPIKES.detect(path).describe()) {
+                if (warnings.size() < GPXReadResult.MAX_WARNINGS) {
+                    warnings.add(GpsSpikeFilter.label(k, path.getName()) + w);
                 }
             }
         }

@@ -124,8 +124,8 @@ public final class GPXFileWriter {
     private static final byte[] CAD_CLOSE = XmlOutput.ascii("</gpxtpx:cad>");
     private static final byte[] SPEED_OPEN = XmlOutput.ascii("<gpxtpx:speed>");
     private static final byte[] SPEED_CLOSE = XmlOutput.ascii("</gpxtpx:speed>");
-    private static final byte[] GARMIN_POWER_OPEN = XmlOutput.ascii("<gpxpx:PowerExtension><gpxpx:PowerInWatts>");
-    private static final byte[] GARMIN_POWER_CLOSE = XmlOutput.ascii("</gpxpx:PowerInWatts></gpxpx:PowerExtension>");
+    private static final byte[] GARMIN_POWER_OPEN = XmlOutput.ascii("<gpxpx:PowerInWatts>");
+    private static final byte[] GARMIN_POWER_CLOSE = XmlOutput.ascii("</gpxpx:PowerInWatts>");
     private static final byte[] STRAVA_POWER_OPEN = XmlOutput.ascii("<power>");
     private static final byte[] STRAVA_POWER_CLOSE = XmlOutput.ascii("</power>");
     private static final byte[] NEWLINE = XmlOutput.ascii("\n");

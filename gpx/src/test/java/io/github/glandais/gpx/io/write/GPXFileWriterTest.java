@@ -229,8 +229,9 @@ class GPXFileWriterTest {
                 s.contains("<gpxtpx:TrackPointExtension><gpxtpx:atemp>21.5</gpxtpx:atemp><gpxtpx:hr>120</gpxtpx:hr>"
                         + "<gpxtpx:cad>80</gpxtpx:cad><gpxtpx:speed>"),
                 s);
-        assertTrue(s.contains(
-                "<gpxpx:PowerExtension><gpxpx:PowerInWatts>200</gpxpx:PowerInWatts></gpxpx:PowerExtension>"));
+        assertTrue(
+                s.contains("</gpxtpx:TrackPointExtension><gpxpx:PowerInWatts>200</gpxpx:PowerInWatts></extensions>"));
+        assertFalse(s.contains("PowerExtension>"), "no wrapper: the schema declares only PowerInWatts");
         assertFalse(s.contains("<power>"));
         assertTrue(
                 s.contains("lat=\"45.1234567\" lon=\"-6.7654321\"><ele>1000.0</ele><time>2024-05-18T07:50:00Z</time>"),
