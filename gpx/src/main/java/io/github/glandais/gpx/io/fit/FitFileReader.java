@@ -256,7 +256,11 @@ public final class FitFileReader {
             if (what != null && !what.isBlank()) {
                 Long offset = first.localOffsetS();
                 Instant local = offset == null ? start : start.plusSeconds(offset);
-                String label = what.substring(0, 1).toUpperCase(java.util.Locale.ROOT) + what.substring(1);
+                String w = what.replace('_', ' ');
+                if (w.equals(w.toUpperCase(java.util.Locale.ROOT))) {
+                    w = w.toLowerCase(java.util.Locale.ROOT); // "ROAD" -> "Road"
+                }
+                String label = w.substring(0, 1).toUpperCase(java.util.Locale.ROOT) + w.substring(1);
                 gpx.setName(label.replace('_', ' ') + " "
                         + local.atOffset(ZoneOffset.UTC).toLocalDate());
             }

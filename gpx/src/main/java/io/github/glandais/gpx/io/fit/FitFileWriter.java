@@ -87,10 +87,19 @@ import java.util.Objects;
  * <p>Summaries (lap = session, one lap), as devices compute them: elapsed time = last − first
  * timestamp; timer time = the time the timer ran; distance; total ascent/descent with the
  * hysteresis {@link GainPreset} ({@link FitWriteOptions#gainPreset()}); average speed = distance /
- * timer time; max speed = the records' own maximum when a FIT source says they carried a speed,
- * else the best 3 s average; average heart rate, power (zeros included) and cadence (zeros
- * excluded, as Garmin's default "cadence averaging") over the points recorded while the timer ran;
- * total calories from the work (Σ power × Δt, {@link FitUnits#KCAL_PER_KJ_OF_WORK}). The sport is
+ * timer time; max speed = the records' own maximum when they carried a speed (a FIT source's, or
+ * the path's recorded speed column, not one derived from the positions), else the best 3 s average,
+ * speeds and position steps faster than {@link io.github.glandais.gpx.filter.GpsSpikeFilter} allows
+ * (150 km/h) left out; average heart rate, power (zeros included by default, {@link
+ * FitWriteOptions#withAveragePowerIncludingZeros}) and cadence (zeros excluded, as Garmin's default
+ * "cadence averaging") over the points recorded while the timer ran; max power; normalized power
+ * (30 s rolling mean of the 1 Hz power, fourth-power mean, fourth root; see docs/fit.md); with a
+ * threshold power ({@link FitWriteOptions#withThresholdPowerW}, else a FIT source's) the session's
+ * {@code threshold_power}, {@code intensity_factor} and {@code training_stress_score} (the lap has
+ * no such fields in FIT's profile: it gets the normalized power); {@code total_work} and total
+ * calories from the work (Σ power × Δt, {@link FitUnits#KCAL_PER_KJ_OF_WORK}). Power values the
+ * {@link io.github.glandais.gpx.filter.PowerSpikeFilter} flags are left out of every power figure
+ * (the records keep them unless dropped). The sport is
  * the path's activity type when it names a FIT sport ({@code "running"}, {@code "hiking"}, …),
  * cycling otherwise; the sub-sport is {@code virtual_activity} for the activity type {@code
  * "VirtualRide"} or the option's. {@code activity.local_timestamp} uses the option's zone, else the
@@ -433,6 +442,9 @@ public final class FitFileWriter {
             }
             GainPreset gain = options.gainPreset() != null ? options.gainPreset() : defaultGain(source);
             double[] ownSpeed = source != null && source.recordsHaveSpeed() ? source.recordSpeedsMs(n) : null;
+            if (source == null && path.hasColumn(PropertyKeys.speed) && !path.isDerived(PropertyKeys.speed)) {
+                ownSpeed = speed; // a recorded (or simulated) speed, not one computed from the positions
+            }
             FitSummary summary = FitSummary.of(
                     new FitSummary.Columns(fitTime, dist, ele, speed, hr, cad, power, temp),
                     timer,

@@ -271,10 +271,11 @@ final class FitSummary {
     /**
      * The best average speed over {@value #MAX_SPEED_WINDOW_S} s: for every point, the distance to
      * the first later point at least that much later in the same timer interval, over the time.
-     * Windows that contain a step {@link GpsSpikeFilter} calls impossible (longer than {@link
-     * GpsSpikeFilter#MIN_TIMED_JUMP_M} at more than {@link GpsSpikeFilter#DEFAULT_MAX_SPEED_KMH} over
-     * at least {@link GpsSpikeFilter#MIN_DT_S}), or whose own average is above that speed, are left
-     * out: a GPS jump is not a speed.
+     * Windows that contain a step faster than what {@link GpsSpikeFilter} calls impossible ({@link
+     * GpsSpikeFilter#DEFAULT_MAX_SPEED_KMH} over at least {@link GpsSpikeFilter#MIN_DT_S}, however
+     * short: the filter only drops jumps of more than {@link GpsSpikeFilter#MIN_TIMED_JUMP_M} that
+     * come back, a summary must not take a 57 m jump in one second for a speed), or whose own
+     * average is above that speed, are left out.
      */
     static double bestAverageSpeed(long[] t, double[] d, int[] iv) {
         double best = Double.NaN;
@@ -282,8 +283,7 @@ final class FitSummary {
         int[] badSteps = new int[n]; // badSteps[i]: impossible steps among (0,1) ... (i-1,i)
         for (int i = 1; i < n; i++) {
             double step = d[i] - d[i - 1];
-            boolean bad = step > GpsSpikeFilter.MIN_TIMED_JUMP_M
-                    && step / Math.max(t[i] - t[i - 1], GpsSpikeFilter.MIN_DT_S) > MAX_PLAUSIBLE_SPEED_MS;
+            boolean bad = step / Math.max(t[i] - t[i - 1], GpsSpikeFilter.MIN_DT_S) > MAX_PLAUSIBLE_SPEED_MS;
             badSteps[i] = badSteps[i - 1] + (bad ? 1 : 0);
         }
         int j = 0;
