@@ -158,4 +158,38 @@ class FitOutputCommandTest {
         assertEquals(2, run.exitCode());
         assertTrue(run.err().contains("--time-zone"), run.err());
     }
+
+    @Test
+    void ftpGivesThresholdIfAndTssAndPowerSpikesAreDroppedOnRequest(@TempDir Path dir) throws IOException {
+        Path src = TestData.file("fit/hr_power/gc_osynce_20130717_143733.fit");
+        Path gpx = dir.resolve("o.gpx");
+        assertEquals(0, CliRun.of("convert", src.toString(), gpx.toString()).exitCode());
+        String text = Files.readString(gpx);
+        assertTrue(text.contains("<gpxpx:PowerInWatts>21733</gpxpx:PowerInWatts></extensions>"), "kept as recorded");
+
+        Path fit = dir.resolve("o.fit");
+        CliRun run = CliRun.of("convert", gpx.toString(), fit.toString(), "--ftp", "250");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.err().contains("4 power spikes (first at point 1877: 21733 W at 11 rpm), kept"), run.err());
+        FitValidator.assertValid(Files.readAllBytes(fit), "GPX -> FIT with --ftp");
+        SessionMesg s = of(decode(fit), MesgNum.SESSION, SessionMesg::new).get(0);
+        assertEquals(446, (int) s.getMaxPower(), "the spikes are left out");
+        assertEquals(250, (int) s.getThresholdPower());
+        assertNotNull(s.getNormalizedPower());
+        assertEquals(s.getNormalizedPower() / 250.0, s.getIntensityFactor(), 0.005);
+        assertTrue(s.getTrainingStressScore() > 0);
+
+        Path dropped = dir.resolve("d.gpx");
+        run = CliRun.of("convert", src.toString(), dropped.toString(), "--drop-spikes");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(
+                run.err().contains("4 power spikes (first at point 1877: 21733 W at 11 rpm), power dropped"),
+                run.err());
+        assertTrue(!Files.readString(dropped).contains(">21733<"));
+
+        run = CliRun.of("convert", gpx.toString(), dir.resolve("x.fit").toString(), "--ftp", "0");
+        assertEquals(2, run.exitCode());
+        assertTrue(run.err().contains("--ftp must be > 0"), run.err());
+        assertTrue(!Files.exists(dir.resolve("x.fit")));
+    }
 }
