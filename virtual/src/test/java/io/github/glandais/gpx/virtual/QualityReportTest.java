@@ -91,6 +91,24 @@ class QualityReportTest {
     }
 
     @Test
+    void recordedPowerSpikesAreClearedAndReported() {
+        GPXPath path = TestPaths.straight(2_000, 10, 0.0, true);
+        for (int i = 0; i < path.size(); i++) {
+            path.set(PropertyKeys.power, i, i == 40 || i == 41 ? 21_733 : 200);
+            path.set(PropertyKeys.cadence, i, i == 40 || i == 41 ? 11 : 90);
+        }
+        QualityReport r = enhancer.virtualizeWithReport(Course.getDefault(path, START), false);
+        QualityReport.Finding f = byCheck(r).get(Check.POWER_SPIKES);
+        assertEquals(2, f.count());
+        assertEquals(40, f.firstIndex());
+        assertEquals(21_733, f.firstValue());
+        assertTrue(
+                f.message().contains("2 power spikes (first at point 40: 21733 W at 11 rpm), power dropped"),
+                f.message());
+        assertTrue(r.failures().isEmpty(), r.toString());
+    }
+
+    @Test
     void anElevationOf1e300IsMissingNotAMountain() {
         GPXPath path = TestPaths.straight(2_000, 10, 0.03, false);
         path.set(PropertyKeys.ele, 50, 1e300);
