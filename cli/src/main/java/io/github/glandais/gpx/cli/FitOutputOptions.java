@@ -53,7 +53,7 @@ final class FitOutputOptions {
     @Option(
             names = "--exclude-power-zeros",
             description = "FIT activity: average power over the non-zero values only (by default zeros count, as"
-                    + " Garmin devices and Strava average)")
+                    + " devices average unless set to exclude them)")
     boolean excludePowerZeros;
 
     /**
