@@ -323,7 +323,7 @@ public final class FitWriteOptions {
 
     /**
      * @param includeZeros whether zero power (coasting) counts in the summaries' average power
-     *     (default {@code true}, what 5 of the 6 devices of the corpus that write an average did; {@code false}: the mean of
+     *     (default {@code true}, what 5 of the 7 corpus rides with a device average show; {@code false}: the mean of
      *     the non-zero values, a device's "exclude zeros" setting). Max power, normalized power and
      *     work are the same either way.
      * @return a copy
