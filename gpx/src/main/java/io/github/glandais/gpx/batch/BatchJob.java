@@ -1,24 +1,19 @@
 package io.github.glandais.gpx.batch;
 
-import java.io.BufferedOutputStream;
+import io.github.glandais.gpx.util.AtomicFiles;
 import java.io.IOException;
-import java.io.OutputStream;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
-import java.nio.file.StandardOpenOption;
 import java.time.Duration;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
 import java.util.concurrent.CancellationException;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.ThreadFactory;
-import java.util.concurrent.ThreadLocalRandom;
 import java.util.concurrent.ThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -50,6 +45,7 @@ public final class BatchJob {
     private int filesDone;
     private int filesFailed;
     private volatile Error fatal;
+    private final Set<Path> swept = ConcurrentHashMap.newKeySet();
 
     private BatchJob(
             List<BatchInput> inputs,
@@ -260,10 +256,21 @@ public final class BatchJob {
         }
     }
 
-    /** The outputs of one file: temporary files, moved into place by {@link #commit()}. */
+    /**
+     * Deletes the stale temporary files of a folder the first time this batch writes into it (see
+     * {@link AtomicFiles#removeStaleTemporaries}).
+     */
+    private void sweep(Path dir) throws IOException {
+        if (swept.add(dir)) {
+            AtomicFiles.removeStaleTemporaries(dir);
+        }
+    }
+
+    /** The outputs of one file: temporary files, moved into place together by {@link #commit()}. */
     private final class Outputs implements BatchOutputs {
         private final BatchInput input;
-        private final Map<Path, Path> pending = new LinkedHashMap<>();
+        private final AtomicFiles.Group group = AtomicFiles.group();
+        private final List<Path> written = new ArrayList<>();
 
         Outputs(BatchInput input) {
             this.input = input;
@@ -283,18 +290,14 @@ public final class BatchJob {
             }
             checkNotCancelled();
             Path target = outputDir.resolve(input.outputBase() + suffix);
-            if (pending.containsKey(target)) {
+            if (group.targets().contains(target.toAbsolutePath().normalize())) {
                 throw new IllegalArgumentException("output " + target + " written twice for " + input.file());
             }
-            Path dir = target.getParent();
+            Path dir = target.toAbsolutePath().normalize().getParent();
             Files.createDirectories(dir);
-            Path temp = dir.resolve("." + target.getFileName() + "."
-                    + Long.toHexString(ThreadLocalRandom.current().nextLong()) + ".part");
-            pending.put(target, temp);
-            try (OutputStream out = new BufferedOutputStream(
-                    Files.newOutputStream(temp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE), 1 << 16)) {
-                writer.writeTo(out);
-            }
+            sweep(dir);
+            group.add(target, writer::writeTo);
+            written.add(target);
             checkNotCancelled();
             return target;
         }
@@ -306,43 +309,15 @@ public final class BatchJob {
         }
 
         List<Path> commit() throws IOException {
-            List<Path> committed = new ArrayList<>();
-            try {
-                for (Map.Entry<Path, Path> e : pending.entrySet()) {
-                    move(e.getValue(), e.getKey());
-                    committed.add(e.getKey());
-                }
-            } catch (IOException | RuntimeException e) {
-                for (Path p : committed) {
-                    try {
-                        Files.deleteIfExists(p);
-                    } catch (IOException suppressed) {
-                        e.addSuppressed(suppressed);
-                    }
-                }
-                throw e;
-            }
-            pending.clear();
+            group.commit();
+            List<Path> committed = List.copyOf(written);
+            written.clear();
             return committed;
         }
 
         void discard() {
-            for (Path temp : pending.values()) {
-                try {
-                    Files.deleteIfExists(temp);
-                } catch (IOException ignored) {
-                    // best effort; the name is hidden and ends with .part
-                }
-            }
-            pending.clear();
-        }
-
-        private void move(Path temp, Path target) throws IOException {
-            try {
-                Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
+            written.clear();
+            group.close();
         }
     }
 }

@@ -2,6 +2,7 @@ package io.github.glandais.gpx.batch;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
@@ -16,8 +17,9 @@ import java.util.Locale;
  * The formats a batch can write, each a {@link BatchOperations.Writer}. GPX, JSON and CSV write the
  * whole document as {@code <name>.gpx}, {@code .json}, {@code .csv}. FIT holds a single path: a
  * document with one non-empty path gives {@code <name>.fit}, with several {@code <name>-1.fit},
- * {@code <name>-2.fit}, … numbered in document order over its non-empty paths; a document without any
- * point fails.
+ * {@code <name>-2.fit}, … numbered in document order over its non-empty paths, at most {@link
+ * OutputLimits#maxPathsPerDocument()} of them (100 by default; past it the document fails before
+ * anything is written); a document without any point fails.
  */
 public enum OutputFormat implements BatchOperations.Writer {
     /** GPX 1.1 with Garmin extensions ({@link GPXFileWriter}, power as PowerInWatts). */
@@ -74,6 +76,18 @@ public enum OutputFormat implements BatchOperations.Writer {
 
     @Override
     public void write(GPX gpx, BatchOutputs outputs) throws IOException {
+        write(gpx, outputs, OutputLimits.defaults());
+    }
+
+    /**
+     * @param gpx the document
+     * @param outputs where to write
+     * @param limits the most FIT files (one per non-empty path) the document may give
+     * @throws IOException when an output cannot be written
+     * @throws io.github.glandais.gpx.data.LimitExceededException for FIT, when the document has more
+     *     non-empty paths than {@link OutputLimits#maxPathsPerDocument()} (before anything is written)
+     */
+    public void write(GPX gpx, BatchOutputs outputs, OutputLimits limits) throws IOException {
         switch (this) {
             case GPX:
                 outputs.write(extension, out -> GPX_WRITER.write(gpx, out));
@@ -85,11 +99,12 @@ public enum OutputFormat implements BatchOperations.Writer {
                 outputs.write(extension, out -> CSV_WRITER.write(gpx, out));
                 break;
             default:
-                writeFit(gpx, outputs, this == FIT_COURSE ? FitFileType.COURSE : FitFileType.ACTIVITY);
+                writeFit(gpx, outputs, this == FIT_COURSE ? FitFileType.COURSE : FitFileType.ACTIVITY, limits);
         }
     }
 
-    private static void writeFit(GPX gpx, BatchOutputs outputs, FitFileType type) throws IOException {
+    private static void writeFit(GPX gpx, BatchOutputs outputs, FitFileType type, OutputLimits limits)
+            throws IOException {
         List<GPXPath> paths = new ArrayList<>();
         for (GPXPath p : gpx.getPaths()) {
             if (!p.isEmpty()) {
@@ -99,6 +114,7 @@ public enum OutputFormat implements BatchOperations.Writer {
         if (paths.isEmpty()) {
             throw new IllegalArgumentException("no point to write as FIT (a FIT file holds one non-empty path)");
         }
+        limits.checkPaths("FIT conversion", outputs.baseName(), paths.size());
         for (int i = 0; i < paths.size(); i++) {
             GPXPath path = paths.get(i);
             // encode first, so that a path FIT cannot hold fails before any output is opened

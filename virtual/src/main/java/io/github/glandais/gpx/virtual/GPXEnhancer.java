@@ -3,6 +3,8 @@ package io.github.glandais.gpx.virtual;
 import io.github.glandais.gpx.climb.ClimbAnalysis;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.Limits;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GPXFilter;
@@ -11,6 +13,7 @@ import io.github.glandais.gpx.filter.GPXPerSecond;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.hr.HRSimulator;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import java.time.Clock;
 import java.time.Instant;
@@ -20,6 +23,7 @@ import java.time.ZoneOffset;
 import java.time.temporal.ChronoUnit;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -71,6 +75,8 @@ public final class GPXEnhancer {
     private final GPXPerSecond gpxPerSecond;
     private final GpsSpikeFilter spikeFilter;
     private final boolean strictQuality;
+    private final PathStart pathStart;
+    private final OutputLimits outputLimits;
 
     /**
      * With the standard resampling, max-speed and ride services.
@@ -115,9 +121,20 @@ public final class GPXEnhancer {
         this.gpxPerSecond = Objects.requireNonNull(gpxPerSecond, "gpxPerSecond");
         this.spikeFilter = new GpsSpikeFilter();
         this.strictQuality = false;
+        this.pathStart = PathStart.SEQUENTIAL;
+        this.outputLimits = OutputLimits.defaults();
     }
 
     private GPXEnhancer(GPXEnhancer base, GpsSpikeFilter spikeFilter, boolean strictQuality) {
+        this(base, spikeFilter, strictQuality, base.pathStart, base.outputLimits);
+    }
+
+    private GPXEnhancer(
+            GPXEnhancer base,
+            GpsSpikeFilter spikeFilter,
+            boolean strictQuality,
+            PathStart pathStart,
+            OutputLimits outputLimits) {
         this.gpxPerDistance = base.gpxPerDistance;
         this.elevationStep = base.elevationStep;
         this.maxSpeedComputer = base.maxSpeedComputer;
@@ -126,6 +143,84 @@ public final class GPXEnhancer {
         this.gpxPerSecond = base.gpxPerSecond;
         this.spikeFilter = spikeFilter;
         this.strictQuality = strictQuality;
+        this.pathStart = Objects.requireNonNull(pathStart, "pathStart");
+        this.outputLimits = Objects.requireNonNull(outputLimits, "outputLimits");
+    }
+
+    /**
+     * When each path of a document starts ({@link PathStart#SEQUENTIAL} by default: one after the
+     * other).
+     *
+     * @param rule the rule
+     * @return an enhancer like this one
+     */
+    public GPXEnhancer withPathStart(PathStart rule) {
+        return new GPXEnhancer(this, spikeFilter, strictQuality, rule, outputLimits);
+    }
+
+    /**
+     * The most non-empty paths a document may have ({@link OutputLimits#defaults()} by default):
+     * every path becomes a ride, and a ride is written as its own files.
+     *
+     * @param limits the limits
+     * @return an enhancer like this one
+     */
+    public GPXEnhancer withOutputLimits(OutputLimits limits) {
+        return new GPXEnhancer(this, spikeFilter, strictQuality, pathStart, limits);
+    }
+
+    /** @return when each path starts */
+    public PathStart getPathStart() {
+        return pathStart;
+    }
+
+    /** @return the most paths of a document */
+    public OutputLimits getOutputLimits() {
+        return outputLimits;
+    }
+
+    /**
+     * The latest time the rides of a document may end, from the limits alone (before any ride): a
+     * ride lasts at most {@link io.github.glandais.gpx.data.Limits#maxDurationS()}, the rides of a
+     * document together at most {@link io.github.glandais.gpx.data.Limits#maxPoints()} seconds (one
+     * point per second), and the {@link PathStart} rule places the paths.
+     *
+     * @param start the start of the first path
+     * @param paths the number of paths of the document (empty ones included)
+     * @return the latest possible end of its last ride
+     */
+    public Instant latestEnd(Instant start, int paths) {
+        Limits limits = gpxPerSecond.getLimits();
+        double rideS = limits.maxDurationS();
+        int n = Math.max(1, paths);
+        double spanS =
+                switch (pathStart) {
+                    case SAME -> rideS;
+                    case SEQUENTIAL -> Math.min((double) n * rideS, limits.maxPoints());
+                    case DAILY -> (n - 1) * 86_400.0 + rideS;
+                };
+        return start.plusSeconds((long) Math.ceil(spanS));
+    }
+
+    /**
+     * Refuses a start whose rides could fall outside the times a format holds, before any work.
+     *
+     * @param start the start of the first path
+     * @param paths the number of paths of the document (empty ones included)
+     * @param min the earliest time the format holds
+     * @param max the latest time the format holds
+     * @param format the format, for the message, e.g. {@code "a FIT file"}
+     * @throws IllegalArgumentException when {@code start} is before {@code min} or {@link
+     *     #latestEnd(Instant, int)} after {@code max}, naming both
+     */
+    public void checkTimeRange(Instant start, int paths, Instant min, Instant max, String format) {
+        Instant end = latestEnd(start, paths);
+        if (start.isBefore(min) || end.isAfter(max)) {
+            throw new IllegalArgumentException("start " + start + ": " + format + " holds times from " + min + " to "
+                    + max + ", and the rides could end as late as " + end + " (" + pathStart.name().toLowerCase(Locale.ROOT)
+                    + " path starts, " + Math.max(1, paths) + " path(s), each ride up to "
+                    + Math.round(gpxPerSecond.getLimits().maxDurationS() / 86_400.0) + " days)");
+        }
     }
 
     /**
@@ -286,9 +381,13 @@ public final class GPXEnhancer {
     }
 
     /**
-     * Rides every non-empty path of a document, in place: path number i (counting from 0 in the
-     * document's order, empty paths included) starts at {@code start} plus i days, so a multi-stage
-     * route becomes consecutive days. Empty paths are left as they are; waypoints are kept. The
+     * Rides every non-empty path of a document, in place: the first starts at {@code start}, the
+     * others by the {@linkplain #withPathStart path-start rule} (by default each when the previous
+     * ride ended; {@link PathStart#DAILY}: path number i, counting empty paths, i days after {@code
+     * start}). Before any work, the document is refused when it has more non-empty paths than the
+     * {@linkplain #withOutputLimits output limits} allow, or when its rides could end after the last
+     * time a GPX document holds (year 9999, {@link #checkTimeRange}). Empty paths are left as they
+     * are; waypoints are kept. The
      * document is {@linkplain GPX#markRewritten() marked as rewritten} (its creator becomes this
      * library) and its metadata time becomes {@code start}, the ride's; the rest of its metadata is
      * kept.
@@ -334,22 +433,33 @@ public final class GPXEnhancer {
             GPX gpx, Instant start, CourseFactory courseFactory, boolean filter, List<Course> ridden) {
         Objects.requireNonNull(start, "start");
         Objects.requireNonNull(courseFactory, "courseFactory");
+        List<GPXPath> paths = gpx.getPaths();
+        // before any work: the number of rides, and times a GPX document can hold (xs:dateTime)
+        outputLimits.checkPaths("the virtual ride", gpx.getName(), OutputLimits.nonEmptyPaths(gpx));
+        checkTimeRange(start, paths.size(), GPXFileWriter.MIN_TIME, GPXFileWriter.MAX_TIME, "a GPX document");
         gpx.markRewritten();
         gpx.setTime(start);
-        List<GPXPath> paths = gpx.getPaths();
         List<QualityReport> reports = new ArrayList<>();
         double points = 0;
+        Instant next = start;
         for (int i = 0; i < paths.size(); i++) {
             GPXPath path = paths.get(i);
             if (path.isEmpty()) {
                 continue;
             }
-            Course course = courseFactory.create(path, start.plus(i, ChronoUnit.DAYS));
+            Instant pathStartTime =
+                    switch (pathStart) {
+                        case SAME -> start;
+                        case SEQUENTIAL -> next;
+                        case DAILY -> start.plus(i, ChronoUnit.DAYS);
+                    };
+            Course course = courseFactory.create(path, pathStartTime);
             if (course.getPath() != path) {
                 throw new IllegalArgumentException("the course factory must ride the path it is given");
             }
             reports.add(ride(course, filter, i));
             ridden.add(course);
+            next = path.getEndTime().orElse(next);
             // the rides stay in the document: bound their sum too, not only each path
             points += path.size();
             gpxPerSecond.getLimits().checkPoints("the virtual rides of the document", gpx.getName(), points);

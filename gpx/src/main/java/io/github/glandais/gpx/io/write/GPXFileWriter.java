@@ -10,6 +10,7 @@ import io.github.glandais.gpx.util.AtomicFiles;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Path;
+import java.time.Instant;
 import java.util.List;
 import java.util.Objects;
 
@@ -130,6 +131,15 @@ public final class GPXFileWriter {
     private static final byte[] STRAVA_POWER_CLOSE = XmlOutput.ascii("</power>");
     private static final byte[] NEWLINE = XmlOutput.ascii("\n");
 
+    /** The earliest time GPX's {@code xs:dateTime} holds as written here (year 1). */
+    public static final Instant MIN_TIME = Instant.parse("0001-01-01T00:00:00Z");
+
+    /** The latest time GPX's {@code xs:dateTime} holds as written here (end of year 9999). */
+    public static final Instant MAX_TIME = Instant.parse("9999-12-31T23:59:59Z");
+
+    private static final double MIN_TIME_S = MIN_TIME.getEpochSecond();
+    private static final double MAX_TIME_S = MAX_TIME.getEpochSecond() + 0.999;
+
     private final PowerEncoding powerEncoding;
     private final boolean writeDerived;
 
@@ -222,6 +232,19 @@ public final class GPXFileWriter {
                             + lon[i]);
                 }
             }
+            double[] time = path.hasColumn(PropertyKeys.time) ? path.rawColumn(PropertyKeys.time) : null;
+            for (int i = 0; time != null && i < path.size(); i++) {
+                if (Double.isFinite(time[i]) && !(time[i] >= MIN_TIME_S && time[i] <= MAX_TIME_S)) {
+                    throw new IllegalArgumentException("path " + p + " (" + path.getName() + ") point " + i + ": time "
+                            + GPXPath.toInstant(time[i]) + " cannot be written to GPX (xs:dateTime from " + MIN_TIME
+                            + " to " + MAX_TIME + ")");
+                }
+            }
+        }
+        Instant t = gpx.getTime();
+        if (t != null && (t.isBefore(MIN_TIME) || t.isAfter(MAX_TIME.plusMillis(999)))) {
+            throw new IllegalArgumentException("metadata time " + t + " cannot be written to GPX (xs:dateTime from "
+                    + MIN_TIME + " to " + MAX_TIME + ")");
         }
     }
 

@@ -5,6 +5,8 @@ import io.github.glandais.gpx.batch.BatchOperations;
 import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.batch.OutputFormat;
 import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.io.fit.FitFileWriter;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.virtual.Course;
 import io.github.glandais.gpx.virtual.CourseFactory;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
@@ -16,10 +18,14 @@ import java.util.Objects;
 
 /**
  * The batch operation that rides every file: read it, {@link GPXEnhancer#virtualize(GPX, Instant,
- * CourseFactory, boolean) virtualize} each of its paths (path i starting {@code i} days after the
- * start), and write the ride in each of the chosen formats — by default {@code <name>.gpx} (every
+ * CourseFactory, boolean) virtualize} each of its paths (by the enhancer's {@link
+ * io.github.glandais.gpx.virtual.PathStart} rule: by default each when the previous one ended), and
+ * write the ride in each of the chosen formats — by default {@code <name>.gpx} (every
  * path) and {@code <name>.fit}, a FIT activity ({@code <name>-1.fit}, {@code <name>-2.fit}, … for
- * several paths). A file without any point fails. The points reported are those of the rides (one
+ * several paths; at most the enhancer's {@link io.github.glandais.gpx.data.OutputLimits} paths per
+ * file). A file without any point fails. A start whose rides a FIT file or a GPX document could not
+ * hold is refused by the constructor, before any file. All the outputs of a file are committed
+ * together, or none. The points reported are those of the rides (one
  * per second).
  *
  * <pre>{@code
@@ -90,6 +96,16 @@ public final class VirtualizeOperation implements BatchOperation {
         if (this.formats.contains(OutputFormat.FIT_ACTIVITY) && this.formats.contains(OutputFormat.FIT_COURSE)) {
             throw new IllegalArgumentException("FIT_ACTIVITY and FIT_COURSE would both write <name>.fit");
         }
+        // before any file: a start whose rides a FIT file (or a GPX document) could not hold
+        int paths = enhancer.getOutputLimits().maxPathsPerDocument();
+        enhancer.checkTimeRange(start, paths, GPXFileWriter.MIN_TIME, GPXFileWriter.MAX_TIME, "a GPX document");
+        if (writesFit()) {
+            enhancer.checkTimeRange(start, paths, FitFileWriter.MIN_TIME, FitFileWriter.MAX_TIME, "a FIT file");
+        }
+    }
+
+    private boolean writesFit() {
+        return formats.contains(OutputFormat.FIT_ACTIVITY) || formats.contains(OutputFormat.FIT_COURSE);
     }
 
     /** @return the output formats, in writing order */
@@ -100,12 +116,16 @@ public final class VirtualizeOperation implements BatchOperation {
     @Override
     public long process(Path input, BatchOutputs outputs) throws IOException {
         GPX gpx = reader.read(input);
+        if (writesFit()) {
+            enhancer.checkTimeRange(
+                    start, gpx.getPaths().size(), FitFileWriter.MIN_TIME, FitFileWriter.MAX_TIME, "a FIT file");
+        }
         List<Course> courses = enhancer.virtualize(gpx, start, courseFactory, simplify);
         if (courses.isEmpty()) {
             throw new IllegalArgumentException("no point to ride: the file has no non-empty track or route");
         }
         for (OutputFormat format : formats) {
-            format.write(gpx, outputs);
+            format.write(gpx, outputs, enhancer.getOutputLimits());
         }
         return gpx.getPointCount();
     }
