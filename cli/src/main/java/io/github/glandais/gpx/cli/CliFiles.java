@@ -8,13 +8,16 @@ import io.github.glandais.gpx.batch.BatchProgress;
 import io.github.glandais.gpx.batch.BatchProgressListener;
 import io.github.glandais.gpx.batch.BatchRunner;
 import io.github.glandais.gpx.batch.BatchSummary;
+import io.github.glandais.gpx.util.AtomicFiles;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 
 /**
  * What every command taking files shares: folders expanded recursively (for {@code .gpx} and {@code
@@ -85,6 +88,7 @@ final class CliFiles {
             return forEachInto(input, output, extension, err, command, action);
         }
         try {
+            removeStaleTemporaries(output);
             action.apply(input, output);
             return OK;
         } catch (Exception | Error e) {
@@ -123,11 +127,76 @@ final class CliFiles {
         for (BatchInput in : files) {
             targets.put(in.file(), outputDir.resolve(in.outputBase() + extension));
         }
+        Set<Path> swept = new HashSet<>();
         return forEach(files.stream().map(BatchInput::file).toList(), true, err, command, file -> {
             Path target = targets.get(file);
-            Files.createDirectories(target.toAbsolutePath().getParent());
+            Path dir = target.toAbsolutePath().getParent();
+            Files.createDirectories(dir);
+            if (swept.add(dir)) {
+                AtomicFiles.removeStaleTemporaries(dir);
+            }
             return action.apply(file, target);
         });
+    }
+
+    /**
+     * Deletes the temporary files that killed runs left in the folder a file is about to be written
+     * into ({@link AtomicFiles#removeStaleTemporaries}): the commands writing one file call it before
+     * writing.
+     *
+     * @param target the file to be written
+     * @throws IOException when the folder exists but cannot be listed, or a stale file cannot be
+     *     deleted
+     */
+    static void removeStaleTemporaries(Path target) throws IOException {
+        Path dir = target.toAbsolutePath().getParent();
+        if (dir != null) {
+            AtomicFiles.removeStaleTemporaries(dir);
+        }
+    }
+
+    /**
+     * The files of {@link BatchInput#expand} (folders walked, output names made unique, files under
+     * {@code outputDir} skipped), each with the output name its outputs get.
+     *
+     * @param inputs files and folders
+     * @param outputDir the output folder
+     * @param err the command's stderr
+     * @param command the start of error lines
+     * @param action what to do with each file and its output base (relative to {@code outputDir},
+     *     {@code '/'}-separated, without extension)
+     * @return {@link #OK} or {@link #FAILED}
+     */
+    static int forEachInput(List<Path> inputs, Path outputDir, PrintWriter err, String command, InputAction action) {
+        List<BatchInput> files;
+        try {
+            files = BatchInput.expand(inputs, outputDir);
+        } catch (IOException e) {
+            err.println(command + ": " + Cli.message(e));
+            err.flush();
+            return FAILED;
+        }
+        java.util.Map<Path, BatchInput> byFile = new java.util.HashMap<>();
+        for (BatchInput in : files) {
+            byFile.put(in.file(), in);
+        }
+        return forEach(
+                files.stream().map(BatchInput::file).toList(),
+                isMany(inputs),
+                err,
+                command,
+                file -> action.apply(byFile.get(file)));
+    }
+
+    /** What a command writing several outputs per input does with one input. */
+    @FunctionalInterface
+    interface InputAction {
+        /**
+         * @param input the file and the name of its outputs
+         * @return the number of points read (for the summary line)
+         * @throws IOException when the file is unreadable or malformed, or an output cannot be written
+         */
+        long apply(BatchInput input) throws IOException;
     }
 
     /**

@@ -2,6 +2,7 @@ package io.github.glandais.gpx.cli;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitFileReader;
@@ -14,6 +15,7 @@ import io.github.glandais.gpx.io.fit.PositionlessRecords;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
+import io.github.glandais.gpx.util.AtomicFiles;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -35,9 +37,10 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true,
         description = {
             "Converts a GPX or FIT file. The output format follows OUT's extension: .gpx, .fit, .json or .csv.",
-            "A FIT file holds one path: a document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ...",
+            "A FIT file holds one path: a document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ... (at most"
+                    + " --max-paths files; the outputs of a file are written together or not at all).",
             "With a folder as IN, every .gpx/.fit file under it is converted into the folder OUT, in the format"
-                    + " given by --to."
+                    + " given by --to (two inputs of one name, ride.gpx and ride.fit: the later one gives ride-fit)."
         })
 final class ConvertCommand implements Callable<Integer> {
 
@@ -101,6 +104,14 @@ final class ConvertCommand implements Callable<Integer> {
             description = "CSV separator: ',' or ';' (default: ${DEFAULT-VALUE})")
     private char csvSeparator = ',';
 
+    @Option(
+            names = "--max-paths",
+            paramLabel = "N",
+            description = "FIT: the most files one input may give (one per track or route with points); an input with"
+                    + " more fails before anything is written (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 1, max = 10_000)
+    private int maxPaths = OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter out = spec.commandLine().getOut();
@@ -126,13 +137,10 @@ final class ConvertCommand implements Callable<Integer> {
             return 2;
         }
         // folders recursively, a progress bar on stderr for several files, errors per file
-        int code = CliFiles.forEach(List.of(input), err, "gpx2web convert", file -> {
-            Path target = output;
-            if (folder) {
-                Path parent = input.relativize(file).getParent();
-                Path dir = parent == null ? output : output.resolve(parent.toString());
-                target = dir.resolve(TrackFiles.baseName(file) + "." + to.name());
-            }
+        // output names unique in a folder run (ride.gpx and ride.fit: ride and ride-fit)
+        int code = CliFiles.forEachInput(List.of(input), folder ? output : null, err, "gpx2web convert", in -> {
+            Path file = in.file();
+            Path target = folder ? output.resolve(in.outputBase() + "." + to.name()) : output;
             GPX gpx;
             List<FitSource> sources = List.of();
             if (formatOf(target) == Format.fit && TrackFiles.isFit(file)) {
@@ -168,41 +176,65 @@ final class ConvertCommand implements Callable<Integer> {
         return code;
     }
 
+    /**
+     * Writes every output of one input to temporary files, then moves them into place together (a
+     * failure leaves none of them).
+     */
     private List<Path> write(GPX gpx, List<FitSource> sources, Path target) throws IOException {
         Path parent = target.toAbsolutePath().getParent();
         if (parent != null) {
             Files.createDirectories(parent);
         }
+        CliFiles.removeStaleTemporaries(target);
+        try (AtomicFiles.Group outputs = AtomicFiles.group()) {
+            write(gpx, sources, target, outputs);
+            outputs.commit();
+        }
+        return writtenBy(gpx, target);
+    }
+
+    private void write(GPX gpx, List<FitSource> sources, Path target, AtomicFiles.Group outputs) throws IOException {
         Format format = formatOf(target);
-        List<Path> written = new ArrayList<>();
         switch (format) {
-            case gpx ->
-                new GPXFileWriter(power.powerEncoding())
-                        .withDerivedValues(derivedSpeed)
-                        .write(gpx, target);
-            case json -> new PathJsonWriter().write(gpx, target);
-            case csv -> new PathCsvWriter(csvSeparator).write(gpx, target);
+            case gpx -> {
+                GPXFileWriter writer = new GPXFileWriter(power.powerEncoding()).withDerivedValues(derivedSpeed);
+                outputs.add(target, o -> writer.write(gpx, o));
+            }
+            case json -> outputs.add(target, o -> new PathJsonWriter().write(gpx, o));
+            case csv -> outputs.add(target, o -> new PathCsvWriter(csvSeparator).write(gpx, o));
             case fit -> {
                 if (gpx.getPaths().isEmpty()) {
                     throw new IllegalArgumentException("no track or route to write as FIT");
                 }
+                // before any work: one file per path, at most --max-paths
+                OutputLimits.defaults()
+                        .withMaxPathsPerDocument(maxPaths)
+                        .checkPaths(
+                                "FIT conversion", gpx.getName(), gpx.getPaths().size());
                 FitFileWriter writer = new FitFileWriter();
                 FitWriteOptions options = fitOptions.options(null).withWaypoints(gpx.getWaypoints());
+                List<Path> files = writtenBy(gpx, target);
                 for (int i = 0; i < gpx.getPaths().size(); i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    Path file = i == 0
-                            ? target
-                            : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit");
                     FitSource source = i < sources.size() ? sources.get(i) : null;
-                    writer.write(path, file, fitTypeFor(path), options.withSource(source));
-                    written.add(file);
+                    byte[] bytes = writer.toBytes(path, fitTypeFor(path), options.withSource(source));
+                    outputs.add(files.get(i), o -> o.write(bytes));
                 }
-                return written;
             }
             default -> throw new IllegalStateException("unknown format " + format);
         }
-        written.add(target);
-        return written;
+    }
+
+    /** The files written for a document: OUT, and for FIT OUT-2.fit, OUT-3.fit… per further path. */
+    private static List<Path> writtenBy(GPX gpx, Path target) {
+        if (formatOf(target) != Format.fit) {
+            return List.of(target);
+        }
+        List<Path> files = new ArrayList<>();
+        for (int i = 0; i < gpx.getPaths().size(); i++) {
+            files.add(i == 0 ? target : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit"));
+        }
+        return files;
     }
 
     private FitFileType fitTypeFor(GPXPath path) {

@@ -20,6 +20,7 @@ final class FitOutputOptions {
             names = "--course-speed",
             paramLabel = "KMH",
             description = "FIT course: the speed at which an untimed route is timed, km/h (default: 20)")
+    @OptionRange(min = 0, minExclusive = true, max = 100, unit = "km/h")
     Double courseSpeedKmh;
 
     @Option(
@@ -27,6 +28,7 @@ final class FitOutputOptions {
             paramLabel = "S",
             description = "FIT activity: a gap longer than this inside a segment is a pause (timer stopped),"
                     + " seconds (default: 30; a FIT source's own timer events take precedence)")
+    @OptionRange(min = 0, minExclusive = true, max = 86_400, unit = "s")
     Double pauseThresholdS;
 
     @Option(

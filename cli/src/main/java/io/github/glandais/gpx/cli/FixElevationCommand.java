@@ -59,6 +59,7 @@ final class FixElevationCommand implements Callable<Integer> {
             paramLabel = "M",
             description = "first add points so that none is more than M metres from the previous one"
                     + " (default: 0, the points are kept as they are)")
+    @OptionRange(min = 0, max = 1_000, unit = "m")
     private double densifyM;
 
     @Override
@@ -107,6 +108,7 @@ final class FixElevationCommand implements Callable<Integer> {
             return 1;
         }
         try {
+            CliFiles.removeStaleTemporaries(output);
             new GPXFileWriter().write(gpx, output);
         } catch (IOException | RuntimeException e) {
             err.println(cmd + Cli.failure(output, e));

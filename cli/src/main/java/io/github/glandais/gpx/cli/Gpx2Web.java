@@ -95,6 +95,8 @@ public final class Gpx2Web {
             Cli.report(err, parseResult, e);
             return 2;
         });
+        // option ranges and parse errors: one line and a hint, exit code 2
+        OptionRanges.install(cl);
         return cl;
     }
 }

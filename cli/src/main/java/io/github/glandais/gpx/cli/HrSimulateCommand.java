@@ -44,6 +44,7 @@ final class HrSimulateCommand implements Callable<Integer> {
     private HrModelOptions model;
 
     @Option(names = "--start-hr", paramLabel = "BPM", description = "starting heart rate instead of the first recorded")
+    @OptionRange(min = 30, max = 230, unit = "bpm")
     private Double startHrBpm;
 
     @Override

@@ -81,6 +81,7 @@ final class MapCommand implements Callable<Integer> {
     private String color;
 
     @Option(names = "--line-width", paramLabel = "PX", description = "track width, pixels (default: 4)")
+    @OptionRange(min = 0, minExclusive = true, max = 50, unit = "px")
     private Float lineWidthPx;
 
     @Mixin

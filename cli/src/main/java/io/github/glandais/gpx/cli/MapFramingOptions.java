@@ -1,6 +1,7 @@
 package io.github.glandais.gpx.cli;
 
 import io.github.glandais.gpx.map.mercator.Framing;
+import io.github.glandais.gpx.map.mercator.WebMercator;
 import picocli.CommandLine.Option;
 
 /**
@@ -16,9 +17,11 @@ final class MapFramingOptions {
     static final int DEFAULT_MAX_SIZE_AT_ZOOM_PX = 4096;
 
     @Option(names = "--width", paramLabel = "W", description = "exact image width, pixels (with --height)")
+    @OptionRange(min = 1, max = Framing.MAX_SIZE_PX, unit = "px")
     Integer widthPx;
 
     @Option(names = "--height", paramLabel = "H", description = "exact image height, pixels (with --width)")
+    @OptionRange(min = 1, max = Framing.MAX_SIZE_PX, unit = "px")
     Integer heightPx;
 
     @Option(
@@ -26,12 +29,14 @@ final class MapFramingOptions {
             paramLabel = "PX",
             description = "largest width and height, pixels; the image is as large as the track needs (default: "
                     + DEFAULT_MAX_SIZE_PX + ", or " + DEFAULT_MAX_SIZE_AT_ZOOM_PX + " with --zoom)")
+    @OptionRange(min = 1, max = Framing.MAX_SIZE_PX, unit = "px")
     Integer maxSizePx;
 
     @Option(
             names = "--zoom",
             paramLabel = "Z",
             description = "fixed zoom level (default: the largest at which the track fits)")
+    @OptionRange(min = 0, max = WebMercator.MAX_ZOOM)
     Integer zoom;
 
     @Option(
@@ -39,6 +44,7 @@ final class MapFramingOptions {
             paramLabel = "PX",
             description =
                     "space between the track and the image edge, pixels (default: " + Framing.DEFAULT_MARGIN_PX + ")")
+    @OptionRange(min = 0, max = 1_000, unit = "px")
     Integer marginPx;
 
     /**

@@ -30,9 +30,11 @@ final class ProfileCommand implements Callable<Integer> {
     private PngInOut files;
 
     @Option(names = "--width", paramLabel = "W", description = "image width, pixels (default: 1000)")
+    @OptionRange(min = 300, max = 16_384, unit = "px")
     private int widthPx = ElevationProfileProducer.DEFAULT_WIDTH_PX;
 
     @Option(names = "--height", paramLabel = "H", description = "image height, pixels (default: 360)")
+    @OptionRange(min = 150, max = 16_384, unit = "px")
     private int heightPx = ElevationProfileProducer.DEFAULT_HEIGHT_PX;
 
     @Override

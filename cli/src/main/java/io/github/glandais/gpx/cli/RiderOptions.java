@@ -17,48 +17,58 @@ final class RiderOptions {
             names = "--power",
             paramLabel = "W",
             description = "optimal power at the pedals, W (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, max = Cyclist.MAX_POWER_W, unit = "W")
     double powerW = Constants.DEFAULT_CYCLIST_POWER_W;
 
     @Option(
             names = "--mass",
             paramLabel = "KG",
             description = "total mass, rider and bike, kg (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = Cyclist.MIN_MASS_KG, max = Cyclist.MAX_MASS_KG, unit = "kg")
     double massKg = Constants.DEFAULT_CYCLIST_MASS_KG;
 
     @Option(names = "--cd", description = "drag coefficient (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_CD)
     double cd = Constants.DEFAULT_DRAG_COEFFICIENT;
 
     @Option(names = "--area", paramLabel = "M2", description = "frontal area, m² (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_AREA_M2, unit = "m²")
     double areaM2 = Constants.DEFAULT_FRONTAL_AREA;
 
     @Option(names = "--crr", description = "rolling resistance coefficient (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, max = Bike.MAX_CRR)
     double crr = Constants.DEFAULT_CRR;
 
     @Option(names = "--efficiency", description = "drivetrain efficiency, (0, 1] (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = Bike.MIN_EFFICIENCY, max = 1)
     double efficiency = Constants.DEFAULT_DRIVETRAIN_EFFICIENCY;
 
     @Option(
             names = "--max-brake-g",
             paramLabel = "G",
             description = "maximum braking deceleration, g (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_BRAKE_G, unit = "g")
     double maxBrakeG = Constants.DEFAULT_MAX_BRAKE_G;
 
     @Option(
             names = "--max-lean-deg",
             paramLabel = "DEG",
             description = "maximum lean angle in corners, degrees (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_LEAN_DEG, unit = "°")
     double maxLeanDeg = Constants.DEFAULT_MAX_LEAN_ANGLE_DEG;
 
     @Option(
             names = "--max-speed-kmh",
             paramLabel = "KMH",
             description = "maximum speed, km/h (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_SPEED_KMH, unit = "km/h")
     double maxSpeedKmh = Constants.DEFAULT_MAX_SPEED_KMH;
 
     @Option(
             names = "--wheel-radius",
             paramLabel = "M",
             description = "wheel radius, m (default: ${DEFAULT-VALUE}, the specification's value)")
+    @OptionRange(min = Bike.MIN_WHEEL_RADIUS_M, max = Bike.MAX_WHEEL_RADIUS_M, unit = "m")
     double wheelRadiusM = Constants.DEFAULT_WHEEL_RADIUS;
 
     /**

@@ -38,6 +38,7 @@ final class SimplifyCommand implements Callable<Integer> {
     private GpxInOut files;
 
     @Option(names = "--tolerance", paramLabel = "M", description = "tolerance in metres (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 0, max = 1_000, unit = "m")
     private double toleranceM = GPXFilter.DEFAULT_TOLERANCE_M;
 
     @Override
@@ -79,6 +80,7 @@ final class SimplifyCommand implements Callable<Integer> {
         }
         gpx.markRewritten();
         try {
+            CliFiles.removeStaleTemporaries(output);
             new GPXFileWriter().write(gpx, output);
         } catch (IOException | RuntimeException e) {
             err.println("gpx2web simplify: " + Cli.failure(output, e));

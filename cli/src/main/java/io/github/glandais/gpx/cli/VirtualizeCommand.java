@@ -2,19 +2,21 @@ package io.github.glandais.gpx.cli;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
+import io.github.glandais.gpx.batch.BatchInput;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.hr.HRSimulator;
-import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
+import io.github.glandais.gpx.util.AtomicFiles;
 import io.github.glandais.gpx.virtual.Bike;
 import io.github.glandais.gpx.virtual.Course;
 import io.github.glandais.gpx.virtual.CourseFactory;
@@ -22,6 +24,7 @@ import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.ElevationStep;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.HeartRateModel;
+import io.github.glandais.gpx.virtual.PathStart;
 import io.github.glandais.gpx.virtual.QualityCheckException;
 import io.github.glandais.gpx.virtual.QualityReport;
 import io.github.glandais.gpx.virtual.RideDocuments;
@@ -69,8 +72,9 @@ import picocli.CommandLine.Spec;
                     + " fix, cornering and braking limits, power-balance simulation, heart rate, one point per"
                     + " second) and writes, per path, DIR/<name>.gpx and DIR/<name>.fit (a FIT activity).",
             "<name> is the input file's name without extension, with _1, _2… appended when the file has several"
-                    + " paths; a folder's files keep their sub-folder under DIR. Path k of a file starts k days"
-                    + " after --start."
+                    + " paths; a folder's files keep their sub-folder under DIR (two inputs of one name, ride.gpx and"
+                    + " ride.fit: the later one gives ride-fit). The outputs of a file are written together or not at"
+                    + " all. The paths of a file after the first start by --path-start."
         })
 final class VirtualizeCommand implements Callable<Integer> {
 
@@ -102,6 +106,35 @@ final class VirtualizeCommand implements Callable<Integer> {
             description = "start of the first path: 2025-07-14T08:00:00Z, an offset date-time, a"
                     + " local date-time (UTC) or a date (08:00 UTC); default: today 08:00 UTC")
     private String start;
+
+    /** {@link PathStart} as the option spells it. */
+    enum PathStartRule {
+        sequential(PathStart.SEQUENTIAL),
+        same(PathStart.SAME),
+        daily(PathStart.DAILY);
+
+        final PathStart rule;
+
+        PathStartRule(PathStart rule) {
+            this.rule = rule;
+        }
+    }
+
+    @Option(
+            names = "--path-start",
+            paramLabel = "RULE",
+            description = "when the paths of a file after the first start: sequential (each when the previous ride"
+                    + " ended), same (all at --start) or daily (path k, counting from 0, k days after --start: the"
+                    + " original library's rule); default: ${DEFAULT-VALUE}")
+    private PathStartRule pathStart = PathStartRule.sequential;
+
+    @Option(
+            names = "--max-paths",
+            paramLabel = "N",
+            description = "the most tracks and routes with points one file may have (each gives a .gpx and a .fit);"
+                    + " a file with more fails before any work (default: ${DEFAULT-VALUE})")
+    @OptionRange(min = 1, max = 10_000)
+    private int maxPaths = OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT;
 
     @Option(names = "--no-elevation-fix", description = "keep the file's elevations (still smoothed over 150 m)")
     private boolean noElevationFix;
@@ -179,9 +212,9 @@ final class VirtualizeCommand implements Callable<Integer> {
         }
         List<Map<String, Object>> rides = new ArrayList<>();
         // folders recursively, a progress bar on stderr for several files, errors per file
-        int code = CliFiles.forEach(inputs, err, "gpx2web virtualize", file -> {
+        int code = CliFiles.forEachInput(inputs, outputDir, err, "gpx2web virtualize", input -> {
             long[] points = new long[1];
-            rides.addAll(ride(file, settings, out, err, points));
+            rides.addAll(ride(input, settings, out, err, points));
             return points[0];
         });
         if (json) {
@@ -213,8 +246,19 @@ final class VirtualizeCommand implements Callable<Integer> {
                 .withGainPreset(noElevationFix ? GainPreset.GPS : GainPreset.DEM);
         GPXEnhancer enhancer = new GPXEnhancer(elevationStep(), heartRateModel())
                 .withKeepSpikes(spikes.keepSpikes)
-                .withStrictQuality(strict);
-        return new Settings(enhancer, factory, parseStart(start), fit);
+                .withStrictQuality(strict)
+                .withPathStart(pathStart.rule)
+                .withOutputLimits(OutputLimits.defaults().withMaxPathsPerDocument(maxPaths));
+        Instant startTime = parseStart(start);
+        // before any work: times the outputs can hold, for the longest rides the limits allow
+        try {
+            enhancer.checkTimeRange(startTime, maxPaths, FitFileWriter.MIN_TIME, FitFileWriter.MAX_TIME, "a FIT file");
+            enhancer.checkTimeRange(
+                    startTime, maxPaths, GPXFileWriter.MIN_TIME, GPXFileWriter.MAX_TIME, "a GPX document");
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("--" + e.getMessage(), e);
+        }
+        return new Settings(enhancer, factory, startTime, fit);
     }
 
     private ElevationStep elevationStep() {
@@ -285,12 +329,17 @@ final class VirtualizeCommand implements Callable<Integer> {
     }
 
     private List<Map<String, Object>> ride(
-            Path file, Settings settings, PrintWriter out, PrintWriter err, long[] points) throws IOException {
+            BatchInput input, Settings settings, PrintWriter out, PrintWriter err, long[] points) throws IOException {
+        Path file = input.file();
         GPX gpx = SpikeOptions.readWarningElevations(file, err, "gpx2web virtualize");
         int pathCount = gpx.getPaths().size();
         if (pathCount == 0 || gpx.getPaths().stream().allMatch(GPXPath::isEmpty)) {
             throw new IOException("no track or route with points");
         }
+        // before any work (the enhancer checks the number of paths and the GPX times itself)
+        settings.enhancer()
+                .checkTimeRange(
+                        settings.start(), pathCount, FitFileWriter.MIN_TIME, FitFileWriter.MAX_TIME, "a FIT file");
         List<QualityReport> reports;
         try {
             reports =
@@ -307,50 +356,56 @@ final class VirtualizeCommand implements Callable<Integer> {
             }
         }
         err.flush();
-        Path dir = outputFolder(file);
+        Path base = outputDir.resolve(input.outputBase());
+        Path dir = base.toAbsolutePath().getParent();
         Files.createDirectories(dir);
-        String base = TrackFiles.baseName(file);
+        CliFiles.removeStaleTemporaries(base);
+        String name0 = base.getFileName().toString();
         List<Map<String, Object>> rides = new ArrayList<>();
-        for (int k = 0; k < pathCount; k++) {
-            GPXPath path = gpx.getPaths().get(k);
-            if (path.isEmpty()) {
-                continue;
-            }
-            GPXPath ride = RideDocuments.asTrack(path);
-            ride.setActivityType(activityType);
-            points[0] += ride.size();
-            String name = pathCount == 1 ? base : base + "_" + (k + 1);
-            Path gpxOut = dir.resolve(name + ".gpx");
-            Path fitOut = dir.resolve(name + ".fit");
-            GPX doc = RideDocuments.document(gpx, ride);
-            new GPXFileWriter(gpxPower.powerEncoding()).write(doc, gpxOut);
-            new FitFileWriter()
-                    .write(
-                            ride,
-                            fitOut,
-                            fitType == FitType.course ? FitFileType.COURSE : FitFileType.ACTIVITY,
-                            settings.fitOptions().withWaypoints(gpx.getWaypoints()));
-            RideSummary s = RideSummary.of(ride);
-            Map<String, Object> r = new LinkedHashMap<>();
-            r.put("file", file.toString());
-            r.put("path", ride.getName());
-            r.put("gpx", gpxOut.toString());
-            r.put("fit", fitOut.toString());
-            r.put("start", ride.getStartTime().orElseThrow().toString());
-            r.put("totalTimeS", round(s.totalTimeS(), 1));
-            r.put("distanceM", round(s.distanceM(), 1));
-            r.put("avgSpeedMs", round(s.avgSpeedMs(), 3));
-            r.put("maxSpeedMs", round(s.maxSpeedMs(), 3));
-            r.put("avgPowerW", round(s.avgPowerW(), 1));
-            r.put("avgHrBpm", round(s.avgHrBpm(), 1));
-            QualityReport q = reportOf.get(k);
-            r.put("spikesDropped", q == null ? 0 : q.spikesDropped());
-            r.put("warnings", q == null ? List.of() : q.warnings());
-            rides.add(r);
-            if (!json) {
-                out.printf(
+        List<String> lines = new ArrayList<>();
+        long ridePoints = 0;
+        // every output of the file to temporary files, moved into place together at the end
+        try (AtomicFiles.Group outputs = AtomicFiles.group()) {
+            for (int k = 0; k < pathCount; k++) {
+                GPXPath path = gpx.getPaths().get(k);
+                if (path.isEmpty()) {
+                    continue;
+                }
+                GPXPath ride = RideDocuments.asTrack(path);
+                ride.setActivityType(activityType);
+                ridePoints += ride.size();
+                String name = pathCount == 1 ? name0 : name0 + "_" + (k + 1);
+                Path gpxOut = base.resolveSibling(name + ".gpx");
+                Path fitOut = base.resolveSibling(name + ".fit");
+                GPX doc = RideDocuments.document(gpx, ride);
+                GPXFileWriter gpxWriter = new GPXFileWriter(gpxPower.powerEncoding());
+                outputs.add(gpxOut, o -> gpxWriter.write(doc, o));
+                byte[] fit = new FitFileWriter()
+                        .toBytes(
+                                ride,
+                                fitType == FitType.course ? FitFileType.COURSE : FitFileType.ACTIVITY,
+                                settings.fitOptions().withWaypoints(gpx.getWaypoints()));
+                outputs.add(fitOut, o -> o.write(fit));
+                RideSummary s = RideSummary.of(ride);
+                Map<String, Object> r = new LinkedHashMap<>();
+                r.put("file", file.toString());
+                r.put("path", ride.getName());
+                r.put("gpx", gpxOut.toString());
+                r.put("fit", fitOut.toString());
+                r.put("start", ride.getStartTime().orElseThrow().toString());
+                r.put("totalTimeS", round(s.totalTimeS(), 1));
+                r.put("distanceM", round(s.distanceM(), 1));
+                r.put("avgSpeedMs", round(s.avgSpeedMs(), 3));
+                r.put("maxSpeedMs", round(s.maxSpeedMs(), 3));
+                r.put("avgPowerW", round(s.avgPowerW(), 1));
+                r.put("avgHrBpm", round(s.avgHrBpm(), 1));
+                QualityReport q = reportOf.get(k);
+                r.put("spikesDropped", q == null ? 0 : q.spikesDropped());
+                r.put("warnings", q == null ? List.of() : q.warnings());
+                rides.add(r);
+                lines.add(String.format(
                         Locale.ROOT,
-                        "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s%n",
+                        "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s",
                         gpxOut,
                         s.distanceM() / 1000,
                         hms(s.totalTimeS()),
@@ -359,23 +414,17 @@ final class VirtualizeCommand implements Callable<Integer> {
                         Double.isNaN(s.avgPowerW()) ? "no power" : String.format(Locale.ROOT, "%.0f W", s.avgPowerW()),
                         Double.isNaN(s.avgHrBpm())
                                 ? "no heart rate"
-                                : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm()));
+                                : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm())));
+            }
+            outputs.commit();
+        }
+        points[0] += ridePoints;
+        if (!json) {
+            for (String line : lines) {
+                out.println(line);
             }
         }
         return rides;
-    }
-
-    /** The output folder of a file: under a folder input, its relative sub-folder is kept. */
-    private Path outputFolder(Path file) {
-        Path abs = file.toAbsolutePath().normalize();
-        for (Path input : inputs) {
-            Path root = input.toAbsolutePath().normalize();
-            if (Files.isDirectory(input) && abs.startsWith(root)) {
-                Path parent = root.relativize(abs).getParent();
-                return parent == null ? outputDir : outputDir.resolve(parent.toString());
-            }
-        }
-        return outputDir;
     }
 
     private static Double round(double v, int decimals) {

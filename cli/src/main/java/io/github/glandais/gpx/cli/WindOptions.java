@@ -12,12 +12,14 @@ import picocli.CommandLine.Option;
 final class WindOptions {
 
     @Option(names = "--wind-speed", paramLabel = "MS", description = "wind speed, m/s (default: 0)")
+    @OptionRange(min = 0, max = 40, unit = "m/s")
     double windSpeedMs;
 
     @Option(
             names = "--wind-direction",
             paramLabel = "DEG",
             description = "where the wind comes from, degrees clockwise from north (default: 0)")
+    @OptionRange(min = 0, max = 360, unit = "°")
     double windDirectionDeg;
 
     /**

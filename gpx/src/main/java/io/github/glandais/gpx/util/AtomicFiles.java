@@ -193,8 +193,7 @@ public final class AtomicFiles {
             }
             Path tmp = temporaryFor(target);
             try {
-                try (FileChannel ch =
-                                FileChannel.open(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
+                try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
                         OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), 1 << 16)) {
                     body.writeTo(out);
                     out.flush();

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
@@ -116,5 +117,41 @@ class OutputFormatTest {
         assertEquals(30, back.getPointCount());
         String csv = Files.readString(dir.resolve("out/ride.csv"));
         assertTrue(csv.lines().count() >= 31, csv);
+    }
+
+    @Test
+    void aDocumentWithMorePathsThanTheLimitGivesNoFitAtAll() throws Exception {
+        List<GPXPath> paths = new java.util.ArrayList<>();
+        for (int i = 0; i < 5; i++) {
+            paths.add(ride("p" + i, 3));
+        }
+        Path many = gpxFile("many.gpx", paths.toArray(GPXPath[]::new));
+        BatchOperation capped = BatchOperations.of(
+                BatchOperations.STRICT,
+                gpx -> {},
+                (gpx, outputs) -> OutputFormat.FIT_ACTIVITY.write(gpx, outputs, new OutputLimits(4)));
+        BatchSummary s = new BatchRunner(1, BatchProgressListener.NONE).run(List.of(many), dir.resolve("out"), capped);
+        assertEquals(1, s.filesFailed());
+        String message = s.failures().get(0).message();
+        assertTrue(message.contains("5 paths, more than the limit of 4 (OutputLimits.maxPathsPerDocument)"), message);
+        try (var files = Files.list(dir.resolve("out"))) {
+            assertEquals(0, files.count());
+        }
+        // the default limit, 100, lets them through: one file per path
+        BatchSummary ok = run(OutputFormat.FIT_ACTIVITY, many);
+        assertEquals(5, ok.results().get(0).outputs().size());
+    }
+
+    @Test
+    void staleTemporariesOfAKilledRunAreRemovedByTheNextRunIntoTheFolder() throws Exception {
+        Path in = gpxFile("a.gpx", ride("a", 3));
+        Path out = Files.createDirectories(dir.resolve("out"));
+        Path stale = out.resolve(".a.fit." + Long.MAX_VALUE + "-0123456789abcdef.part");
+        Files.writeString(stale, "half a file");
+        Path foreign = Files.writeString(out.resolve(".notes.part"), "not ours");
+        run(OutputFormat.FIT_ACTIVITY, in);
+        assertTrue(Files.exists(out.resolve("a.fit")));
+        assertTrue(Files.notExists(stale));
+        assertTrue(Files.exists(foreign));
     }
 }

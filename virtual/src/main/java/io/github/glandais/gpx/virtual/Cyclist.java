@@ -5,13 +5,16 @@ import io.github.glandais.gpx.util.Checks;
 /**
  * The rider: mass, power and handling limits. Immutable and validated.
  *
- * @param massKg total mass of cyclist and bike, kg, finite and {@code > 0}
- * @param powerW optimal (sustained) power at the pedals, watts, finite and {@code >= 0}
- * @param maxBrakeG maximum braking deceleration in g, finite and {@code > 0}
- * @param cd aerodynamic drag coefficient, finite and {@code > 0}
- * @param areaM2 frontal area, m², finite and {@code > 0}
- * @param maxLeanDeg maximum lean angle in corners, degrees, in (0, 90)
- * @param maxSpeedKmh absolute maximum speed, km/h, finite and {@code > 0}
+ * <p>Each value must lie in its physical range (the constants below; the command line's options
+ * use the same): a rider of {@code 1e308} kg or a 65 000 W sprint is refused, not ridden.
+ *
+ * @param massKg total mass of cyclist and bike, kg, in [{@value #MIN_MASS_KG}, {@value #MAX_MASS_KG}]
+ * @param powerW optimal (sustained) power at the pedals, watts, in [0, {@value #MAX_POWER_W}]
+ * @param maxBrakeG maximum braking deceleration in g, in (0, {@value #MAX_BRAKE_G}]
+ * @param cd aerodynamic drag coefficient, in (0, {@value #MAX_CD}]
+ * @param areaM2 frontal area, m², in (0, {@value #MAX_AREA_M2}]
+ * @param maxLeanDeg maximum lean angle in corners, degrees, in (0, {@value #MAX_LEAN_DEG}]
+ * @param maxSpeedKmh absolute maximum speed, km/h, in (0, {@value #MAX_SPEED_KMH}]
  */
 public record Cyclist(
         double massKg,
@@ -28,13 +31,42 @@ public record Cyclist(
      * @throws IllegalArgumentException naming the rule and the value when one is out of range or NaN
      */
     public Cyclist {
-        Checks.positive("cyclist massKg", massKg);
-        Checks.nonNegative("cyclist powerW", powerW);
-        Checks.positive("cyclist maxBrakeG", maxBrakeG);
-        Checks.positive("cyclist cd", cd);
-        Checks.positive("cyclist areaM2", areaM2);
-        Checks.check(maxLeanDeg > 0 && maxLeanDeg < 90, "cyclist maxLeanDeg", "in (0, 90)", maxLeanDeg);
-        Checks.positive("cyclist maxSpeedKmh", maxSpeedKmh);
+        Checks.inRange("cyclist massKg", massKg, MIN_MASS_KG, MAX_MASS_KG);
+        Checks.inRange("cyclist powerW", powerW, 0, MAX_POWER_W);
+        upTo("cyclist maxBrakeG", maxBrakeG, MAX_BRAKE_G);
+        upTo("cyclist cd", cd, MAX_CD);
+        upTo("cyclist areaM2", areaM2, MAX_AREA_M2);
+        upTo("cyclist maxLeanDeg", maxLeanDeg, MAX_LEAN_DEG);
+        upTo("cyclist maxSpeedKmh", maxSpeedKmh, MAX_SPEED_KMH);
+    }
+
+    /** The lightest rider and bike, kg (a child on a small bike). */
+    public static final double MIN_MASS_KG = 20;
+
+    /** The heaviest rider and bike, kg (a loaded tandem or cargo bike). */
+    public static final double MAX_MASS_KG = 400;
+
+    /** The most power at the pedals, W (a track sprinter's peak). */
+    public static final double MAX_POWER_W = 2_500;
+
+    /** The hardest braking, g (rubber on dry asphalt stays below 1.2 g). */
+    public static final double MAX_BRAKE_G = 1.5;
+
+    /** The largest drag coefficient (an upright rider in a cape). */
+    public static final double MAX_CD = 2;
+
+    /** The largest frontal area, m² (a tandem or cargo bike with its load). */
+    public static final double MAX_AREA_M2 = 2;
+
+    /** The largest lean angle, degrees (tyres lose grip near 45°). */
+    public static final double MAX_LEAN_DEG = 60;
+
+    /** The highest speed, km/h (the open-road descent records are near 130 km/h). */
+    public static final double MAX_SPEED_KMH = 150;
+
+    /** Values in (0, max]. */
+    static void upTo(String name, double value, double max) {
+        Checks.check(value > 0 && value <= max, name, "in (0, " + max + "]", value);
     }
 
     /** @return the specification's default rider: 80 kg, 280 W, 0.6 g, Cd 0.7, 0.5 m², 35°, 100 km/h */

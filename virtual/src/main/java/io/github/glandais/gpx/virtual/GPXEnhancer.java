@@ -217,7 +217,8 @@ public final class GPXEnhancer {
         Instant end = latestEnd(start, paths);
         if (start.isBefore(min) || end.isAfter(max)) {
             throw new IllegalArgumentException("start " + start + ": " + format + " holds times from " + min + " to "
-                    + max + ", and the rides could end as late as " + end + " (" + pathStart.name().toLowerCase(Locale.ROOT)
+                    + max + ", and the rides could end as late as " + end + " ("
+                    + pathStart.name().toLowerCase(Locale.ROOT)
                     + " path starts, " + Math.max(1, paths) + " path(s), each ride up to "
                     + Math.round(gpxPerSecond.getLimits().maxDurationS() / 86_400.0) + " days)");
         }

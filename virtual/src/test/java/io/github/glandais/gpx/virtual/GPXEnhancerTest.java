@@ -9,8 +9,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.LimitExceededException;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.fit.FitFileWriter;
 import java.time.Clock;
 import java.time.Instant;
 import java.time.ZoneId;
@@ -112,13 +115,77 @@ class GPXEnhancerTest {
         assertFalse(a.has(PropertyKeys.heartRate));
     }
 
-    @Test
-    void onePathPerDayAndEmptyPathsKept() {
-        GPX gpx = new GPX(
+    private static GPX stages() {
+        return new GPX(
                 "stages",
                 List.of(route("d1"), new GPXPath("empty", PathType.TRACK), route("d3")),
                 List.of(new GPXWaypoint("col", 45.01, 6.01)));
+    }
+
+    @Test
+    void byDefaultEachPathStartsWhenThePreviousRideEnded() {
+        GPX gpx = stages();
         GPXEnhancer enhancer = new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none());
+        assertEquals(PathStart.SEQUENTIAL, enhancer.getPathStart());
+        enhancer.virtualize(gpx, START, Course::getDefault, false);
+        Instant firstEnd = gpx.getPaths().get(0).getEndTime().orElseThrow();
+        assertTrue(firstEnd.isAfter(START.plusSeconds(60)), firstEnd.toString());
+        assertEquals(firstEnd, gpx.getPaths().get(2).getStartTime().orElseThrow());
+    }
+
+    @Test
+    void samePathStartRidesEveryPathAtTheStart() {
+        GPX gpx = stages();
+        new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none())
+                .withPathStart(PathStart.SAME)
+                .virtualize(gpx, START, Course::getDefault, false);
+        assertEquals(START, gpx.getPaths().get(0).getStartTime().orElseThrow());
+        assertEquals(START, gpx.getPaths().get(2).getStartTime().orElseThrow());
+    }
+
+    @Test
+    void moreNonEmptyPathsThanTheOutputLimitAreRefusedBeforeAnyRide() {
+        List<GPXPath> paths = new ArrayList<>();
+        for (int i = 0; i < 4; i++) {
+            paths.add(route("p" + i));
+        }
+        GPX gpx = new GPX("many", paths, List.of());
+        GPXEnhancer enhancer = new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none())
+                .withOutputLimits(new OutputLimits(3));
+        LimitExceededException e = assertThrows(
+                LimitExceededException.class, () -> enhancer.virtualize(gpx, START, Course::getDefault, false));
+        assertTrue(e.getMessage().contains("4 paths, more than the limit of 3"), e.getMessage());
+        assertTrue(e.getMessage().contains("OutputLimits.maxPathsPerDocument"), e.getMessage());
+        // nothing was ridden
+        assertFalse(gpx.getPaths().get(0).has(PropertyKeys.time));
+    }
+
+    @Test
+    void aStartWhoseRidesWouldPassYear9999IsRefusedBeforeAnyRide() {
+        GPX gpx = stages();
+        GPXEnhancer enhancer = new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none());
+        Instant late = Instant.parse("9999-12-31T23:59:59Z");
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class, () -> enhancer.virtualize(gpx, late, Course::getDefault, false));
+        assertTrue(e.getMessage().contains("a GPX document holds times from"), e.getMessage());
+        assertFalse(gpx.getPaths().get(0).has(PropertyKeys.time));
+        // FIT's range, as the command line and the batch operation check it
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> enhancer.checkTimeRange(
+                        Instant.parse("2130-01-01T08:00:00Z"),
+                        1,
+                        FitFileWriter.MIN_TIME,
+                        FitFileWriter.MAX_TIME,
+                        "a FIT file"));
+        enhancer.checkTimeRange(START, 100, FitFileWriter.MIN_TIME, FitFileWriter.MAX_TIME, "a FIT file");
+    }
+
+    @Test
+    void dailyPathStartKeepsOnePathPerDayAndEmptyPathsKept() {
+        GPX gpx = stages();
+        GPXEnhancer enhancer = new GPXEnhancer(ElevationStep.smoothFileElevations(), HeartRateModel.none())
+                .withPathStart(PathStart.DAILY);
         List<Course> courses = enhancer.virtualize(gpx, START, Course::getDefault, false);
         assertEquals(2, courses.size());
         assertEquals(START, gpx.getPaths().get(0).getStartTime().orElseThrow());

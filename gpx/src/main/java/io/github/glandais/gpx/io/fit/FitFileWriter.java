@@ -115,8 +115,7 @@ import java.util.Objects;
 public final class FitFileWriter {
 
     /** The earliest UTC time a FIT file holds (FIT {@code date_time} 0x10000000). */
-    public static final Instant MIN_TIME =
-            Instant.ofEpochSecond(FitUnits.FIT_EPOCH_UNIX_S + FitUnits.MIN_UTC_FIT_S);
+    public static final Instant MIN_TIME = Instant.ofEpochSecond(FitUnits.FIT_EPOCH_UNIX_S + FitUnits.MIN_UTC_FIT_S);
 
     /** The latest time a FIT file holds (FIT {@code date_time} 0xFFFFFFFE). */
     public static final Instant MAX_TIME = Instant.ofEpochSecond(FitUnits.FIT_EPOCH_UNIX_S + FitUnits.MAX_FIT_S);

@@ -559,4 +559,23 @@ class GPXFileWriterTest {
             assertEquals(x, y, tolerance, what);
         }
     }
+
+    @Test
+    void aTimeOutsideXsDateTimeYearsIsRefusedBeforeWriting() {
+        GPXPath path = new GPXPath("late", PathType.TRACK);
+        path.addPoint(45, 6);
+        path.addPoint(45.001, 6);
+        path.set(PropertyKeys.time, 0, GPXFileWriter.MAX_TIME.getEpochSecond());
+        // one second later: year 10000, which xs:dateTime as GPX writes it cannot hold
+        path.set(PropertyKeys.time, 1, GPXFileWriter.MAX_TIME.getEpochSecond() + 1);
+        path.computeArrays();
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new GPXFileWriter()
+                .write(new GPX("late", List.of(path), List.of()), out));
+        assertTrue(e.getMessage().contains("point 1: time +10000-01-01T00:00:00Z cannot be written"), e.getMessage());
+        assertEquals(0, out.size());
+        GPX metadata = new GPX("early", List.of(), List.of());
+        metadata.setTime(Instant.parse("-0001-06-01T00:00:00Z"));
+        assertThrows(IllegalArgumentException.class, () -> new GPXFileWriter().write(metadata, out));
+    }
 }

@@ -13,6 +13,7 @@ import io.github.glandais.gpx.batch.BatchSummary;
 import io.github.glandais.gpx.batch.OutputFormat;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
@@ -91,11 +92,12 @@ class VirtualizeOperationTest {
             }
         }
         assertEquals(points, s.points());
-        // the second stage of b starts one day after the first
+        // the second stage of b starts when the first ended (PathStart.SEQUENTIAL, the default)
         GPX b = TrackFiles.read(out.resolve("stages/b.gpx"));
         assertEquals(START, b.getPaths().get(0).getStartTime().orElseThrow());
         assertEquals(
-                START.plusSeconds(86_400), b.getPaths().get(1).getStartTime().orElseThrow());
+                b.getPaths().get(0).getEndTime().orElseThrow(),
+                b.getPaths().get(1).getStartTime().orElseThrow());
     }
 
     @Test
@@ -134,5 +136,49 @@ class VirtualizeOperationTest {
                         false,
                         List.of(OutputFormat.FIT_COURSE, OutputFormat.FIT_ACTIVITY),
                         BatchOperations.STRICT));
+    }
+
+    @Test
+    void aStartFitCannotHoldIsRefusedBeforeAnyFile() {
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> new VirtualizeOperation(ENHANCER, Instant.parse("2130-01-01T08:00:00Z")));
+        assertTrue(e.getMessage().contains("a FIT file holds times from"), e.getMessage());
+        // GPX only: FIT's range does not matter, xs:dateTime's does
+        new VirtualizeOperation(
+                ENHANCER,
+                Instant.parse("2130-01-01T08:00:00Z"),
+                Course::getDefault,
+                false,
+                List.of(OutputFormat.GPX),
+                BatchOperations.STRICT);
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> new VirtualizeOperation(
+                        ENHANCER,
+                        Instant.parse("9999-12-31T23:59:59Z"),
+                        Course::getDefault,
+                        false,
+                        List.of(OutputFormat.GPX),
+                        BatchOperations.STRICT));
+    }
+
+    @Test
+    void aFileWithMorePathsThanTheLimitFailsWithoutAnyOutput() throws Exception {
+        write("many.gpx", route("m1", 0), route("m2", 0.01), route("m3", 0.02));
+        write("ok.gpx", route("ok", 0));
+        Path out = dir.resolve("out");
+        GPXEnhancer two = ENHANCER.withOutputLimits(new OutputLimits(2));
+        BatchSummary s = new BatchRunner(1, BatchProgressListener.NONE)
+                .run(List.of(dir.resolve("in")), out, new VirtualizeOperation(two, START));
+        assertEquals(1, s.filesFailed());
+        assertTrue(
+                s.failures().get(0).message().contains("more than the limit of 2"),
+                s.failures().get(0).message());
+        try (var files = Files.list(out)) {
+            assertEquals(
+                    List.of("ok.fit", "ok.gpx"),
+                    files.map(f -> f.getFileName().toString()).sorted().toList());
+        }
     }
 }
