@@ -353,7 +353,9 @@ class VirtualizeCommandTest {
         CliRun badMass =
                 CliRun.of("virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(), "--mass", "-3");
         assertEquals(2, badMass.exitCode());
-        assertTrue(badMass.err().contains("massKg") && badMass.err().contains("-3"), badMass.err());
+        assertEquals(
+                "gpx2web virtualize: --mass -3: out of range, must be in [20, 400] kg (see gpx2web virtualize --help)",
+                badMass.err().strip());
         CliRun badStart = CliRun.of(
                 "virtualize", InfoCommandTest.SAMPLE.toString(), "-o", dir.toString(), "--start", "soon", "--no-hr");
         assertEquals(2, badStart.exitCode());

@@ -66,7 +66,7 @@ public record BatchInput(Path file, String outputBase) {
      * and its outputs go to the top of the output folder; a folder is walked recursively for {@code
      * .gpx} and {@code .fit} files (sorted by path), whose outputs keep their sub-folder relative to
      * it. Files under {@code exclude} (usually the output folder, when it lies inside an input folder)
-     * are skipped.
+     * are skipped; a folder that is {@code exclude} itself, or lies inside it, keeps all its files.
      *
      * <p>When two inputs would get the same output name ({@code ride.gpx} and {@code ride.fit} in one
      * folder, or two {@code ride.gpx} from different folders given as files), the later ones are
@@ -86,12 +86,15 @@ public record BatchInput(Path file, String outputBase) {
         for (Path input : inputs) {
             Objects.requireNonNull(input, "input");
             if (Files.isDirectory(input)) {
+                // a folder inside the output folder (or the output folder itself) keeps all its files
+                Path skip =
+                        excluded != null && !input.toAbsolutePath().normalize().startsWith(excluded) ? excluded : null;
                 List<Path> files;
                 try (Stream<Path> s = Files.walk(input)) {
                     files = s.filter(Files::isRegularFile)
                             .filter(BatchInput::isTrackFileName)
-                            .filter(p -> excluded == null
-                                    || !p.toAbsolutePath().normalize().startsWith(excluded))
+                            .filter(p -> skip == null
+                                    || !p.toAbsolutePath().normalize().startsWith(skip))
                             .sorted()
                             .toList();
                 }
