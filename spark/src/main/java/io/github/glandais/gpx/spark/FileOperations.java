@@ -66,7 +66,8 @@ import org.apache.hadoop.fs.FileSystem;
  *       {@link BatchOperations#simplify(double)} and {@link BatchOperations#fixElevation});
  *   <li>{@code virtualize}: per non-empty path a track {@code <name>.gpx} and a FIT activity {@code
  *       <name>.fit}, named {@code <name>_1}, {@code <name>_2}, … when the file has several paths;
- *       path k starts k days after the start.
+ *       the paths start one after the other (the enhancer's {@link
+ *       io.github.glandais.gpx.virtual.PathStart}, sequential by default).
  * </ul>
  */
 public final class FileOperations {
