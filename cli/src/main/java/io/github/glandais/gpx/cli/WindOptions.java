@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.cli;
 
+import io.github.glandais.gpx.virtual.power.aero.wind.Wind;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderConstant;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderNone;
@@ -12,7 +13,7 @@ import picocli.CommandLine.Option;
 final class WindOptions {
 
     @Option(names = "--wind-speed", paramLabel = "MS", description = "wind speed, m/s (default: 0)")
-    @OptionRange(min = 0, max = 40, unit = "m/s")
+    @OptionRange(min = 0, max = Wind.MAX_SPEED_MS, unit = "m/s")
     double windSpeedMs;
 
     @Option(

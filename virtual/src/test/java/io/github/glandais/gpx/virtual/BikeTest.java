@@ -29,4 +29,14 @@ class BikeTest {
         assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 0.05, 0.07, 0, 0.97));
         assertEquals(1.0, new Bike(0, 0, 0, 0.335, 1).efficiency());
     }
+
+    @Test
+    void absurdValuesOfIssue19AreRefused() {
+        assertThrows(IllegalArgumentException.class, () -> new Bike(10, 0.05, 0.07, 0.7, 0.97));
+        assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 0.05, 0.07, 1e9, 0.97));
+        assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 1e9, 0.07, 0.7, 0.97));
+        assertThrows(IllegalArgumentException.class, () -> new Bike(0.004, 0.05, 0.07, 0.7, 0.1));
+        new Bike(Bike.MAX_CRR, Bike.MAX_INERTIA_KG_M2, 0, Bike.MAX_WHEEL_RADIUS_M, Bike.MIN_EFFICIENCY);
+        new Bike(0, 0, 0, Bike.MIN_WHEEL_RADIUS_M, 1);
+    }
 }

@@ -39,4 +39,27 @@ class CyclistTest {
         assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0.7, 0.5, 35, 0));
         assertEquals(0, new Cyclist(80, 0, 0.6, 0.7, 0.5, 35, 100).powerW());
     }
+
+    @Test
+    void absurdValuesOfIssue19AreRefused() {
+        assertThrows(IllegalArgumentException.class, () -> new Cyclist(1e308, 280, 0.6, 0.7, 0.5, 35, 100));
+        assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 1e9, 0.6, 0.7, 0.5, 35, 100));
+        assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 1e9, 0.7, 0.5, 35, 100));
+        assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 1e300, 0.5, 35, 100));
+        assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0.7, 1e300, 35, 100));
+        assertThrows(IllegalArgumentException.class, () -> new Cyclist(80, 280, 0.6, 0.7, 0.5, 35, 1e9));
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> new Cyclist(1e308, 280, 0.6, 0.7, 0.5, 35, 100));
+        assertTrue(e.getMessage().contains("massKg"), e.getMessage());
+        // the bounds themselves are rideable
+        new Cyclist(
+                Cyclist.MAX_MASS_KG,
+                Cyclist.MAX_POWER_W,
+                Cyclist.MAX_BRAKE_G,
+                Cyclist.MAX_CD,
+                Cyclist.MAX_AREA_M2,
+                Cyclist.MAX_LEAN_DEG,
+                Cyclist.MAX_SPEED_KMH);
+        new Cyclist(Cyclist.MIN_MASS_KG, 0, 0.1, 0.1, 0.1, 1, 1);
+    }
 }

@@ -5,21 +5,28 @@ import io.github.glandais.gpx.util.Checks;
 /**
  * A wind.
  *
- * @param windSpeed wind speed, m/s, finite and {@code >= 0}
+ * @param windSpeed wind speed, m/s, in [0, {@value #MAX_SPEED_MS}]
  * @param windDirection where the wind comes from, radians clockwise from north (0 = from the north,
  *     π/2 = from the east), finite
  */
 public record Wind(double windSpeed, double windDirection) {
 
+    /** The strongest wind, m/s (144 km/h: a hurricane; nobody rides in it). */
+    public static final double MAX_SPEED_MS = 40;
+
     /** Still air. */
     public static final Wind NONE = new Wind(0, 0);
 
     /**
-     * @throws IllegalArgumentException when the speed is negative or a value is not finite
+     * @throws IllegalArgumentException when the speed is outside [0, {@value #MAX_SPEED_MS}] m/s or
+     *     the direction is not finite
      */
     public Wind {
         Checks.check(
-                windSpeed >= 0 && windSpeed < Double.POSITIVE_INFINITY, "windSpeed", "finite and >= 0 m/s", windSpeed);
+                windSpeed >= 0 && windSpeed <= MAX_SPEED_MS,
+                "windSpeed",
+                "in [0, " + MAX_SPEED_MS + "] m/s",
+                windSpeed);
         Checks.finite("windDirection", windDirection);
     }
 

@@ -20,6 +20,8 @@ class WindProviderConstantTest {
     @Test
     void rejectsBadWinds() {
         assertThrows(IllegalArgumentException.class, () -> new Wind(-1, 0));
+        assertThrows(IllegalArgumentException.class, () -> new Wind(1e6, 0));
+        new Wind(Wind.MAX_SPEED_MS, 0);
         assertThrows(IllegalArgumentException.class, () -> new Wind(Double.NaN, 0));
         assertThrows(IllegalArgumentException.class, () -> new Wind(3, Double.POSITIVE_INFINITY));
         assertThrows(NullPointerException.class, () -> new WindProviderConstant(null));
