@@ -215,12 +215,16 @@ public final class GPXEnhancer {
      */
     public void checkTimeRange(Instant start, int paths, Instant min, Instant max, String format) {
         Instant end = latestEnd(start, paths);
-        if (start.isBefore(min) || end.isAfter(max)) {
-            throw new IllegalArgumentException("start " + start + ": " + format + " holds times from " + min + " to "
-                    + max + ", and the rides could end as late as " + end + " ("
-                    + pathStart.name().toLowerCase(Locale.ROOT)
-                    + " path starts, " + Math.max(1, paths) + " path(s), each ride up to "
-                    + Math.round(gpxPerSecond.getLimits().maxDurationS() / 86_400.0) + " days)");
+        String range = format + " holds times from " + min + " to " + max;
+        if (start.isBefore(min) || start.isAfter(max)) {
+            throw new IllegalArgumentException("start " + start + ": " + range);
+        }
+        if (end.isAfter(max)) {
+            throw new IllegalArgumentException("start " + start + ": " + range + ", and the rides could end as late as "
+                    + end + " (" + pathStart.name().toLowerCase(Locale.ROOT) + " path starts, " + Math.max(1, paths)
+                    + " path(s), each ride up to "
+                    + Math.round(gpxPerSecond.getLimits().maxDurationS() / 86_400.0)
+                    + " days)");
         }
     }
 
