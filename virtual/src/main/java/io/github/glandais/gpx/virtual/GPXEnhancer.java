@@ -3,14 +3,18 @@ package io.github.glandais.gpx.virtual;
 import io.github.glandais.gpx.climb.ClimbAnalysis;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.Limits;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.filter.GPXPerSecond;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.hr.HRSimulator;
+import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import java.time.Clock;
 import java.time.Instant;
@@ -20,6 +24,7 @@ import java.time.ZoneOffset;
 import java.time.temporal.ChronoUnit;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -58,6 +63,9 @@ import org.slf4j.LoggerFactory;
  */
 public final class GPXEnhancer {
 
+    /** Recorded power values no rider produces, cleared with the GPS spikes (before dropouts are bridged). */
+    private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
+
     /** Resampling step before the ride, metres: the one of {@link ClimbAnalysis#STEP_M}. */
     public static final double STEP_M = ClimbAnalysis.STEP_M;
 
@@ -71,6 +79,8 @@ public final class GPXEnhancer {
     private final GPXPerSecond gpxPerSecond;
     private final GpsSpikeFilter spikeFilter;
     private final boolean strictQuality;
+    private final PathStart pathStart;
+    private final OutputLimits outputLimits;
 
     /**
      * With the standard resampling, max-speed and ride services.
@@ -115,9 +125,20 @@ public final class GPXEnhancer {
         this.gpxPerSecond = Objects.requireNonNull(gpxPerSecond, "gpxPerSecond");
         this.spikeFilter = new GpsSpikeFilter();
         this.strictQuality = false;
+        this.pathStart = PathStart.SEQUENTIAL;
+        this.outputLimits = OutputLimits.defaults();
     }
 
     private GPXEnhancer(GPXEnhancer base, GpsSpikeFilter spikeFilter, boolean strictQuality) {
+        this(base, spikeFilter, strictQuality, base.pathStart, base.outputLimits);
+    }
+
+    private GPXEnhancer(
+            GPXEnhancer base,
+            GpsSpikeFilter spikeFilter,
+            boolean strictQuality,
+            PathStart pathStart,
+            OutputLimits outputLimits) {
         this.gpxPerDistance = base.gpxPerDistance;
         this.elevationStep = base.elevationStep;
         this.maxSpeedComputer = base.maxSpeedComputer;
@@ -126,6 +147,89 @@ public final class GPXEnhancer {
         this.gpxPerSecond = base.gpxPerSecond;
         this.spikeFilter = spikeFilter;
         this.strictQuality = strictQuality;
+        this.pathStart = Objects.requireNonNull(pathStart, "pathStart");
+        this.outputLimits = Objects.requireNonNull(outputLimits, "outputLimits");
+    }
+
+    /**
+     * When each path of a document starts ({@link PathStart#SEQUENTIAL} by default: one after the
+     * other).
+     *
+     * @param rule the rule
+     * @return an enhancer like this one
+     */
+    public GPXEnhancer withPathStart(PathStart rule) {
+        return new GPXEnhancer(this, spikeFilter, strictQuality, rule, outputLimits);
+    }
+
+    /**
+     * The most non-empty paths a document may have ({@link OutputLimits#defaults()} by default):
+     * every path becomes a ride, and a ride is written as its own files.
+     *
+     * @param limits the limits
+     * @return an enhancer like this one
+     */
+    public GPXEnhancer withOutputLimits(OutputLimits limits) {
+        return new GPXEnhancer(this, spikeFilter, strictQuality, pathStart, limits);
+    }
+
+    /** @return when each path starts */
+    public PathStart getPathStart() {
+        return pathStart;
+    }
+
+    /** @return the most paths of a document */
+    public OutputLimits getOutputLimits() {
+        return outputLimits;
+    }
+
+    /**
+     * The latest time the rides of a document may end, from the limits alone (before any ride): a
+     * ride lasts at most {@link io.github.glandais.gpx.data.Limits#maxDurationS()}, the rides of a
+     * document together at most {@link io.github.glandais.gpx.data.Limits#maxPoints()} seconds (one
+     * point per second), and the {@link PathStart} rule places the paths.
+     *
+     * @param start the start of the first path
+     * @param paths the number of paths of the document (empty ones included)
+     * @return the latest possible end of its last ride
+     */
+    public Instant latestEnd(Instant start, int paths) {
+        Limits limits = gpxPerSecond.getLimits();
+        double rideS = limits.maxDurationS();
+        int n = Math.max(1, paths);
+        double spanS =
+                switch (pathStart) {
+                    case SAME -> rideS;
+                    case SEQUENTIAL -> Math.min((double) n * rideS, limits.maxPoints());
+                    case DAILY -> (n - 1) * 86_400.0 + rideS;
+                };
+        return start.plusSeconds((long) Math.ceil(spanS));
+    }
+
+    /**
+     * Refuses a start whose rides could fall outside the times a format holds, before any work.
+     *
+     * @param start the start of the first path
+     * @param paths the number of paths of the document (empty ones included)
+     * @param min the earliest time the format holds
+     * @param max the latest time the format holds
+     * @param format the format, for the message, e.g. {@code "a FIT file"}
+     * @throws IllegalArgumentException when {@code start} is before {@code min} or {@link
+     *     #latestEnd(Instant, int)} after {@code max}, naming both
+     */
+    public void checkTimeRange(Instant start, int paths, Instant min, Instant max, String format) {
+        Instant end = latestEnd(start, paths);
+        String range = format + " holds times from " + min + " to " + max;
+        if (start.isBefore(min) || start.isAfter(max)) {
+            throw new IllegalArgumentException("start " + start + ": " + range);
+        }
+        if (end.isAfter(max)) {
+            throw new IllegalArgumentException("start " + start + ": " + range + ", and the rides could end as late as "
+                    + end + " (" + pathStart.name().toLowerCase(Locale.ROOT) + " path starts, " + Math.max(1, paths)
+                    + " path(s), each ride up to "
+                    + Math.round(gpxPerSecond.getLimits().maxDurationS() / 86_400.0)
+                    + " days)");
+        }
     }
 
     /**
@@ -204,7 +308,8 @@ public final class GPXEnhancer {
      *
      * @param course the course (its path is replaced by the ride)
      * @param filter whether to run step 7 (Douglas-Peucker simplification)
-     * @throws IllegalArgumentException when the path is empty
+     * @throws IllegalArgumentException when the path is empty, or when dropping its spikes leaves fewer
+     *     than 2 of its points (a path that cannot be ridden says so)
      * @throws java.io.UncheckedIOException when the elevation step cannot read its tiles
      */
     public void virtualize(Course course, boolean filter) {
@@ -220,7 +325,8 @@ public final class GPXEnhancer {
      * @param course the course (its path is replaced by the ride)
      * @param filter whether to run step 7
      * @return the report, path index 0
-     * @throws IllegalArgumentException when the path is empty
+     * @throws IllegalArgumentException when the path is empty, or when dropping its spikes leaves fewer
+     *     than 2 of its points (a path that cannot be ridden says so)
      * @throws QualityCheckException in strict mode, at the first failed check
      * @throws java.io.UncheckedIOException when the elevation step cannot read its tiles
      */
@@ -241,7 +347,16 @@ public final class GPXEnhancer {
             q.clearedElevations(cleared);
         }
         if (spikeFilter != null) {
-            q.spikes(spikeFilter.drop(gpxPath));
+            int before = gpxPath.size();
+            SpikeReport spikes = spikeFilter.drop(gpxPath);
+            q.spikes(spikes);
+            if (before >= 2 && gpxPath.size() < 2) {
+                // (0, 0) positions around a single real point: no ride is left, say so
+                throw new IllegalArgumentException(GpsSpikeFilter.label(pathIndex, gpxPath.getName())
+                        + "cannot be ridden: " + gpxPath.size() + " of its " + before
+                        + " points left after " + String.join("; ", spikes.describe()));
+            }
+            q.powerSpikes(POWER_SPIKES.drop(gpxPath));
         }
         if (course.getCyclistPowerProvider() instanceof PowerProviderFromData fromData) {
             q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());
@@ -286,9 +401,13 @@ public final class GPXEnhancer {
     }
 
     /**
-     * Rides every non-empty path of a document, in place: path number i (counting from 0 in the
-     * document's order, empty paths included) starts at {@code start} plus i days, so a multi-stage
-     * route becomes consecutive days. Empty paths are left as they are; waypoints are kept. The
+     * Rides every non-empty path of a document, in place: the first starts at {@code start}, the
+     * others by the {@linkplain #withPathStart path-start rule} (by default each when the previous
+     * ride ended; {@link PathStart#DAILY}: path number i, counting empty paths, i days after {@code
+     * start}). Before any work, the document is refused when it has more non-empty paths than the
+     * {@linkplain #withOutputLimits output limits} allow, or when its rides could end after the last
+     * time a GPX document holds (year 9999, {@link #checkTimeRange}). Empty paths are left as they
+     * are; waypoints are kept. The
      * document is {@linkplain GPX#markRewritten() marked as rewritten} (its creator becomes this
      * library) and its metadata time becomes {@code start}, the ride's; the rest of its metadata is
      * kept.
@@ -299,6 +418,7 @@ public final class GPXEnhancer {
      * @param filter whether to simplify each ride (step 7)
      * @return the courses ridden, in order (one per non-empty path)
      * @throws java.io.UncheckedIOException when the elevation step cannot read its tiles
+     * @throws IllegalArgumentException when dropping a path's spikes leaves fewer than 2 of its points
      * @throws io.github.glandais.gpx.data.LimitExceededException when a path's ride, or the rides of
      *     the document together, would pass the per-second resampler's {@link
      *     io.github.glandais.gpx.data.Limits#maxPoints()} (the paths ridden so far stay ridden)
@@ -320,6 +440,7 @@ public final class GPXEnhancer {
      * @param filter whether to simplify each ride (step 7)
      * @return the reports, one per non-empty path
      * @throws QualityCheckException in strict mode, at the first failed check
+     * @throws IllegalArgumentException when dropping a path's spikes leaves fewer than 2 of its points
      * @throws io.github.glandais.gpx.data.LimitExceededException when a path's ride, or the rides of
      *     the document together, would pass the per-second resampler's {@link
      *     io.github.glandais.gpx.data.Limits#maxPoints()} (the paths ridden so far stay ridden)
@@ -334,22 +455,33 @@ public final class GPXEnhancer {
             GPX gpx, Instant start, CourseFactory courseFactory, boolean filter, List<Course> ridden) {
         Objects.requireNonNull(start, "start");
         Objects.requireNonNull(courseFactory, "courseFactory");
+        List<GPXPath> paths = gpx.getPaths();
+        // before any work: the number of rides, and times a GPX document can hold (xs:dateTime)
+        outputLimits.checkPaths("the virtual ride", gpx.getName(), OutputLimits.nonEmptyPaths(gpx));
+        checkTimeRange(start, paths.size(), GPXFileWriter.MIN_TIME, GPXFileWriter.MAX_TIME, "a GPX document");
         gpx.markRewritten();
         gpx.setTime(start);
-        List<GPXPath> paths = gpx.getPaths();
         List<QualityReport> reports = new ArrayList<>();
         double points = 0;
+        Instant next = start;
         for (int i = 0; i < paths.size(); i++) {
             GPXPath path = paths.get(i);
             if (path.isEmpty()) {
                 continue;
             }
-            Course course = courseFactory.create(path, start.plus(i, ChronoUnit.DAYS));
+            Instant pathStartTime =
+                    switch (pathStart) {
+                        case SAME -> start;
+                        case SEQUENTIAL -> next;
+                        case DAILY -> start.plus(i, ChronoUnit.DAYS);
+                    };
+            Course course = courseFactory.create(path, pathStartTime);
             if (course.getPath() != path) {
                 throw new IllegalArgumentException("the course factory must ride the path it is given");
             }
             reports.add(ride(course, filter, i));
             ridden.add(course);
+            next = path.getEndTime().orElse(next);
             // the rides stay in the document: bound their sum too, not only each path
             points += path.size();
             gpxPerSecond.getLimits().checkPoints("the virtual rides of the document", gpx.getName(), points);

@@ -68,6 +68,48 @@ class QualityReportTest {
     }
 
     @Test
+    void theSampleWithAnEndMovedTenDegreesRidesTheSampleAndSaysSo() throws Exception {
+        GPXPath clean = new GPXFileReader()
+                .read(Path.of("../samples/col-de-l-exemple.gpx"))
+                .getPaths()
+                .get(0);
+        GPXPath cleanRide = clean.copy();
+        enhancer.virtualizeWithReport(Course.getDefault(cleanRide, START), false);
+        RideSummary a = RideSummary.of(cleanRide);
+        for (int end : new int[] {0, clean.size() - 1}) {
+            GPXPath spiked = clean.copy();
+            spiked.set(PropertyKeys.lat, end, spiked.get(PropertyKeys.lat, end) + 10);
+            spiked.computeArrays();
+            assertTrue(spiked.getTotalDistanceM() > 1_000_000, "the end adds 1 100 km");
+            QualityReport r = enhancer.virtualizeWithReport(Course.getDefault(spiked, START), false);
+            assertEquals(1, r.spikesDropped(), r.toString());
+            QualityReport.Finding f = byCheck(r).get(Check.SPIKES);
+            assertEquals(end, f.firstIndex());
+            assertTrue(f.message().contains("1 GPS spike"), f.message());
+            RideSummary b = RideSummary.of(spiked);
+            // one end point fewer: within 1 % of the clean ride, not 1 372 km
+            assertEquals(a.distanceM(), b.distanceM(), a.distanceM() * 0.01);
+            assertEquals(a.totalTimeS(), b.totalTimeS(), a.totalTimeS() * 0.02);
+        }
+    }
+
+    @Test
+    void aPathLeftWithOnePointCannotBeRiddenAndSaysSo() {
+        GPXPath path = new GPXPath("lost fix", PathType.TRACK);
+        path.addPoint(45, 6);
+        path.addPoint(0, 0);
+        path.addPoint(0, 0);
+        path.computeArrays();
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> enhancer.virtualizeWithReport(Course.getDefault(path, START), false));
+        assertTrue(
+                e.getMessage().startsWith("path 1 'lost fix': cannot be ridden: 1 of its 3 points left"),
+                e.getMessage());
+        assertTrue(e.getMessage().contains("(0, 0)"), e.getMessage());
+    }
+
+    @Test
     void keptSpikesAreRiddenAsGiven() {
         GPXPath path = TestPaths.straight(2_000, 10, 0.0, false);
         path.set(PropertyKeys.lat, 100, 0);
@@ -88,6 +130,24 @@ class QualityReportTest {
         assertFalse(byCheck(r).containsKey(Check.SPIKES));
         assertEquals(before, RideSummary.of(shortKept).distanceM(), 15);
         assertNotNull(kept);
+    }
+
+    @Test
+    void recordedPowerSpikesAreClearedAndReported() {
+        GPXPath path = TestPaths.straight(2_000, 10, 0.0, true);
+        for (int i = 0; i < path.size(); i++) {
+            path.set(PropertyKeys.power, i, i == 40 || i == 41 ? 21_733 : 200);
+            path.set(PropertyKeys.cadence, i, i == 40 || i == 41 ? 11 : 90);
+        }
+        QualityReport r = enhancer.virtualizeWithReport(Course.getDefault(path, START), false);
+        QualityReport.Finding f = byCheck(r).get(Check.POWER_SPIKES);
+        assertEquals(2, f.count());
+        assertEquals(40, f.firstIndex());
+        assertEquals(21_733, f.firstValue());
+        assertTrue(
+                f.message().contains("2 power spikes (first at point 40: 21733 W at 11 rpm), power dropped"),
+                f.message());
+        assertTrue(r.failures().isEmpty(), r.toString());
     }
 
     @Test
