@@ -75,6 +75,9 @@ import java.util.Set;
  * @param simplify virtualize: Douglas-Peucker on the ride
  * @param fixElevation climbs: terrain elevations before detecting
  * @param filesPerTask how many files one Spark task processes, {@code >= 1} (1: one task per file)
+ * @param maxFileBytes every operation: the largest input file, bytes, {@code >= 1} ({@code
+ *     --max-file-bytes}, default {@value #DEFAULT_MAX_FILE_BYTES}); a larger file is a failure row,
+ *     refused from its length before a byte of it is read, and no file is read past it
  */
 public record JobOptions(
         Operation operation,
@@ -120,10 +123,18 @@ public record JobOptions(
         String hrModel,
         boolean simplify,
         boolean fixElevation,
-        int filesPerTask)
+        int filesPerTask,
+        long maxFileBytes)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
+
+    /**
+     * Default {@link #maxFileBytes()}: 64 MiB, the FIT readers' limit (a 1 000 km ride recorded every
+     * second is about 30 MB of GPX). A file is held in memory once while it is read, so this bounds
+     * what one task holds before the readers' own limits apply.
+     */
+    public static final long DEFAULT_MAX_FILE_BYTES = 64L << 20;
 
     private static final Set<Operation> CONVERT = EnumSet.of(Operation.CONVERT);
     private static final Set<Operation> SIMPLIFY = EnumSet.of(Operation.SIMPLIFY);
@@ -189,6 +200,7 @@ public record JobOptions(
         FLAGS.put("--simplify", VIRTUALIZE);
         FLAGS.put("--fix-elevation", CLIMBS);
         VALUED.put("--files-per-task", ALL);
+        VALUED.put("--max-file-bytes", ALL);
     }
 
     /** Validates the options. */
@@ -229,6 +241,9 @@ public record JobOptions(
         }
         if (filesPerTask < 1) {
             throw new IllegalArgumentException("--files-per-task must be >= 1, got " + filesPerTask);
+        }
+        if (maxFileBytes < 1) {
+            throw new IllegalArgumentException("--max-file-bytes must be >= 1, got " + maxFileBytes);
         }
     }
 
@@ -346,7 +361,8 @@ public record JobOptions(
                 values.get("--hr-model"),
                 values.containsKey("--simplify"),
                 values.containsKey("--fix-elevation"),
-                (int) number(values, "--files-per-task", 1));
+                (int) number(values, "--files-per-task", 1),
+                integer(values, "--max-file-bytes", DEFAULT_MAX_FILE_BYTES));
     }
 
     /** @return the option names this parser knows (with and without a value) */
@@ -384,6 +400,18 @@ public record JobOptions(
             return Double.parseDouble(v);
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException(name + ": not a number: '" + v + "'", e);
+        }
+    }
+
+    private static long integer(Map<String, String> values, String name, long defaultValue) {
+        String v = values.get(name);
+        if (v == null) {
+            return defaultValue;
+        }
+        try {
+            return Long.parseLong(v.trim());
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(name + ": not a whole number: '" + v + "'", e);
         }
     }
 
@@ -480,6 +508,7 @@ public record JobOptions(
                 hrModel,
                 simplify,
                 fixElevation,
-                1);
+                1,
+                maxFileBytes);
     }
 }

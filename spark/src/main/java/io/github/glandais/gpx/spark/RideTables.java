@@ -15,7 +15,6 @@ import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.Serializable;
 import java.sql.Timestamp;
 import java.time.Duration;
@@ -274,8 +273,9 @@ public final class RideTables {
         JavaSparkContext jsc = JavaSparkContext.fromSparkContext(spark.sparkContext());
         Broadcast<SerializableConfiguration> bconf = jsc.broadcast(new SerializableConfiguration(conf));
         int slices = Math.max(1, (inputs.size() + options.filesPerTask() - 1) / options.filesPerTask());
+        int maxTaskFailures = FileGuard.maxTaskFailures(spark.sparkContext());
         return jsc.parallelize(inputs, slices)
-                .map(in -> rowsOf(in, options, bconf.value().value()));
+                .map(in -> rowsOf(in, options, bconf.value().value(), maxTaskFailures));
     }
 
     /** The services of the tables on an executor. */
@@ -293,19 +293,14 @@ public final class RideTables {
     private static final ClimbDetector DETECTOR = new ClimbDetector();
     private static final GpsSpikeFilter SPIKES = new GpsSpikeFilter();
 
-    static FileRows rowsOf(HadoopInputs.Input input, JobOptions options, Configuration conf) {
+    static FileRows rowsOf(HadoopInputs.Input input, JobOptions options, Configuration conf, int maxTaskFailures)
+            throws IOException {
         long t0 = System.nanoTime();
         String stage = "read";
         try {
-            Path file = new Path(input.file());
-            FileSystem fs = HadoopInputs.fileSystem(file, conf);
-            byte[] bytes;
-            try (InputStream in = fs.open(file)) {
-                bytes = in.readAllBytes();
-            } catch (java.io.FileNotFoundException e) {
-                throw new java.nio.file.NoSuchFileException(input.file());
-            }
+            byte[] bytes = FileGuard.read(input.file(), conf, options.maxFileBytes());
             GPX gpx = FileOperation.readTrack(input.file(), bytes);
+            bytes = null;
             stage = "process";
             List<Row> rows;
             switch (options.operation()) {
@@ -331,8 +326,11 @@ public final class RideTables {
             return new FileRows(
                     new FileResult(input.file(), input.outputBase(), null, null, null, rows.size(), List.of(), ms),
                     rows);
-        } catch (Exception | LinkageError | AssertionError | StackOverflowError e) {
-            BatchFailure f = BatchFailure.of(java.nio.file.Path.of(input.file()), e);
+        } catch (Throwable e) {
+            if (!FileGuard.isFileFailure(e) && !FileGuard.lastAttempt(maxTaskFailures)) {
+                throw e;
+            }
+            BatchFailure f = FileGuard.failure(input.file(), e);
             LOG.warn("{}: {}", input.file(), f.message());
             long ms = (System.nanoTime() - t0) / 1_000_000;
             return new FileRows(

@@ -4,7 +4,6 @@ import io.github.glandais.gpx.batch.BatchFailure;
 import io.github.glandais.gpx.data.GPX;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.time.Duration;
@@ -13,6 +12,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.UUID;
 import org.apache.hadoop.conf.Configuration;
+import org.apache.hadoop.fs.FileStatus;
 import org.apache.hadoop.fs.FileSystem;
 import org.apache.hadoop.fs.Path;
 import org.apache.spark.TaskContext;
@@ -70,6 +70,10 @@ public final class SparkBatch {
             .add("duration_ms", DataTypes.LongType, false);
 
     private static final Logger LOG = LoggerFactory.getLogger(SparkBatch.class);
+
+    /** The name of a run's temporary folder under {@link #REPORT_DIR}: {@code tmp-<uuid>}. */
+    private static final java.util.regex.Pattern STALE_TMP =
+            java.util.regex.Pattern.compile("tmp-[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}");
 
     private SparkBatch() {}
 
@@ -142,7 +146,9 @@ public final class SparkBatch {
         FileSystem fs = HadoopInputs.fileSystem(out, conf);
         Path outDir = fs.makeQualified(out);
         fs.mkdirs(outDir);
+        removeStaleTemporaries(fs, new Path(outDir, REPORT_DIR));
         Path tmp = new Path(outDir, REPORT_DIR + "/tmp-" + UUID.randomUUID());
+        int maxTaskFailures = FileGuard.maxTaskFailures(spark.sparkContext());
         LOG.info("{}: {} files to {}", options.operation().command(), inputs.size(), outDir);
 
         JavaSparkContext jsc = JavaSparkContext.fromSparkContext(spark.sparkContext());
@@ -156,7 +162,8 @@ public final class SparkBatch {
             } else {
                 int slices = (inputs.size() + options.filesPerTask() - 1) / options.filesPerTask();
                 results = jsc.parallelize(inputs, slices)
-                        .map(in -> process(in, options, bconf.value().value(), outText, tmpText, factory))
+                        .map(in ->
+                                process(in, options, bconf.value().value(), outText, tmpText, factory, maxTaskFailures))
                         .collect();
             }
         } finally {
@@ -181,9 +188,12 @@ public final class SparkBatch {
     }
 
     /**
-     * Processes one file on an executor: read, process, write to the attempt's temporary folder,
-     * commit. A failure of the file (any exception, a linkage or assertion error, a stack overflow)
-     * is returned as its result; any other error fails the task, which Spark retries.
+     * Processes one file on an executor: read (refused from its length past {@code
+     * --max-file-bytes}), process, write to the attempt's temporary folder, commit. A failure of the
+     * file ({@link FileGuard#isFileFailure}: any exception, an out-of-memory, a stack overflow, a
+     * linkage or assertion error) is returned as its result; any other error fails the task, which
+     * Spark retries, except on the task's last attempt, where it is the file's result too: so no file
+     * aborts the job.
      */
     static FileResult process(
             HadoopInputs.Input input,
@@ -191,7 +201,8 @@ public final class SparkBatch {
             Configuration conf,
             String outDir,
             String tmpDir,
-            Services.Factory<FileOperation> factory)
+            Services.Factory<FileOperation> factory,
+            int maxTaskFailures)
             throws IOException {
         long t0 = System.nanoTime();
         TaskContext task = TaskContext.get();
@@ -201,10 +212,10 @@ public final class SparkBatch {
         HadoopOutputs outputs = new HadoopOutputs(fs, out, input.outputBase(), new Path(tmpDir, attempt));
         String stage = "read";
         try {
-            Path file = new Path(input.file());
-            byte[] bytes = readAll(HadoopInputs.fileSystem(file, conf), file);
+            byte[] bytes = FileGuard.read(input.file(), conf, options.maxFileBytes());
             FileOperation operation = Services.get(options, conf, factory);
             GPX gpx = operation.read(input.file(), bytes);
+            bytes = null;
             stage = "process";
             operation.process(gpx);
             stage = "write";
@@ -215,32 +226,43 @@ public final class SparkBatch {
             stage = "commit";
             List<String> written = outputs.commit();
             return new FileResult(input.file(), input.outputBase(), null, null, null, points, written, millisSince(t0));
-        } catch (Exception | LinkageError | AssertionError | StackOverflowError e) {
-            BatchFailure f = BatchFailure.of(java.nio.file.Path.of(input.file()), e);
-            String message = f.message();
-            for (String prefix : new String[] {
-                input.file() + ": ", new Path(input.file()).toUri().getPath() + ": "
-            }) {
-                if (message.startsWith(prefix) && message.length() > prefix.length()) {
-                    message = message.substring(prefix.length());
-                }
+        } catch (Throwable e) {
+            if (!FileGuard.isFileFailure(e) && !FileGuard.lastAttempt(maxTaskFailures)) {
+                throw e;
             }
+            BatchFailure f = FileGuard.failure(input.file(), e);
             return new FileResult(
-                    input.file(), input.outputBase(), stage, f.errorType(), message, 0, List.of(), millisSince(t0));
+                    input.file(), input.outputBase(), stage, f.errorType(), f.message(), 0, List.of(), millisSince(t0));
         } finally {
             outputs.discard();
         }
     }
 
-    private static byte[] readAll(FileSystem fs, Path file) throws IOException {
-        if (!fs.getFileStatus(file).isFile()) {
-            throw new java.nio.file.NoSuchFileException(file.toString(), null, "not a readable file");
+    /**
+     * Deletes the temporary folders ({@code tmp-<uuid>}) that earlier runs into the same output left
+     * under {@code _gpx2web/} (a run whose driver died never deletes its own). Only folders of that
+     * exact name are touched; two runs into one output at the same time are not supported.
+     *
+     * @param fs the output's file system
+     * @param reportDir {@code OUT/_gpx2web}
+     * @return the folders deleted
+     * @throws IOException when the folder cannot be listed or one cannot be deleted
+     */
+    static int removeStaleTemporaries(FileSystem fs, Path reportDir) throws IOException {
+        if (!fs.exists(reportDir)) {
+            return 0;
         }
-        try (InputStream in = fs.open(file)) {
-            return in.readAllBytes();
-        } catch (java.io.FileNotFoundException e) {
-            throw new java.nio.file.NoSuchFileException(file.toString());
+        int removed = 0;
+        for (FileStatus s : fs.listStatus(reportDir)) {
+            if (s.isDirectory() && STALE_TMP.matcher(s.getPath().getName()).matches()) {
+                if (!fs.delete(s.getPath(), true) && fs.exists(s.getPath())) {
+                    throw new IOException("cannot delete the stale temporary folder " + s.getPath());
+                }
+                LOG.info("removed the temporary folder {} of an earlier run", s.getPath());
+                removed++;
+            }
         }
+        return removed;
     }
 
     private static long millisSince(long t0) {

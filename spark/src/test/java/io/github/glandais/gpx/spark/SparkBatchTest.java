@@ -226,6 +226,90 @@ class SparkBatchTest {
         }
     }
 
+    /** A factory whose operation dies with an {@link Error} (not the file's kind) on every attempt at {@code a.gpx}. */
+    static FileOperation alwaysDyingOnA(JobOptions options, Configuration conf) throws IOException {
+        FileOperation real = FileOperations.of(options, conf);
+        return new FileOperation() {
+            @Override
+            public void process(GPX gpx) throws IOException {
+                real.process(gpx);
+            }
+
+            @Override
+            public long write(GPX gpx, BatchOutputs outputs) throws IOException {
+                if (outputs.baseName().equals("a")) {
+                    throw new Error("attempt " + TaskContext.get().attemptNumber() + " lost");
+                }
+                return real.write(gpx, outputs);
+            }
+        };
+    }
+
+    @Test
+    void anErrorOnEveryAttemptIsTheFilesFailureRowOnTheLastOne() throws Exception {
+        Path in = tmp.resolve("two");
+        Files.createDirectories(in);
+        Files.copy(SAMPLE, in.resolve("a.gpx"));
+        Files.copy(SAMPLE, in.resolve("b.gpx"));
+        Path out = tmp.resolve("out");
+        SparkBatch.Report report = SparkBatch.run(spark, virtualize(in, out), SparkBatchTest::alwaysDyingOnA);
+        assertEquals(1, report.filesOk(), () -> report.results().toString());
+        FileResult f = report.failures().get(0);
+        assertTrue(f.file().endsWith("/two/a.gpx"), f.toString());
+        assertEquals("write", f.stage());
+        // local[2,2]: the first attempt failed the task, the second (the last) recorded the row
+        assertEquals("Error: attempt 1 lost", f.error());
+        assertEquals(Set.of("b.fit", "b.gpx"), SparkTesting.files(out).keySet());
+    }
+
+    @Test
+    void aFileLongerThanMaxFileBytesIsRefusedBeforeItIsRead() throws Exception {
+        Path in = tmp.resolve("two");
+        Files.createDirectories(in);
+        Files.copy(SAMPLE, in.resolve("a.gpx"));
+        // b.gpx: the same route without its last newline, one byte shorter
+        String route = Files.readString(SAMPLE, StandardCharsets.UTF_8);
+        Files.writeString(in.resolve("b.gpx"), route.substring(0, route.length() - 1), StandardCharsets.UTF_8);
+        Path out = tmp.resolve("out");
+        long max = Files.size(in.resolve("b.gpx"));
+        JobOptions options = JobOptions.parse(
+                "virtualize",
+                in.toString(),
+                out.toString(),
+                "--no-elevation-fix",
+                "--start",
+                START,
+                "--no-hr",
+                "--max-file-bytes",
+                Long.toString(max));
+        assertEquals(max, options.maxFileBytes());
+        SparkBatch.Report report = SparkBatch.run(spark, options);
+        assertEquals(1, report.filesFailed(), () -> report.results().toString());
+        FileResult f = report.failures().get(0);
+        assertTrue(f.file().endsWith("/two/a.gpx"), f.toString());
+        assertEquals("read", f.stage());
+        assertEquals("FileTooLargeException", f.errorType());
+        assertEquals(
+                String.format(
+                                java.util.Locale.ROOT,
+                                "%,d bytes, more than the limit of %,d bytes per file (--max-file-bytes)",
+                                Files.size(SAMPLE),
+                                max)
+                        .replace(',', ' '),
+                f.error());
+        // b.gpx, exactly at the limit, is read
+        assertEquals(Set.of("b.fit", "b.gpx"), SparkTesting.files(out).keySet());
+        assertEquals(JobOptions.DEFAULT_MAX_FILE_BYTES, virtualize(in, out).maxFileBytes());
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "0"));
+        assertEquals("--max-file-bytes must be >= 1, got 0", e.getMessage());
+        e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "1e6"));
+        assertEquals("--max-file-bytes: not a whole number: '1e6'", e.getMessage());
+    }
+
     @Test
     void speculativeTwinsCommitExactlyOneCompleteFile() throws Exception {
         Path out = tmp.resolve("out");
@@ -292,6 +376,7 @@ class SparkBatchTest {
             Set<String> sparkNames = new TreeSet<>(JobOptions.optionNames(op));
             sparkNames.removeAll(notForSpark);
             sparkNames.remove("--files-per-task");
+            sparkNames.remove("--max-file-bytes");
             assertEquals(
                     cliNames,
                     sparkNames,
