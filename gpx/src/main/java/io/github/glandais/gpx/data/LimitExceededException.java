@@ -3,11 +3,14 @@ package io.github.glandais.gpx.data;
 import java.util.Locale;
 
 /**
- * An algorithm refused to create more points (or cover more time) than its {@link Limits} allow.
- * It is an {@link IllegalArgumentException}: the input is not a ride the library is configured
- * for. The message names the path, the operation, the size asked for and the limit, e.g. {@code
- * path 'pole to pole': resampling every 10.0 m would create 200 158 431 points, more than the
- * limit of 1 000 000 (Limits.maxPoints)}.
+ * An algorithm refused to create more points (or cover more time) than its {@link Limits} allow,
+ * or a reader refused a document past one of its {@link ReadLimits}. It is an {@link
+ * IllegalArgumentException}: the input is not a ride the library is configured for. The message
+ * names the path, the operation, the size asked for and the limit, e.g. {@code path 'pole to pole':
+ * resampling every 10.0 m would create 200 158 431 points, more than the limit of 1 000 000
+ * (Limits.maxPoints)}; for a read limit it names the source, what was counted, the limit and where
+ * the reader stopped, e.g. {@code big.gpx: 10 001 paths in one document, more than the limit of 10
+ * 000 (ReadLimits.maxPathsPerDocument), at line 20 002, column 6}.
  */
 public final class LimitExceededException extends IllegalArgumentException {
 
@@ -22,8 +25,17 @@ public final class LimitExceededException extends IllegalArgumentException {
     /** The limit, in {@link #unit}. */
     private final double limit;
 
-    /** {@code "points"} or {@code "seconds"}. */
+    /** {@code "points"} or {@code "seconds"}, or what a reader counted. */
     private final String unit;
+
+    /** The source (file) a reader refused, {@code null} for an algorithm's limit. */
+    private final String source;
+
+    /** The limit's name, e.g. {@code "ReadLimits.maxCommentBytes"}. */
+    private final String limitName;
+
+    /** Where a reader stopped ({@code "line 3, column 5"}, {@code "byte 1 024, record 7"}), may be {@code null}. */
+    private final String where;
 
     /**
      * @param operation what would have created the points
@@ -38,6 +50,42 @@ public final class LimitExceededException extends IllegalArgumentException {
         this.requested = requested;
         this.limit = limit;
         this.unit = unit;
+        this.source = null;
+        this.limitName = "points".equals(unit) ? "Limits.maxPoints" : "Limits.maxDurationS";
+        this.where = null;
+    }
+
+    private LimitExceededException(
+            String source, String unit, long count, boolean atLeast, long limit, String limitName, String where) {
+        super((source == null ? "(input)" : source) + ": " + (atLeast ? "at least " : "") + amount(count) + " " + unit
+                + ", more than the limit of " + amount(limit) + " (" + limitName + ")"
+                + (where == null ? "" : ", at " + where));
+        this.pathName = null;
+        this.requested = count;
+        this.limit = limit;
+        this.unit = unit;
+        this.source = source;
+        this.limitName = limitName;
+        this.where = where;
+    }
+
+    /**
+     * A reader's refusal of a document past one of its {@link ReadLimits}.
+     *
+     * @param source the source's name (a file name), may be {@code null}
+     * @param unit what was counted, e.g. {@code "paths in one document"}, {@code "bytes in one
+     *     comment"}
+     * @param count how many were seen when the reader stopped (at least the limit plus one)
+     * @param atLeast whether there may be more than {@code count} (the reader stopped counting)
+     * @param limit the limit
+     * @param limitName the limit's name, e.g. {@code "ReadLimits.maxPathsPerDocument"}
+     * @param where where the reader stopped: {@code "line L, column C"} for XML, {@code "byte B"}
+     *     (and the record index) for FIT; may be {@code null}
+     * @return the exception, to throw
+     */
+    public static LimitExceededException ofRead(
+            String source, String unit, long count, boolean atLeast, long limit, String limitName, String where) {
+        return new LimitExceededException(source, unit, count, atLeast, limit, limitName, where);
     }
 
     private static String message(String operation, String pathName, String unit, double requested, double limit) {
@@ -69,8 +117,23 @@ public final class LimitExceededException extends IllegalArgumentException {
         return limit;
     }
 
-    /** @return {@code "points"} or {@code "seconds"} */
+    /** @return {@code "points"} or {@code "seconds"}, or what a reader counted */
     public String getUnit() {
         return unit;
+    }
+
+    /** @return the source a reader refused, {@code null} for an algorithm's limit */
+    public String getSource() {
+        return source;
+    }
+
+    /** @return the limit's name, e.g. {@code "Limits.maxPoints"} or {@code "ReadLimits.maxCommentBytes"} */
+    public String getLimitName() {
+        return limitName;
+    }
+
+    /** @return where a reader stopped ({@code "line 3, column 5"}, {@code "byte 1 024, record 7"}), may be {@code null} */
+    public String getWhere() {
+        return where;
     }
 }

@@ -1,6 +1,8 @@
 package io.github.glandais.gpx.io;
 
 import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.LimitExceededException;
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import java.io.IOException;
@@ -34,11 +36,27 @@ public final class TrackFiles {
     }
 
     /**
-     * Reads a GPX (with the given reader) or FIT file.
+     * Reads a GPX (strict) or FIT file within limits.
+     *
+     * @param file the file
+     * @param limits the bounds of the document, GPX or FIT ({@link ReadLimits})
+     * @return the document
+     * @throws LimitExceededException when the document passes one of the limits (the message names
+     *     the file, the limit and where)
+     * @throws IOException when the file cannot be read or is malformed
+     */
+    public static GPX read(Path file, ReadLimits limits) throws IOException {
+        return read(file, new GPXFileReader().withReadLimits(limits));
+    }
+
+    /**
+     * Reads a GPX (with the given reader) or FIT file; a FIT file is read with the GPX reader's
+     * {@linkplain GPXFileReader#getReadLimits() limits}.
      *
      * @param file the file
      * @param gpxReader the reader used when the file is GPX (strict or lenient)
      * @return the document
+     * @throws LimitExceededException when the document passes one of the reader's limits
      * @throws IOException when the file cannot be read or is malformed
      */
     public static GPX read(Path file, GPXFileReader gpxReader) throws IOException {
@@ -46,7 +64,7 @@ public final class TrackFiles {
             throw new NoSuchFileException(file.toString(), null, "not a readable file");
         }
         if (isFit(file)) {
-            return new FitFileReader().read(file);
+            return new FitFileReader().withReadLimits(gpxReader.getReadLimits()).read(file);
         }
         return gpxReader.read(file);
     }

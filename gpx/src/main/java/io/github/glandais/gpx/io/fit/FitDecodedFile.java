@@ -18,6 +18,8 @@ import com.garmin.fit.SessionMesg;
 import com.garmin.fit.Sport;
 import com.garmin.fit.TimestampCorrelationMesg;
 import com.garmin.fit.plugins.HrToRecordMesgBroadcastPlugin;
+import io.github.glandais.gpx.data.LimitExceededException;
+import io.github.glandais.gpx.data.ReadLimits;
 import java.io.ByteArrayInputStream;
 import java.util.ArrayList;
 import java.util.List;
@@ -62,6 +64,12 @@ final class FitDecodedFile implements MesgListener {
     private boolean newSegmentPending;
     private int segment;
 
+    private ReadLimits limits = ReadLimits.defaults();
+    private String source;
+    private int messageBase;
+    private int recordBase;
+    private PositionStream input;
+
     private FitDecodedFile() {}
 
     /**
@@ -74,8 +82,11 @@ final class FitDecodedFile implements MesgListener {
      * @param messageBase the number of messages of the previous parts (for the message index)
      * @param recordBase the number of records of the previous parts
      * @param warnings receives lenient-mode problems
+     * @param limits the bounds of the input: messages, records, sessions and course points are
+     *     counted as they are decoded, before they are kept
      * @return the decoded file
      * @throws FitFormatException when the SDK cannot decode the part (strict mode)
+     * @throws LimitExceededException when the input passes one of the limits (both modes)
      */
     static FitDecodedFile decode(
             byte[] data,
@@ -84,14 +95,25 @@ final class FitDecodedFile implements MesgListener {
             boolean lenient,
             int messageBase,
             int recordBase,
-            List<String> warnings)
+            List<String> warnings,
+            ReadLimits limits)
             throws FitFormatException {
         FitDecodedFile file = new FitDecodedFile();
         PositionStream in = new PositionStream(data, part.offset(), part.end() - part.offset());
+        file.limits = limits;
+        file.source = source;
+        file.messageBase = messageBase;
+        file.recordBase = recordBase;
+        file.input = in;
         Decode decode = new Decode();
         try {
             decode.read(in, file);
         } catch (RuntimeException e) {
+            for (Throwable t = e; t != null; t = t.getCause()) {
+                if (t instanceof LimitExceededException l) {
+                    throw l; // a limit is never a decoding error, in lenient mode neither
+                }
+            }
             String detail = sdkMessage(e);
             // the SDK reads ahead: its own "at byte: N" (from the start of this part) is exact
             long at = in.position();
@@ -150,6 +172,13 @@ final class FitDecodedFile implements MesgListener {
     @Override
     public void onMesg(Mesg mesg) {
         messageCount++;
+        if ((long) messageBase + messageCount > limits.maxMessagesPerDocument()) {
+            throw refused(
+                    "messages in one FIT input",
+                    (long) messageBase + messageCount,
+                    limits.maxMessagesPerDocument(),
+                    "maxMessagesPerDocument");
+        }
         switch (mesg.getNum()) {
             case MesgNum.RECORD:
                 onRecord(mesg);
@@ -191,6 +220,10 @@ final class FitDecodedFile implements MesgListener {
     }
 
     private void onRecord(Mesg m) {
+        long n = (long) recordBase + records.size();
+        if (n >= limits.maxPointsPerDocument()) {
+            throw refused("records in one FIT input", n + 1, limits.maxPointsPerDocument(), "maxPointsPerDocument");
+        }
         int i = records.add();
         Long ts = m.getFieldLongValue(RecordMesg.TimestampFieldNum);
         if (ts != null) {
@@ -270,6 +303,13 @@ final class FitDecodedFile implements MesgListener {
             start = s.getTimestamp();
         }
         if (start != null) {
+            if (sessions.size() >= limits.maxPathsPerDocument()) {
+                throw refused(
+                        "sessions in one FIT file",
+                        sessions.size() + 1L,
+                        limits.maxPathsPerDocument(),
+                        "maxPathsPerDocument");
+            }
             sessions.add(new Session(start.getTimestamp(), sportName(s.getSport()), totals(s)));
         }
     }
@@ -312,6 +352,13 @@ final class FitDecodedFile implements MesgListener {
         if (lat == null || lon == null) {
             return;
         }
+        if (coursePoints.size() >= limits.maxWaypointsPerDocument()) {
+            throw refused(
+                    "course points in one FIT file",
+                    coursePoints.size() + 1L,
+                    limits.maxWaypointsPerDocument(),
+                    "maxWaypointsPerDocument");
+        }
         DateTime t = p.getTimestamp();
         coursePoints.add(new CoursePoint(p.getName(), lat, lon, t == null ? FitRecords.NO_TIME : t.getTimestamp()));
     }
@@ -322,6 +369,17 @@ final class FitDecodedFile implements MesgListener {
         if (utc != null && system != null && systemTimeOffsetS == Long.MIN_VALUE) {
             systemTimeOffsetS = utc.getTimestamp() - system.getTimestamp();
         }
+    }
+
+    /** A limit passed at the current message: names the byte reached and the message and record index. */
+    private LimitExceededException refused(String unit, long count, long limit, String name) {
+        String where = String.format(
+                Locale.ROOT,
+                "byte %d, message %d, record %d",
+                input.position(),
+                (long) messageBase + messageCount - 1,
+                (long) recordBase + records.size());
+        return LimitExceededException.ofRead(source, unit, count, false, limit, "ReadLimits." + name, where);
     }
 
     static String sportName(Sport sport) {

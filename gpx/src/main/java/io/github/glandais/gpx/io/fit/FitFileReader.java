@@ -3,8 +3,10 @@ package io.github.glandais.gpx.io.fit;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.IOException;
@@ -78,20 +80,22 @@ public final class FitFileReader {
 
     private final boolean lenient;
     private final PositionlessRecords positionless;
+    private final ReadLimits limits;
 
-    /** A strict reader that skips records without position. */
+    /** A strict reader that skips records without position, with the default {@link ReadLimits}. */
     public FitFileReader() {
-        this(false, PositionlessRecords.SKIP);
+        this(false, PositionlessRecords.SKIP, ReadLimits.defaults());
     }
 
-    private FitFileReader(boolean lenient, PositionlessRecords positionless) {
+    private FitFileReader(boolean lenient, PositionlessRecords positionless, ReadLimits limits) {
         this.lenient = lenient;
         this.positionless = Objects.requireNonNull(positionless, "positionless");
+        this.limits = Objects.requireNonNull(limits, "limits");
     }
 
     /** @return a lenient reader: keeps what could be decoded before a truncation or corruption */
     public static FitFileReader lenient() {
-        return new FitFileReader(true, PositionlessRecords.SKIP);
+        return new FitFileReader(true, PositionlessRecords.SKIP, ReadLimits.defaults());
     }
 
     /**
@@ -99,7 +103,27 @@ public final class FitFileReader {
      * @return a reader like this one with that policy
      */
     public FitFileReader withPositionlessRecords(PositionlessRecords policy) {
-        return new FitFileReader(lenient, policy);
+        return new FitFileReader(lenient, policy, limits);
+    }
+
+    /**
+     * The bounds of one input: its bytes ({@link ReadLimits#maxFitBytes()}, checked against the
+     * file's size and each header's declared data size before the data is read, then while reading
+     * a stream), messages, records (points per document and per path), sessions (paths) and course
+     * points (waypoints), counted as they are decoded. Past a limit the read stops with a {@link
+     * LimitExceededException} naming the source, the limit and the byte offset (and message and
+     * record index), in lenient mode too.
+     *
+     * @param limits the bounds
+     * @return a reader like this one with those limits
+     */
+    public FitFileReader withReadLimits(ReadLimits limits) {
+        return new FitFileReader(lenient, positionless, limits);
+    }
+
+    /** @return the bounds of one input */
+    public ReadLimits getReadLimits() {
+        return limits;
     }
 
     /** @return whether this reader is lenient */
@@ -140,6 +164,17 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public FitReadResult readDetailed(Path file) throws IOException {
+        long size = Files.size(file);
+        if (size > limits.maxFitBytes()) {
+            throw LimitExceededException.ofRead(
+                    file.toString(),
+                    "bytes in one FIT input",
+                    size,
+                    false,
+                    limits.maxFitBytes(),
+                    "ReadLimits.maxFitBytes",
+                    "byte 0 (the file's size)");
+        }
         try (InputStream in = Files.newInputStream(file)) {
             return readDetailed(in, file.toString());
         }
@@ -157,10 +192,11 @@ public final class FitFileReader {
     }
 
     /**
-     * Reads the whole input, after checking that it starts with a FIT header: a large file that is
-     * not FIT (a video, a GPX) is refused after 12 bytes instead of being loaded.
+     * Reads the whole input (at most {@link ReadLimits#maxFitBytes()}), after checking that it starts
+     * with a FIT header: a large file that is not FIT (a video, a GPX) is refused after 12 bytes
+     * instead of being loaded, a header declaring more data than the limit before its data is read.
      */
-    private static byte[] readFit(InputStream in, String sourceName) throws IOException {
+    private byte[] readFit(InputStream in, String sourceName) throws IOException {
         byte[] head = in.readNBytes(FitContainer.MIN_HEADER_SIZE);
         boolean fit = head.length == FitContainer.MIN_HEADER_SIZE
                 && head[8] == '.'
@@ -170,7 +206,31 @@ public final class FitFileReader {
         if (!fit) {
             return head; // FitContainer reports what is wrong with it
         }
-        byte[] rest = in.readAllBytes();
+        long declared = (head[0] & 0xFFL)
+                + ((head[4] & 0xFFL) | (head[5] & 0xFFL) << 8 | (head[6] & 0xFFL) << 16 | (head[7] & 0xFFL) << 24)
+                + 2;
+        long max = limits.maxFitBytes();
+        if (declared > max) {
+            throw LimitExceededException.ofRead(
+                    sourceName,
+                    "bytes in one FIT input (header size, data size declared at bytes 4-7, CRC)",
+                    declared,
+                    false,
+                    max,
+                    "ReadLimits.maxFitBytes",
+                    "byte 4");
+        }
+        byte[] rest = in.readNBytes((int) Math.min(Integer.MAX_VALUE - 16, max - head.length + 1));
+        if (head.length + (long) rest.length > max) {
+            throw LimitExceededException.ofRead(
+                    sourceName,
+                    "bytes in one FIT input",
+                    head.length + (long) rest.length,
+                    true,
+                    max,
+                    "ReadLimits.maxFitBytes",
+                    "byte " + max);
+        }
         byte[] all = new byte[head.length + rest.length];
         System.arraycopy(head, 0, all, 0, head.length);
         System.arraycopy(rest, 0, all, head.length, rest.length);
@@ -192,7 +252,7 @@ public final class FitFileReader {
                 gpx.setName(f.courseName());
             }
             int firstPath = gpx.getPaths().size();
-            toPaths(f, gpx.getPaths(), sources, counts);
+            toPaths(f, gpx.getPaths(), sources, counts, sourceName);
             for (int k = firstPath; k < gpx.getPaths().size(); k++) {
                 GPXPath path = gpx.getPaths().get(k);
                 SpikeReport.Finding ele = GpsSpikeFilter.clearImplausibleElevations(path);
@@ -225,7 +285,8 @@ public final class FitFileReader {
         int messages = 0;
         int records = 0;
         for (FitContainer.Part part : parts) {
-            FitDecodedFile f = FitDecodedFile.decode(data, part, sourceName, lenient, messages, records, warnings);
+            FitDecodedFile f =
+                    FitDecodedFile.decode(data, part, sourceName, lenient, messages, records, warnings, limits);
             messages += f.messageCount();
             records += f.records().size();
             files.add(f);
@@ -233,7 +294,8 @@ public final class FitFileReader {
         return files;
     }
 
-    private void toPaths(FitDecodedFile f, List<GPXPath> out, List<FitSource> sources, int[] counts) {
+    private void toPaths(
+            FitDecodedFile f, List<GPXPath> out, List<FitSource> sources, int[] counts, String sourceName) {
         FitRecords r = f.records();
         int n = r.size();
         if (n == 0) {
@@ -263,6 +325,26 @@ public final class FitFileReader {
                         : f.courseSport();
                 List<Integer> kept = new ArrayList<>();
                 GPXPath path = toPath(f, from, i, sport, counts, kept);
+                if (path != null && path.size() > limits.maxPointsPerPath()) {
+                    throw LimitExceededException.ofRead(
+                            sourceName,
+                            "points in one path (session)",
+                            path.size(),
+                            false,
+                            limits.maxPointsPerPath(),
+                            "ReadLimits.maxPointsPerPath",
+                            "record " + from);
+                }
+                if (path != null && out.size() >= limits.maxPathsPerDocument()) {
+                    throw LimitExceededException.ofRead(
+                            sourceName,
+                            "paths (sessions) in one FIT input",
+                            out.size() + 1L,
+                            false,
+                            limits.maxPathsPerDocument(),
+                            "ReadLimits.maxPathsPerDocument",
+                            "record " + from);
+                }
                 if (path != null) {
                     out.add(path);
                     FitSessionTotals totals = sessions.isEmpty()
@@ -389,6 +471,6 @@ public final class FitFileReader {
 
     @Override
     public String toString() {
-        return "FitFileReader{lenient=" + lenient + ", positionless=" + positionless + '}';
+        return "FitFileReader{lenient=" + lenient + ", positionless=" + positionless + ", limits=" + limits + '}';
     }
 }

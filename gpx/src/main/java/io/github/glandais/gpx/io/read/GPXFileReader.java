@@ -2,20 +2,25 @@ package io.github.glandais.gpx.io.read;
 
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.LimitExceededException;
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
 import java.io.CharConversionException;
+import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.InputStreamReader;
+import java.io.SequenceInputStream;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import javax.xml.XMLConstants;
@@ -66,7 +71,7 @@ import org.slf4j.LoggerFactory;
  *
  * <p><b>Security.</b> A document with a {@code <!DOCTYPE>} is refused, so no DTD is loaded and no
  * entity (external file or URL, or nested "billion laughs") is ever expanded. Element nesting is
- * limited to {@value #MAX_ELEMENT_DEPTH} levels. Declared encodings (and byte-order marks) are
+ * limited ({@link ReadLimits#maxElementDepth()}). Declared encodings (and byte-order marks) are
  * honoured: the parser reads the bytes itself.
  *
  * <p><b>Strict mode</b> ({@code new GPXFileReader()}, the default) throws a {@link
@@ -83,16 +88,31 @@ import org.slf4j.LoggerFactory;
  * root started ends the read with what was complete so far ({@link GPXReadResult#truncated()});
  * a document whose only fault is an undeclared namespace prefix is re-read without namespace
  * processing (elements then matched by local name only). Input with no {@code <gpx>} root at all
- * (empty, binary, a DOCTYPE) still throws. Lenient reads buffer the whole input in memory.
+ * (empty, binary, a DOCTYPE) still throws. A lenient read of a file opens it again for the second
+ * pass; of a stream, it keeps the first {@value #REPLAY_BYTES} bytes for it (past them the second
+ * pass is not tried and the result is the first pass's, truncated).
+ *
+ * <p><b>Limits</b> (both modes, {@link #withReadLimits}): the document is streamed, never held,
+ * and counted as it is read: bytes, paths, points per path and per document, waypoints, element
+ * depth, the text of an element, and, before the XML parser sees them, the bytes of every
+ * comment, processing instruction, start tag and CDATA section (which the JDK parser would
+ * otherwise buffer whole). Past a limit the read stops with a {@link LimitExceededException}
+ * naming the source, the limit and the line and column, in lenient mode too.
  *
  * <p>Instances are immutable and thread-safe.
  */
 public final class GPXFileReader {
 
-    /** The deepest element nesting accepted. */
-    public static final int MAX_ELEMENT_DEPTH = 1000;
+    /** The deepest element nesting accepted by default ({@link ReadLimits#maxElementDepth()}). */
+    public static final int MAX_ELEMENT_DEPTH = ReadLimits.DEFAULT_MAX_ELEMENT_DEPTH;
 
     private static final int BUFFER_SIZE = 1 << 16;
+
+    /**
+     * The bytes of an input stream a lenient read keeps to re-read it without namespace processing
+     * (a file is simply opened again).
+     */
+    static final int REPLAY_BYTES = 8 << 20;
 
     /** Initialised only when the parser reports something (SLF4J itself may print when unconfigured). */
     private static final class Log {
@@ -102,19 +122,29 @@ public final class GPXFileReader {
     private static final GpsSpikeFilter SPIKES = new GpsSpikeFilter();
 
     private final boolean lenient;
+    private final ReadLimits limits;
 
-    /** A strict reader. */
+    /** A strict reader with the default {@link ReadLimits}. */
     public GPXFileReader() {
-        this(false);
+        this(false, ReadLimits.defaults());
     }
 
-    private GPXFileReader(boolean lenient) {
+    private GPXFileReader(boolean lenient, ReadLimits limits) {
         this.lenient = lenient;
+        this.limits = Objects.requireNonNull(limits, "limits");
     }
 
     /** @return a reader that skips unreadable points instead of failing (see the class comment) */
     public static GPXFileReader lenient() {
-        return new GPXFileReader(true);
+        return new GPXFileReader(true, ReadLimits.defaults());
+    }
+
+    /**
+     * @param limits the bounds of one document (see {@link ReadLimits})
+     * @return a reader like this one (strict or lenient) with those limits
+     */
+    public GPXFileReader withReadLimits(ReadLimits limits) {
+        return new GPXFileReader(lenient, limits);
     }
 
     /** @return whether this reader is lenient */
@@ -122,11 +152,17 @@ public final class GPXFileReader {
         return lenient;
     }
 
+    /** @return the bounds of one document */
+    public ReadLimits getReadLimits() {
+        return limits;
+    }
+
     /**
      * @param file a GPX file
      * @return the document
      * @throws GPXParseException if the file is not readable GPX (strict) or has no {@code <gpx>}
      *     root (lenient)
+     * @throws LimitExceededException when the document passes one of the {@link ReadLimits}
      * @throws IOException if the file cannot be read
      */
     public GPX read(Path file) throws IOException {
@@ -139,6 +175,7 @@ public final class GPXFileReader {
      * @return the document
      * @throws GPXParseException if the input is not readable GPX (strict) or has no {@code <gpx>}
      *     root (lenient)
+     * @throws LimitExceededException when the document passes one of the {@link ReadLimits}
      * @throws IOException if the stream fails
      */
     public GPX read(InputStream in, String sourceName) throws IOException {
@@ -149,16 +186,17 @@ public final class GPXFileReader {
      * @param file a GPX file
      * @return the document and what had to be left out
      * @throws GPXParseException as {@link #read(Path)}
+     * @throws LimitExceededException when the document passes one of the {@link ReadLimits}
      * @throws IOException if the file cannot be read
      */
     public GPXReadResult readDetailed(Path file) throws IOException {
         Objects.requireNonNull(file, "file");
         String name = file.toString();
-        if (lenient) {
-            return readLenient(Files.readAllBytes(file), name);
-        }
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file), BUFFER_SIZE)) {
-            return readStrict(in, name);
+            if (!lenient) {
+                return readStrict(in, name);
+            }
+            return readLenient(in, name, () -> new BufferedInputStream(Files.newInputStream(file), BUFFER_SIZE));
         }
     }
 
@@ -167,14 +205,16 @@ public final class GPXFileReader {
      * @param sourceName the name used in error messages, may be {@code null}
      * @return the document and what had to be left out
      * @throws GPXParseException as {@link #read(InputStream, String)}
+     * @throws LimitExceededException when the document passes one of the {@link ReadLimits}
      * @throws IOException if the stream fails
      */
     public GPXReadResult readDetailed(InputStream in, String sourceName) throws IOException {
         Objects.requireNonNull(in, "in");
-        if (lenient) {
-            return readLenient(in.readAllBytes(), sourceName);
+        if (!lenient) {
+            return readStrict(in, sourceName);
         }
-        return readStrict(in, sourceName);
+        Replay replay = new Replay(in, REPLAY_BYTES);
+        return readLenient(new BufferedInputStream(replay, BUFFER_SIZE), sourceName, replay::again);
     }
 
     private GPXReadResult readStrict(InputStream in, String source) throws IOException {
@@ -187,8 +227,14 @@ public final class GPXFileReader {
         return finish(parser, false);
     }
 
-    private GPXReadResult readLenient(byte[] bytes, String source) throws IOException {
-        GpxParser parser = parse(new ByteArrayInputStream(bytes), source, true);
+    /** Opens the input again for a second pass, or returns {@code null} when it cannot. */
+    @FunctionalInterface
+    private interface Reopen {
+        InputStream open() throws IOException;
+    }
+
+    private GPXReadResult readLenient(InputStream in, String source, Reopen reopen) throws IOException {
+        GpxParser parser = parse(in, source, true);
         XMLStreamException failure;
         try {
             parser.parse();
@@ -201,31 +247,111 @@ public final class GPXFileReader {
             throw first;
         }
         // an undeclared prefix is fatal to a namespace-aware parser: try again without namespaces
-        GpxParser plain = parse(new ByteArrayInputStream(bytes), source, false);
-        try {
-            plain.parse();
-            plain.warn(first.getMessage() + " (document re-read without namespace processing)");
-            return finish(plain, false);
-        } catch (XMLStreamException | GPXParseException e) {
-            // the XML itself is broken: keep what the first pass completed
+        InputStream again = reopen.open();
+        if (again != null) {
+            try (InputStream second = again) {
+                GpxParser plain = parse(second, source, false);
+                plain.parse();
+                plain.warn(first.getMessage() + " (document re-read without namespace processing)");
+                return finish(plain, false);
+            } catch (XMLStreamException | GPXParseException e) {
+                // the XML itself is broken: keep what the first pass completed
+            }
         }
         parser.warn(first.getMessage() + " (reading stopped here)");
         return finish(parser, true);
     }
 
+    /**
+     * A stream that keeps the first bytes read from its source, so that a second pass can read them
+     * again followed by the rest of the source: a lenient read never holds more than {@code max}
+     * bytes of a stream.
+     */
+    private static final class Replay extends FilterInputStream {
+        private final int max;
+        private byte[] buf = new byte[0];
+        private int keptLen;
+        private boolean overflow;
+
+        Replay(InputStream in, int max) {
+            super(in);
+            this.max = max;
+        }
+
+        @Override
+        public int read() throws IOException {
+            int b = in.read();
+            if (b >= 0) {
+                keep(new byte[] {(byte) b}, 0, 1);
+            }
+            return b;
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            int n = in.read(b, off, len);
+            if (n > 0) {
+                keep(b, off, n);
+            }
+            return n;
+        }
+
+        private void keep(byte[] b, int off, int n) {
+            if (overflow) {
+                return;
+            }
+            if (keptLen + n > max) {
+                overflow = true;
+                buf = null; // the replay is impossible: free what was kept
+                return;
+            }
+            if (keptLen + n > buf.length) {
+                buf = Arrays.copyOf(buf, Math.min(max, Math.max(keptLen + n, Math.max(4096, buf.length * 2))));
+            }
+            System.arraycopy(b, off, buf, keptLen, n);
+            keptLen += n;
+        }
+
+        /** @return the bytes read so far then the rest of the source, or {@code null} past the bound */
+        InputStream again() {
+            if (overflow) {
+                return null;
+            }
+            byte[] head = buf;
+            int len = keptLen;
+            buf = null;
+            overflow = true; // once
+            return new BufferedInputStream(
+                    new SequenceInputStream(new ByteArrayInputStream(head, 0, len), new FilterInputStream(in) {
+                        @Override
+                        public void close() {
+                            // the caller's stream stays open
+                        }
+                    }),
+                    BUFFER_SIZE);
+        }
+
+        @Override
+        public boolean markSupported() {
+            return false;
+        }
+    }
+
     private GpxParser parse(InputStream in, String source, boolean namespaceAware) throws IOException {
-        XMLInputFactory factory = factory(namespaceAware);
+        XMLInputFactory factory = factory(namespaceAware, limits);
         InputStream marked = in.markSupported() ? in : new BufferedInputStream(in, BUFFER_SIZE);
         try {
             // the parser never decodes a byte it could complain about on stderr (see Utf8Input)
             Charset charset = Utf8Input.detect(marked);
             XMLStreamReader r = charset.equals(StandardCharsets.UTF_8)
-                    ? factory.createXMLStreamReader(Utf8Input.validating(marked))
+                    ? factory.createXMLStreamReader(Utf8Input.validating(marked, limits))
                     : factory.createXMLStreamReader(
-                            PrologGuard.guard(new InputStreamReader(marked, Utf8Input.strictDecoder(charset))));
-            return new GpxParser(r, source, lenient, namespaceAware);
-        } catch (PrologGuard.DoctypeRefused e) {
-            throw new GPXParseException(source, e.line, e.column, PrologGuard.MESSAGE, e);
+                            MarkupGuard.guard(new InputStreamReader(marked, Utf8Input.strictDecoder(charset)), limits));
+            return new GpxParser(r, source, lenient, namespaceAware, limits);
+        } catch (MarkupGuard.DoctypeRefused e) {
+            throw new GPXParseException(source, e.line, e.column, MarkupGuard.MESSAGE, e);
+        } catch (MarkupGuard.LimitRefused e) {
+            throw e.toException(source);
         } catch (Utf8Input.MalformedUtf8Exception e) {
             throw new GPXParseException(source, 1, 1, reason(e.getMessage()), e);
         } catch (XMLStreamException e) {
@@ -250,14 +376,14 @@ public final class GPXFileReader {
         return new GPXReadResult(parser.gpx, parser.skippedPoints, truncated, warnings);
     }
 
-    private static XMLInputFactory factory(boolean namespaceAware) {
+    private static XMLInputFactory factory(boolean namespaceAware, ReadLimits limits) {
         XMLInputFactory f = XMLInputFactory.newDefaultFactory();
         f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, namespaceAware);
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
         f.setProperty(XMLInputFactory.IS_COALESCING, false);
         f.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
-        f.setProperty("http://www.oracle.com/xml/jaxp/properties/maxElementDepth", MAX_ELEMENT_DEPTH);
+        f.setProperty("http://www.oracle.com/xml/jaxp/properties/maxElementDepth", limits.maxElementDepth() + 2);
         // the parser's own warnings and recoverable errors go to SLF4J, never to stderr
         f.setXMLReporter((message, errorType, info, location) -> Log.LOG.debug(
                 "XML {} at line {}, column {}: {}",
@@ -278,6 +404,12 @@ public final class GPXFileReader {
     private static IOException toParseException(
             XMLStreamException e, String source, int defaultLine, int defaultColumn) {
         Throwable nested = e.getNestedException() != null ? e.getNestedException() : e.getCause();
+        if (nested instanceof MarkupGuard.LimitRefused l) {
+            throw l.toException(source);
+        }
+        if (nested instanceof LimitExceededException l) {
+            throw l;
+        }
         if (nested instanceof IOException
                 && !(nested instanceof CharConversionException)
                 && !(nested instanceof CharacterCodingException)
@@ -285,8 +417,8 @@ public final class GPXFileReader {
             // a failing stream, not bad content
             return (IOException) nested;
         }
-        if (nested instanceof PrologGuard.DoctypeRefused d) {
-            return new GPXParseException(source, d.line, d.column, PrologGuard.MESSAGE, e);
+        if (nested instanceof MarkupGuard.DoctypeRefused d) {
+            return new GPXParseException(source, d.line, d.column, MarkupGuard.MESSAGE, e);
         }
         Location loc = e.getLocation();
         String message = e.getMessage() == null ? e.toString() : e.getMessage();
@@ -310,7 +442,7 @@ public final class GPXFileReader {
 
     /** A DOCTYPE refused before the parser read it is not malformed XML: say only that. */
     private static String reason(String message) {
-        return PrologGuard.MESSAGE.equals(message) ? message : "malformed XML: " + message;
+        return MarkupGuard.MESSAGE.equals(message) ? message : "malformed XML: " + message;
     }
 
     /** The JDK reports namespace errors as bare message keys ("…#ElementPrefixUnbound?p&p:e"). */

@@ -4,12 +4,15 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXLink;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.data.ReadLimits;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Locale;
 import java.util.Set;
 import javax.xml.stream.Location;
 import javax.xml.stream.XMLStreamConstants;
@@ -89,9 +92,6 @@ final class GpxParser {
         PropertyKeys.temperature
     };
 
-    /** The longest element text accepted, in characters (a name, a number, a time). */
-    static final int MAX_TEXT_LENGTH = 1 << 20;
-
     private static final int ELE = PropertyKeys.ele.ordinal();
     private static final int TIME = PropertyKeys.time.ordinal();
     private static final int SPEED = PropertyKeys.speed.ordinal();
@@ -100,8 +100,10 @@ final class GpxParser {
     private final String source;
     private final boolean lenient;
     private final boolean namespaceAware;
+    private final ReadLimits limits;
 
     private int depth;
+    private long documentPoints;
     private String gpxNs = "";
     private char[] text = new char[128];
     private int textLen;
@@ -119,8 +121,9 @@ final class GpxParser {
     final List<String> warnings = new ArrayList<>();
     boolean rootStarted;
 
-    GpxParser(XMLStreamReader r, String source, boolean lenient, boolean namespaceAware) {
+    GpxParser(XMLStreamReader r, String source, boolean lenient, boolean namespaceAware, ReadLimits limits) {
         this.r = r;
+        this.limits = limits;
         this.source = source;
         this.lenient = lenient;
         this.namespaceAware = namespaceAware;
@@ -287,6 +290,14 @@ final class GpxParser {
     }
 
     private void readPath(PathType type) throws XMLStreamException, GPXParseException {
+        int paths = gpx.getPaths().size();
+        if (paths >= limits.maxPathsPerDocument()) {
+            throw limit(
+                    "paths (tracks and routes) in one document",
+                    paths + 1L,
+                    limits.maxPathsPerDocument(),
+                    "maxPathsPerDocument");
+        }
         GPXPath path = new GPXPath(null, type);
         gpx.getPaths().add(path);
         boolean track = type == PathType.TRACK;
@@ -345,6 +356,27 @@ final class GpxParser {
      * == null}); the current event is its start tag.
      */
     private void readPoint(GPXPath path, int segment, String element) throws XMLStreamException, GPXParseException {
+        if (path == null) {
+            int n = gpx.getWaypoints().size();
+            if (n >= limits.maxWaypointsPerDocument()) {
+                throw limit(
+                        "waypoints in one document",
+                        n + 1L,
+                        limits.maxWaypointsPerDocument(),
+                        "maxWaypointsPerDocument");
+            }
+        } else {
+            if (path.size() >= limits.maxPointsPerPath()) {
+                throw limit("points in one path", path.size() + 1L, limits.maxPointsPerPath(), "maxPointsPerPath");
+            }
+            if (documentPoints >= limits.maxPointsPerDocument()) {
+                throw limit(
+                        "points in one document",
+                        documentPoints + 1,
+                        limits.maxPointsPerDocument(),
+                        "maxPointsPerDocument");
+            }
+        }
         int pointDepth = depth;
         try {
             readPointBody(path, segment, element);
@@ -428,6 +460,7 @@ final class GpxParser {
             gpx.getWaypoints().add(new GPXWaypoint(wptName, lat, lon, values[ELE], wptTime, wptDesc, wptSym));
         } else {
             int i = path.addPoint(lat, lon);
+            documentPoints++;
             for (PropertyKeys k : READ_KEYS) {
                 double v = values[k.ordinal()];
                 if (!Double.isNaN(v)) {
@@ -602,8 +635,12 @@ final class GpxParser {
                 case XMLStreamConstants.CDATA:
                 case XMLStreamConstants.SPACE:
                     if (depth == inside) {
-                        if (textLen + r.getTextLength() > MAX_TEXT_LENGTH) {
-                            throw error("text longer than " + MAX_TEXT_LENGTH + " characters");
+                        if ((long) textLen + r.getTextLength() > limits.maxTextChars()) {
+                            throw limit(
+                                    "characters in the text of one element",
+                                    (long) textLen + r.getTextLength(),
+                                    limits.maxTextChars(),
+                                    "maxTextChars");
                         }
                         append(r.getTextCharacters(), r.getTextStart(), r.getTextLength());
                     }
@@ -655,7 +692,9 @@ final class GpxParser {
             throw new XMLStreamException("XML parser failure: " + ex, ex);
         }
         if (e == XMLStreamConstants.START_ELEMENT) {
-            depth++;
+            if (++depth > limits.maxElementDepth()) {
+                throw limit("levels of element nesting", depth, limits.maxElementDepth(), "maxElementDepth");
+            }
         } else if (e == XMLStreamConstants.END_ELEMENT) {
             depth--;
         }
@@ -710,6 +749,15 @@ final class GpxParser {
         int line = loc == null ? -1 : loc.getLineNumber();
         int column = loc == null ? -1 : loc.getColumnNumber();
         return new GPXParseException(source, line, column, reason, null);
+    }
+
+    /** A read limit passed at the current event (counts of the document: exact, not "at least"). */
+    private LimitExceededException limit(String unit, long count, long max, String name) {
+        Location loc = r.getLocation();
+        String where = loc == null
+                ? null
+                : String.format(Locale.ROOT, "line %d, column %d", loc.getLineNumber(), loc.getColumnNumber());
+        return LimitExceededException.ofRead(source, unit, count, false, max, "ReadLimits." + name, where);
     }
 
     private static String abbreviate(String s) {

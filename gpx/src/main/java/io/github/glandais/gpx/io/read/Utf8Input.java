@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.io.read;
 
+import io.github.glandais.gpx.data.ReadLimits;
 import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -19,7 +20,8 @@ import java.util.Locale;
  * check is a byte loop with an ASCII fast path, so the parser keeps its fast byte-decoding path; it
  * accepts exactly the well-formed sequences of RFC 3629 (no overlong forms, no surrogates, nothing
  * above U+10FFFF), a superset of what the JDK's decoder rejects. Both paths also refuse a {@code
- * <!DOCTYPE} before the parser reads it ({@link PrologGuard}).
+ * <!DOCTYPE} before the parser reads it, and bound comments, processing instructions, tags and CDATA
+ * sections ({@link MarkupGuard}).
  *
  * <p>Documents in any other encoding (a UTF-16/32 byte order mark or first bytes, or another
  * declared encoding) are decoded here, with a decoder that reports malformed or unmappable bytes,
@@ -160,22 +162,25 @@ final class Utf8Input {
 
     /**
      * @param in a UTF-8 stream
+     * @param limits the bounds of the {@link MarkupGuard}
      * @return the same bytes, failing with {@link MalformedUtf8Exception} at the first invalid one
+     *     (and with the guard's refusals)
      */
-    static InputStream validating(InputStream in) {
-        return new Validating(in);
+    static InputStream validating(InputStream in, ReadLimits limits) {
+        return new Validating(in, new MarkupGuard(limits, true));
     }
 
     private static final class Validating extends FilterInputStream {
-        private final PrologGuard guard = new PrologGuard();
+        private final MarkupGuard guard;
         private long offset;
         private int pending;
         // the range of the next continuation byte (narrower right after E0, ED, F0, F4)
         private int lo = 0x80;
         private int hi = 0xBF;
 
-        Validating(InputStream in) {
+        Validating(InputStream in, MarkupGuard guard) {
             super(in);
+            this.guard = guard;
         }
 
         @Override
@@ -185,9 +190,7 @@ final class Utf8Input {
                 checkEnd();
             } else {
                 check(b);
-                if (!guard.done()) {
-                    guard.accept(b);
-                }
+                guard.accept(b);
             }
             return b;
         }
@@ -199,7 +202,7 @@ final class Utf8Input {
                 checkEnd();
                 return n;
             }
-            for (int i = off, end = off + n; i < end && !guard.done(); i++) {
+            for (int i = off, end = off + n; i < end; i++) {
                 guard.accept(buf[i] & 0xFF);
             }
             for (int i = off, end = off + n; i < end; i++) {

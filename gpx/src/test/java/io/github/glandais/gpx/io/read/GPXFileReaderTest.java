@@ -10,8 +10,10 @@ import com.sun.net.httpserver.HttpServer;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.data.ReadLimits;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -512,19 +514,19 @@ class GPXFileReaderTest {
         for (int i = 0; i < 5000; i++) {
             sb.append("<a>");
         }
-        GPXParseException e = strictError(sb.toString());
-        assertTrue(e.getLine() > 0);
+        LimitExceededException e = assertThrows(LimitExceededException.class, () -> read(sb.toString()));
+        assertTrue(e.getMessage().contains("ReadLimits.maxElementDepth"), e.getMessage());
+        assertTrue(e.getWhere().startsWith("line 1, column "), e.getWhere());
     }
 
     @Test
-    void hugeTextIsRefusedWithoutBufferingIt() throws IOException {
-        String digits = "1".repeat(GpxParser.MAX_TEXT_LENGTH + 10);
+    void hugeTextIsRefusedWithoutBufferingIt() {
+        String digits = "1".repeat(ReadLimits.DEFAULT_MAX_TEXT_CHARS + 10);
         String xml = track("<trkpt lat=\"1\" lon=\"1\"><ele>" + digits + "</ele></trkpt><trkpt lat=\"2\" lon=\"2\"/>");
-        GPXParseException e = strictError(xml);
-        assertTrue(e.getReason().contains("text longer than"), e.getReason());
-        GPXReadResult r = readLenient(xml);
-        assertEquals(1, r.skippedPoints());
-        assertEquals(1, r.gpx().getPointCount());
+        LimitExceededException e = assertThrows(LimitExceededException.class, () -> read(xml));
+        assertTrue(e.getMessage().contains("characters in the text of one element"), e.getMessage());
+        // a limit is not an unreadable point: the lenient reader refuses the document too
+        assertThrows(LimitExceededException.class, () -> readLenient(xml));
     }
 
     @Test

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.ReadLimits;
 import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
@@ -75,7 +76,7 @@ class Utf8InputTest {
     void everyInvalidSequenceIsCaughtAcrossReads() throws IOException {
         // a valid 3-byte character split across reads, then a lone continuation byte
         byte[] bytes = {'a', (byte) 0xE2, (byte) 0x82, (byte) 0xAC, 'b', (byte) 0x80};
-        InputStream in = Utf8Input.validating(new ByteArrayInputStream(bytes));
+        InputStream in = Utf8Input.validating(new ByteArrayInputStream(bytes), ReadLimits.defaults());
         assertEquals('a', in.read());
         byte[] buf = new byte[2];
         assertEquals(2, in.read(buf, 0, 2));
@@ -83,7 +84,8 @@ class Utf8InputTest {
         assertEquals('b', in.read());
         IOException e = assertThrows(IOException.class, in::read);
         assertTrue(e.getMessage().contains("0x80 at byte 5"), e.getMessage());
-        InputStream cut = Utf8Input.validating(new ByteArrayInputStream(new byte[] {'a', (byte) 0xC3}));
+        InputStream cut =
+                Utf8Input.validating(new ByteArrayInputStream(new byte[] {'a', (byte) 0xC3}), ReadLimits.defaults());
         assertThrows(IOException.class, () -> cut.readAllBytes());
     }
 }
