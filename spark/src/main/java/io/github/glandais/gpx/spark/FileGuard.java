@@ -1,12 +1,12 @@
 package io.github.glandais.gpx.spark;
 
 import io.github.glandais.gpx.batch.BatchFailure;
+import io.github.glandais.gpx.data.LimitExceededException;
 import java.io.ByteArrayOutputStream;
 import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.NoSuchFileException;
-import java.util.Locale;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.apache.hadoop.conf.Configuration;
@@ -37,7 +37,7 @@ final class FileGuard {
      * @param maxBytes the largest file accepted, bytes
      * @return its content
      * @throws NoSuchFileException when it does not exist or is not a file
-     * @throws FileTooLargeException when it is longer than {@code maxBytes}, before reading it
+     * @throws LimitExceededException when it is longer than {@code maxBytes}, before reading it
      * @throws IOException when it cannot be read
      */
     static byte[] read(String file, Configuration conf, long maxBytes) throws IOException {
@@ -53,7 +53,7 @@ final class FileGuard {
             throw new NoSuchFileException(file, null, "not a readable file");
         }
         if (status.getLen() > maxBytes) {
-            throw new FileTooLargeException(status.getLen(), false, maxBytes);
+            throw tooLarge(file, status.getLen(), false, maxBytes);
         }
         try (InputStream in = fs.open(path)) {
             ByteArrayOutputStream bytes = new ByteArrayOutputStream((int) Math.min(status.getLen(), 1 << 20));
@@ -63,7 +63,7 @@ final class FileGuard {
                 total += n;
                 if (total > maxBytes) {
                     // the file grew after its length was read
-                    throw new FileTooLargeException(total, true, maxBytes);
+                    throw tooLarge(file, total, true, maxBytes);
                 }
                 bytes.write(buffer, 0, n);
             }
@@ -73,19 +73,9 @@ final class FileGuard {
         }
     }
 
-    /** A file longer than {@code --max-file-bytes}: the file's failure, refused before reading it. */
-    static final class FileTooLargeException extends IOException {
-        private static final long serialVersionUID = 1L;
-
-        FileTooLargeException(long bytes, boolean atLeast, long maxBytes) {
-            super(String.format(
-                            Locale.ROOT,
-                            "%s%,d bytes, more than the limit of %,d bytes per file (--max-file-bytes)",
-                            atLeast ? "at least " : "",
-                            bytes,
-                            maxBytes)
-                    .replace(',', ' '));
-        }
+    private static LimitExceededException tooLarge(String file, long bytes, boolean atLeast, long maxBytes) {
+        return LimitExceededException.ofRead(
+                file, "bytes in one file", bytes, atLeast, maxBytes, "--max-file-bytes", null);
     }
 
     /**

@@ -3,6 +3,7 @@ package io.github.glandais.gpx.spark;
 import io.github.glandais.gpx.batch.BatchOperation;
 import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import java.io.ByteArrayInputStream;
@@ -20,7 +21,9 @@ public interface FileOperation {
 
     /**
      * Reads one input, GPX or FIT recognised by content as {@link
-     * io.github.glandais.gpx.io.TrackFiles#read} does (strict).
+     * io.github.glandais.gpx.io.TrackFiles#read} does (strict), by default within the library's
+     * default {@link ReadLimits} (the built-in operations use the job's, {@link
+     * JobOptions#readLimits()}).
      *
      * @param source the name of the input, used in error messages
      * @param bytes its content
@@ -47,10 +50,22 @@ public interface FileOperation {
 
     /**
      * @return this operation as a {@link BatchOperation} for the single-machine {@link
-     *     io.github.glandais.gpx.batch.BatchRunner}: the same bytes from the same input
+     *     io.github.glandais.gpx.batch.BatchRunner}: the same bytes from the same input (a file
+     *     longer than {@link JobOptions#DEFAULT_MAX_FILE_BYTES} refused before it is read)
      */
     default BatchOperation asBatchOperation() {
         return (input, outputs) -> {
+            long size = Files.size(input);
+            if (size > JobOptions.DEFAULT_MAX_FILE_BYTES) {
+                throw io.github.glandais.gpx.data.LimitExceededException.ofRead(
+                        input.toString(),
+                        "bytes in one file",
+                        size,
+                        false,
+                        JobOptions.DEFAULT_MAX_FILE_BYTES,
+                        "--max-file-bytes",
+                        null);
+            }
             GPX gpx = read(input.toString(), Files.readAllBytes(input));
             process(gpx);
             return write(gpx, outputs);
@@ -66,17 +81,35 @@ public interface FileOperation {
     }
 
     /**
-     * Reads GPX or FIT bytes, strictly, FIT recognised by the {@code .FIT} signature of its header.
+     * Reads GPX or FIT bytes, strictly, within the library's default {@link ReadLimits}, FIT
+     * recognised by the {@code .FIT} signature of its header.
      *
      * @param source the name used in error messages
      * @param bytes the content
      * @return the document
      * @throws IOException when the content is malformed
+     * @throws io.github.glandais.gpx.data.LimitExceededException when it passes a read limit
      */
     static GPX readTrack(String source, byte[] bytes) throws IOException {
+        return readTrack(source, bytes, ReadLimits.defaults());
+    }
+
+    /**
+     * Reads GPX or FIT bytes, strictly, within limits ({@link JobOptions#readLimits()} for the
+     * job's), FIT recognised by the {@code .FIT} signature of its header.
+     *
+     * @param source the name used in error messages
+     * @param bytes the content
+     * @param limits the bounds of the document
+     * @return the document
+     * @throws IOException when the content is malformed
+     * @throws io.github.glandais.gpx.data.LimitExceededException when it passes one of the limits
+     *     (naming the source, the limit and where)
+     */
+    static GPX readTrack(String source, byte[] bytes, ReadLimits limits) throws IOException {
         if (isFit(bytes)) {
-            return new FitFileReader().read(new ByteArrayInputStream(bytes), source);
+            return new FitFileReader().withReadLimits(limits).read(new ByteArrayInputStream(bytes), source);
         }
-        return new GPXFileReader().read(new ByteArrayInputStream(bytes), source);
+        return new GPXFileReader().withReadLimits(limits).read(new ByteArrayInputStream(bytes), source);
     }
 }

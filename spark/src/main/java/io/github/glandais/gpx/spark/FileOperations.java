@@ -5,6 +5,7 @@ import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
@@ -88,7 +89,7 @@ public final class FileOperations {
             case CONVERT:
                 return convert(options);
             case SIMPLIFY:
-                return simplify(options.toleranceM(), options.keepSpikes());
+                return simplify(options.toleranceM(), options.keepSpikes(), options.readLimits());
             case FIX_ELEVATION:
                 return fixElevation(
                         options.keepSpikes(),
@@ -96,7 +97,8 @@ public final class FileOperations {
                                 mapterhorn(options),
                                 ElevationFixOptions.defaults()
                                         .withSmooth(!options.noSmooth())
-                                        .withDensifyMaxStepM(options.densifyM())));
+                                        .withDensifyMaxStepM(options.densifyM())),
+                        options.readLimits());
             case VIRTUALIZE:
                 return virtualize(
                         new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
@@ -112,7 +114,8 @@ public final class FileOperations {
                                         options,
                                         options.startOffset() == null ? null : ZoneId.of(options.startOffset()))
                                 // elevations from the terrain model (or the file's, smoothed over 150 m)
-                                .withGainPreset(options.noElevationFix() ? GainPreset.GPS : GainPreset.DEM));
+                                .withGainPreset(options.noElevationFix() ? GainPreset.GPS : GainPreset.DEM),
+                        options.readLimits());
             default:
                 throw new IllegalArgumentException(
                         options.operation().command() + " is a table, not a batch operation");
@@ -187,11 +190,21 @@ public final class FileOperations {
      * @return {@code simplify}: every path simplified, written as {@code <name>.gpx}
      */
     public static FileOperation simplify(double toleranceM, boolean keepSpikes) {
+        return simplify(toleranceM, keepSpikes, ReadLimits.defaults());
+    }
+
+    /**
+     * @param toleranceM the Douglas-Peucker tolerance, metres
+     * @param keepSpikes keep the GPS spikes (by default dropped first, as the batch's simplify)
+     * @param limits the readers' limits
+     * @return {@code simplify}: every path simplified, written as {@code <name>.gpx}
+     */
+    public static FileOperation simplify(double toleranceM, boolean keepSpikes, ReadLimits limits) {
         GPXFileWriter writer = new GPXFileWriter();
         return new FileOperation() {
             @Override
             public GPX read(String source, byte[] bytes) throws IOException {
-                return keepSpikes ? FileOperation.readTrack(source, bytes) : dropSpikes(source, bytes);
+                return keepSpikes ? FileOperation.readTrack(source, bytes, limits) : dropSpikes(source, bytes, limits);
             }
 
             @Override
@@ -216,11 +229,21 @@ public final class FileOperations {
      * @return {@code fix-elevation}: terrain elevations, written as {@code <name>.gpx}
      */
     public static FileOperation fixElevation(boolean keepSpikes, GPXElevationFixer fixer) {
+        return fixElevation(keepSpikes, fixer, ReadLimits.defaults());
+    }
+
+    /**
+     * @param keepSpikes keep the GPS spikes (by default dropped first, as the batch's fix-elevation)
+     * @param fixer the elevation fixer, shared by every file (and so its tile caches)
+     * @param limits the readers' limits
+     * @return {@code fix-elevation}: terrain elevations, written as {@code <name>.gpx}
+     */
+    public static FileOperation fixElevation(boolean keepSpikes, GPXElevationFixer fixer, ReadLimits limits) {
         GPXFileWriter writer = new GPXFileWriter();
         return new FileOperation() {
             @Override
             public GPX read(String source, byte[] bytes) throws IOException {
-                return keepSpikes ? FileOperation.readTrack(source, bytes) : dropSpikes(source, bytes);
+                return keepSpikes ? FileOperation.readTrack(source, bytes, limits) : dropSpikes(source, bytes, limits);
             }
 
             @Override
@@ -240,8 +263,8 @@ public final class FileOperations {
      * Reads a file as the batch's simplify and fix-elevation do: GPS spikes, (0, 0) positions and
      * glitched times dropped, each finding logged ({@link BatchOperations#dropSpikes}).
      */
-    private static GPX dropSpikes(String source, byte[] bytes) throws IOException {
-        return BatchOperations.dropSpikes(file -> FileOperation.readTrack(source, bytes))
+    private static GPX dropSpikes(String source, byte[] bytes, ReadLimits limits) throws IOException {
+        return BatchOperations.dropSpikes(file -> FileOperation.readTrack(source, bytes, limits))
                 .read(Path.of(source));
     }
 
@@ -253,6 +276,7 @@ public final class FileOperations {
         FitFileWriter fitWriter = new FitFileWriter();
         String fitType = options.fitType();
         boolean drop = options.dropSpikes();
+        ReadLimits limits = options.readLimits();
         FitWriteOptions fitOptions = fitWriteOptions(options, null);
         // a FIT -> FIT rewrite keeps the sources (timer events, devices, local time) of the input
         Map<GPX, List<FitSource>> sources = Collections.synchronizedMap(new WeakHashMap<>());
@@ -263,12 +287,13 @@ public final class FileOperations {
                 if (to.equals("fit") && FileOperation.isFit(bytes)) {
                     // as gpx2web convert: every record kept, positionless ones at the last fix
                     FitReadResult r = new FitFileReader()
+                            .withReadLimits(limits)
                             .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
                             .readDetailed(new ByteArrayInputStream(bytes), source);
                     gpx = r.gpx();
                     sources.put(gpx, r.sources());
                 } else {
-                    gpx = FileOperation.readTrack(source, bytes);
+                    gpx = FileOperation.readTrack(source, bytes, limits);
                 }
                 if (drop) {
                     BatchOperations.dropSpikes(file -> gpx).read(Path.of(source));
@@ -375,9 +400,48 @@ public final class FileOperations {
             FitFileType fitType,
             String activityType,
             FitWriteOptions fitOptions) {
+        return virtualize(
+                enhancer,
+                courseFactory,
+                start,
+                simplify,
+                power,
+                fitType,
+                activityType,
+                fitOptions,
+                ReadLimits.defaults());
+    }
+
+    /**
+     * @param enhancer the pipeline
+     * @param courseFactory the rider, bike and providers of each path
+     * @param start the start of the first path
+     * @param simplify whether the pipeline simplifies the ride
+     * @param power how the GPX writes power ({@code --strava-power})
+     * @param fitType the FIT output, activity or course ({@code --fit-type})
+     * @param activityType the rides' activity type ({@code --activity-type})
+     * @param fitOptions the FIT writer's options (the file's waypoints are added)
+     * @param limits the readers' limits
+     * @return the operation
+     */
+    public static FileOperation virtualize(
+            GPXEnhancer enhancer,
+            CourseFactory courseFactory,
+            Instant start,
+            boolean simplify,
+            PowerEncoding power,
+            FitFileType fitType,
+            String activityType,
+            FitWriteOptions fitOptions,
+            ReadLimits limits) {
         GPXFileWriter gpxWriter = new GPXFileWriter(power);
         FitFileWriter fitWriter = new FitFileWriter();
         return new FileOperation() {
+            @Override
+            public GPX read(String source, byte[] bytes) throws IOException {
+                return FileOperation.readTrack(source, bytes, limits);
+            }
+
             @Override
             public void process(GPX gpx) throws IOException {
                 if (gpx.getPaths().isEmpty() || gpx.getPaths().stream().allMatch(GPXPath::isEmpty)) {

@@ -1,5 +1,6 @@
 package io.github.glandais.gpx.spark;
 
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
@@ -77,7 +78,16 @@ import java.util.Set;
  * @param filesPerTask how many files one Spark task processes, {@code >= 1} (1: one task per file)
  * @param maxFileBytes every operation: the largest input file, bytes, {@code >= 1} ({@code
  *     --max-file-bytes}, default {@value #DEFAULT_MAX_FILE_BYTES}); a larger file is a failure row,
- *     refused from its length before a byte of it is read, and no file is read past it
+ *     refused from its length before a byte of it is read, and no file is read past it; it is also
+ *     the readers' {@link ReadLimits#maxDocumentBytes()} and {@link ReadLimits#maxFitBytes()}
+ * @param maxPointsPerPath every operation: the readers' {@link ReadLimits#maxPointsPerPath()}
+ *     ({@code --max-points-per-path})
+ * @param maxPointsPerDocument every operation: {@link ReadLimits#maxPointsPerDocument()} ({@code
+ *     --max-points-per-document})
+ * @param maxPathsPerDocument every operation: {@link ReadLimits#maxPathsPerDocument()} ({@code
+ *     --max-paths-per-document})
+ * @param maxWaypointsPerDocument every operation: {@link ReadLimits#maxWaypointsPerDocument()}
+ *     ({@code --max-waypoints-per-document})
  */
 public record JobOptions(
         Operation operation,
@@ -124,7 +134,11 @@ public record JobOptions(
         boolean simplify,
         boolean fixElevation,
         int filesPerTask,
-        long maxFileBytes)
+        long maxFileBytes,
+        int maxPointsPerPath,
+        int maxPointsPerDocument,
+        int maxPathsPerDocument,
+        int maxWaypointsPerDocument)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -201,6 +215,10 @@ public record JobOptions(
         FLAGS.put("--fix-elevation", CLIMBS);
         VALUED.put("--files-per-task", ALL);
         VALUED.put("--max-file-bytes", ALL);
+        VALUED.put("--max-points-per-path", ALL);
+        VALUED.put("--max-points-per-document", ALL);
+        VALUED.put("--max-paths-per-document", ALL);
+        VALUED.put("--max-waypoints-per-document", ALL);
     }
 
     /** Validates the options. */
@@ -242,8 +260,21 @@ public record JobOptions(
         if (filesPerTask < 1) {
             throw new IllegalArgumentException("--files-per-task must be >= 1, got " + filesPerTask);
         }
-        if (maxFileBytes < 1) {
-            throw new IllegalArgumentException("--max-file-bytes must be >= 1, got " + maxFileBytes);
+        if (maxFileBytes < 14) {
+            throw new IllegalArgumentException("--max-file-bytes must be >= 14, got " + maxFileBytes);
+        }
+        if (maxPointsPerPath < 1) {
+            throw new IllegalArgumentException("--max-points-per-path must be >= 1, got " + maxPointsPerPath);
+        }
+        if (maxPointsPerDocument < 1) {
+            throw new IllegalArgumentException("--max-points-per-document must be >= 1, got " + maxPointsPerDocument);
+        }
+        if (maxPathsPerDocument < 1) {
+            throw new IllegalArgumentException("--max-paths-per-document must be >= 1, got " + maxPathsPerDocument);
+        }
+        if (maxWaypointsPerDocument < 0) {
+            throw new IllegalArgumentException(
+                    "--max-waypoints-per-document must be >= 0, got " + maxWaypointsPerDocument);
         }
     }
 
@@ -362,7 +393,26 @@ public record JobOptions(
                 values.containsKey("--simplify"),
                 values.containsKey("--fix-elevation"),
                 (int) number(values, "--files-per-task", 1),
-                integer(values, "--max-file-bytes", DEFAULT_MAX_FILE_BYTES));
+                integer(values, "--max-file-bytes", DEFAULT_MAX_FILE_BYTES),
+                count(values, "--max-points-per-path", ReadLimits.DEFAULT_MAX_POINTS_PER_PATH),
+                count(values, "--max-points-per-document", ReadLimits.DEFAULT_MAX_POINTS_PER_DOCUMENT),
+                count(values, "--max-paths-per-document", ReadLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
+                count(values, "--max-waypoints-per-document", ReadLimits.DEFAULT_MAX_WAYPOINTS_PER_DOCUMENT));
+    }
+
+    /**
+     * @return the readers' limits of this run: the library's defaults ({@link ReadLimits#defaults()})
+     *     with the bytes of a document (GPX and FIT) at {@link #maxFileBytes()} and the counts given
+     *     by the options
+     */
+    public ReadLimits readLimits() {
+        return ReadLimits.defaults()
+                .withMaxDocumentBytes(maxFileBytes)
+                .withMaxFitBytes(maxFileBytes)
+                .withMaxPointsPerPath(maxPointsPerPath)
+                .withMaxPointsPerDocument(maxPointsPerDocument)
+                .withMaxPathsPerDocument(maxPathsPerDocument)
+                .withMaxWaypointsPerDocument(maxWaypointsPerDocument);
     }
 
     /** @return the option names this parser knows (with and without a value) */
@@ -413,6 +463,14 @@ public record JobOptions(
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException(name + ": not a whole number: '" + v + "'", e);
         }
+    }
+
+    private static int count(Map<String, String> values, String name, int defaultValue) {
+        long v = integer(values, name, defaultValue);
+        if (v > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException(name + " must be <= " + Integer.MAX_VALUE + ", got " + v);
+        }
+        return (int) Math.max(Integer.MIN_VALUE, v);
     }
 
     /**
@@ -509,6 +567,10 @@ public record JobOptions(
                 simplify,
                 fixElevation,
                 1,
-                maxFileBytes);
+                maxFileBytes,
+                maxPointsPerPath,
+                maxPointsPerDocument,
+                maxPathsPerDocument,
+                maxWaypointsPerDocument);
     }
 }

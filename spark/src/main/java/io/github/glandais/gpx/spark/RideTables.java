@@ -299,7 +299,7 @@ public final class RideTables {
         String stage = "read";
         try {
             byte[] bytes = FileGuard.read(input.file(), conf, options.maxFileBytes());
-            GPX gpx = FileOperation.readTrack(input.file(), bytes);
+            GPX gpx = FileOperation.readTrack(input.file(), bytes, options.readLimits());
             bytes = null;
             stage = "process";
             List<Row> rows;

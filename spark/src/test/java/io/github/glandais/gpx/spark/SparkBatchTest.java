@@ -262,6 +262,10 @@ class SparkBatchTest {
         assertEquals(Set.of("b.fit", "b.gpx"), SparkTesting.files(out).keySet());
     }
 
+    private static String spaced(long n) {
+        return String.format(java.util.Locale.ROOT, "%,d", n).replace(',', ' ');
+    }
+
     @Test
     void aFileLongerThanMaxFileBytesIsRefusedBeforeItIsRead() throws Exception {
         Path in = tmp.resolve("two");
@@ -288,14 +292,10 @@ class SparkBatchTest {
         FileResult f = report.failures().get(0);
         assertTrue(f.file().endsWith("/two/a.gpx"), f.toString());
         assertEquals("read", f.stage());
-        assertEquals("FileTooLargeException", f.errorType());
+        assertEquals("LimitExceededException", f.errorType());
         assertEquals(
-                String.format(
-                                java.util.Locale.ROOT,
-                                "%,d bytes, more than the limit of %,d bytes per file (--max-file-bytes)",
-                                Files.size(SAMPLE),
-                                max)
-                        .replace(',', ' '),
+                spaced(Files.size(SAMPLE)) + " bytes in one file, more than the limit of " + spaced(max)
+                        + " (--max-file-bytes)",
                 f.error());
         // b.gpx, exactly at the limit, is read
         assertEquals(Set.of("b.fit", "b.gpx"), SparkTesting.files(out).keySet());
@@ -303,11 +303,43 @@ class SparkBatchTest {
         IllegalArgumentException e = assertThrows(
                 IllegalArgumentException.class,
                 () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "0"));
-        assertEquals("--max-file-bytes must be >= 1, got 0", e.getMessage());
+        assertEquals("--max-file-bytes must be >= 14, got 0", e.getMessage());
         e = assertThrows(
                 IllegalArgumentException.class,
                 () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "1e6"));
         assertEquals("--max-file-bytes: not a whole number: '1e6'", e.getMessage());
+    }
+
+    @Test
+    void theReadLimitsOfTheOptionsRefuseAFileWithOneLine() throws Exception {
+        Path in = tmp.resolve("limits");
+        Files.createDirectories(in);
+        StringBuilder gpx = new StringBuilder("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                + "<gpx version=\"1.1\" creator=\"t\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n");
+        for (int i = 0; i < 3; i++) {
+            gpx.append("<trk><trkseg><trkpt lat=\"45.1\" lon=\"6.1\"/><trkpt lat=\"45.2\" lon=\"6.1\"/>"
+                    + "</trkseg></trk>\n");
+        }
+        Files.writeString(in.resolve("three.gpx"), gpx.append("</gpx>\n"), StandardCharsets.UTF_8);
+        Files.copy(SAMPLE, in.resolve("one.gpx"));
+        Path out = tmp.resolve("out");
+        JobOptions options = JobOptions.parse(
+                "convert", in.toString(), out.toString(), "--to", "gpx", "--max-paths-per-document", "2");
+        assertEquals(2, options.readLimits().maxPathsPerDocument());
+        assertEquals(JobOptions.DEFAULT_MAX_FILE_BYTES, options.readLimits().maxDocumentBytes());
+        SparkBatch.Report report = SparkBatch.run(spark, options);
+        assertEquals(1, report.filesFailed(), () -> report.results().toString());
+        FileResult f = report.failures().get(0);
+        assertTrue(f.file().endsWith("/limits/three.gpx"), f.toString());
+        assertEquals("read", f.stage());
+        assertEquals("LimitExceededException", f.errorType());
+        assertTrue(f.error().contains("ReadLimits.maxPathsPerDocument"), f.error());
+        assertTrue(f.error().contains("line 5"), f.error());
+        assertEquals(Set.of("one.gpx"), SparkTesting.files(out).keySet());
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("simplify", "in", "out", "--max-points-per-path", "0"));
+        assertEquals("--max-points-per-path must be >= 1, got 0", e.getMessage());
     }
 
     @Test
@@ -376,7 +408,13 @@ class SparkBatchTest {
             Set<String> sparkNames = new TreeSet<>(JobOptions.optionNames(op));
             sparkNames.removeAll(notForSpark);
             sparkNames.remove("--files-per-task");
-            sparkNames.remove("--max-file-bytes");
+            // the per-file limits of the job (the command line reads one file with the library's limits)
+            sparkNames.removeAll(Set.of(
+                    "--max-file-bytes",
+                    "--max-points-per-path",
+                    "--max-points-per-document",
+                    "--max-paths-per-document",
+                    "--max-waypoints-per-document"));
             assertEquals(
                     cliNames,
                     sparkNames,

@@ -142,6 +142,8 @@ class SparkHostileFileTest {
             assertTrue(f.<String>getAs("file").endsWith("/in/tracks.gpx"), f.toString());
             assertEquals("read", f.<String>getAs("stage"), f.toString());
             String error = f.getAs("error");
+            assertEquals("LimitExceededException", f.<String>getAs("error_type"), f.toString());
+            assertTrue(error.contains("ReadLimits.maxPathsPerDocument"), error);
             assertFalse(error.contains("\n") || error.contains("\tat "), error);
             assertTrue(text.contains("tracks.gpx: " + error), tail(text));
         } finally {
