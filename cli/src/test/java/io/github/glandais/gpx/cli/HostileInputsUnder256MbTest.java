@@ -185,7 +185,6 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs readlimits")
     void twoHundredThousandOnePointTracksAreOneLine() throws Exception {
         Path file = dir.resolve("tracks.gpx");
         writeOnePointTracks(file, 200_000);
@@ -203,7 +202,6 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs readlimits")
     void aHundredMegabyteCommentIsOneLine() throws Exception {
         Path file = dir.resolve("comment.gpx");
         try (Writer w = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
@@ -222,7 +220,7 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs readlimits")
+    @Disabled("needs readlimits (climbs in bounded memory, issue 19 item 2)")
     void climbsOnAValid800000PointRideGiveAResult() throws Exception {
         Run r = gpx2web(dir, "climbs", bigRide.toString(), "--json");
         assertNoTrace(r);
