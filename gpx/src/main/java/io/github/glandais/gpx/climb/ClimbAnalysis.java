@@ -1,6 +1,7 @@
 package io.github.glandais.gpx.climb;
 
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.ElevationProfile;
 import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.filter.GPXPerDistance;
@@ -108,9 +109,36 @@ public final class ClimbAnalysis {
      * @return the prepared profile and its climbs
      */
     public static Result analyse(GPXPath path, Consumer<GPXPath> elevationStep, ClimbParameters parameters) {
-        GPXPath copy = prepare(path.copy(), new GPXPerDistance(), elevationStep);
+        // bounded memory: the copy holds only what the preparation reads (positions, elevations,
+        // segments), and it is released before the detection, which needs only the profile
+        GPXPath copy = prepare(positionsAndElevations(path), new GPXPerDistance(), elevationStep);
         ElevationProfile profile = ElevationProfile.of(copy);
+        double totalDistanceM = copy.getTotalDistanceM();
+        copy = null;
         List<Climb> climbs = ClimbDetector.getClimbs(profile, parameters);
-        return new Result(profile, climbs, copy.getTotalDistanceM());
+        return new Result(profile, climbs, totalDistanceM);
+    }
+
+    /** A copy of a path with its lat, lon and ele columns and segments only (the derived ones computed). */
+    static GPXPath positionsAndElevations(GPXPath path) {
+        GPXPath c = new GPXPath(path.getName(), path.getType());
+        c.setActivityType(path.getActivityType());
+        int n = path.size();
+        if (n == 0) {
+            return c;
+        }
+        double[][] columns = new double[PropertyKeys.COUNT][];
+        columns[PropertyKeys.lat.ordinal()] = path.values(PropertyKeys.lat);
+        columns[PropertyKeys.lon.ordinal()] = path.values(PropertyKeys.lon);
+        if (path.hasColumn(PropertyKeys.ele)) {
+            columns[PropertyKeys.ele.ordinal()] = path.values(PropertyKeys.ele);
+        }
+        int[] segments = new int[n];
+        for (int i = 0; i < n; i++) {
+            segments[i] = path.getSegment(i);
+        }
+        c.replaceAll(n, columns, segments);
+        c.computeArrays();
+        return c;
     }
 }

@@ -144,20 +144,16 @@ public final class ClimbDetector {
         if (count == 0) {
             return List.of();
         }
-        Integer[] order = new Integer[count];
+        int[] order = new int[count];
         int k = 0;
         for (int i = 0; i < m; i++) {
             if (bestEnd[i] >= 0) {
                 order[k++] = i;
             }
         }
-        Arrays.sort(order, (a, b) -> {
-            int c = Double.compare(bestScore[b], bestScore[a]);
-            return c != 0 ? c : Integer.compare(a, b);
-        });
+        sortByScore(order, bestScore);
         TreeMap<Integer, Integer> taken = new TreeMap<>();
-        for (Integer start : order) {
-            int i = start;
+        for (int i : order) {
             int j = bestEnd[i];
             // closed intervals: [i, j] and a taken [a, b] overlap when i <= b and a <= j (the taken
             // climbs are disjoint, so the nearest one on each side of i decides)
@@ -176,6 +172,46 @@ public final class ClimbDetector {
             climbs.add(profile.climb(entry.getKey(), entry.getValue()));
         }
         return List.copyOf(climbs);
+    }
+
+    /**
+     * Sorts candidate starts by decreasing score, the earlier start first on ties: a merge sort of
+     * primitives (no object per candidate), one temporary array.
+     */
+    static void sortByScore(int[] order, double[] score) {
+        int n = order.length;
+        int[] a = order;
+        int[] b = new int[n];
+        for (int width = 1; width < n; width <<= 1) {
+            for (int lo = 0; lo < n; lo += 2 * width) {
+                int mid = Math.min(lo + width, n);
+                int hi = Math.min(lo + 2 * width, n);
+                int i = lo;
+                int j = mid;
+                int o = lo;
+                while (i < mid && j < hi) {
+                    b[o++] = before(a[j], a[i], score) ? a[j++] : a[i++];
+                }
+                while (i < mid) {
+                    b[o++] = a[i++];
+                }
+                while (j < hi) {
+                    b[o++] = a[j++];
+                }
+            }
+            int[] t = a;
+            a = b;
+            b = t;
+        }
+        if (a != order) {
+            System.arraycopy(a, 0, order, 0, n);
+        }
+    }
+
+    /** @return whether start {@code x} comes strictly before start {@code y} */
+    private static boolean before(int x, int y, double[] score) {
+        int c = Double.compare(score[y], score[x]);
+        return c != 0 ? c < 0 : x < y;
     }
 
     /** The profile and its prefix sums. */
@@ -229,7 +265,8 @@ public final class ClimbDetector {
                 }
             }
             double totalGain = m == 0 ? 0 : pos[m - 1];
-            return new Profile(d.clone(), e.clone(), pos, up, parameters.requiredGainM(totalGain), parameters);
+            // not copied: the arrays are only read, during the detection (bounded memory at 10^6 points)
+            return new Profile(d, e, pos, up, parameters.requiredGainM(totalGain), parameters);
         }
 
         int size() {

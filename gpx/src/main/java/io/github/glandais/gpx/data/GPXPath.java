@@ -473,6 +473,66 @@ public final class GPXPath {
         computeArrays();
     }
 
+    /**
+     * Releases the spare capacity of the columns (a path grows by half its size when it fills up, so
+     * up to a third of a large path read point by point is spare). The readers call it on every path
+     * they return.
+     */
+    public void trimToSize() {
+        int capacity = Math.max(size, 1);
+        if (segments.length == capacity) {
+            return;
+        }
+        for (int k = 0; k < columns.length; k++) {
+            if (columns[k] != null) {
+                columns[k] = Arrays.copyOf(columns[k], capacity);
+            }
+        }
+        segments = Arrays.copyOf(segments, capacity);
+    }
+
+    /**
+     * Replaces every column and the segment indexes at once by new ones of another size, taking the
+     * arrays over without copying them (the caller must not use them afterwards): the resamplers
+     * build the new columns beside the old ones, and this keeps the peak at old plus new instead of
+     * growing the old columns first. A column that stays keeps its {@linkplain #isDerived derived}
+     * flag; the derived columns are not recomputed (call {@link #computeArrays()}).
+     *
+     * @param newSize the new number of points, {@code >= 0}
+     * @param newColumns per {@link PropertyKeys#ordinal()}, {@code newSize} values (NaN where
+     *     missing), or {@code null} to drop that column; lat and lon must be present
+     * @param newSegments the segment index of every point, {@code newSize} values
+     * @throws IllegalArgumentException when an array has another length, or lat or lon is missing
+     */
+    public void replaceAll(int newSize, double[][] newColumns, int[] newSegments) {
+        if (newSize < 0 || newColumns.length != PropertyKeys.COUNT || newSegments.length != newSize) {
+            throw new IllegalArgumentException("replaceAll: " + newSize + " points, " + newColumns.length + " columns, "
+                    + newSegments.length + " segment indexes");
+        }
+        if (newColumns[PropertyKeys.lat.ordinal()] == null || newColumns[PropertyKeys.lon.ordinal()] == null) {
+            throw new IllegalArgumentException("replaceAll: lat and lon must be present");
+        }
+        for (double[] c : newColumns) {
+            if (c != null && c.length != newSize) {
+                throw new IllegalArgumentException(
+                        "replaceAll: a column of " + c.length + " values, expected " + newSize);
+            }
+        }
+        int capacity = Math.max(newSize, 1);
+        for (int k = 0; k < columns.length; k++) {
+            double[] c = newColumns[k];
+            if (c == null) {
+                columns[k] = null;
+                derived &= ~(1L << k);
+            } else {
+                columns[k] = c.length == capacity ? c : Arrays.copyOf(c, capacity);
+            }
+        }
+        segments = newSegments.length == capacity ? newSegments : Arrays.copyOf(newSegments, capacity);
+        size = newSize;
+        modCount++;
+    }
+
     /** @return a deep copy */
     public GPXPath copy() {
         GPXPath c = new GPXPath(name, type);

@@ -4,14 +4,12 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
 
 /**
- * Replaces every column of a path in place with new arrays of a new length, through the public
- * {@link GPXPath} API (grow with {@code addPoint}, shrink with {@code retain}, then {@code
- * setValues}). Used by the resamplers, which build their output column by column. A column that
- * was {@linkplain GPXPath#isDerived(PropertyKeys) derived} stays derived.
+ * Replaces every column of a path in place with new arrays of a new length ({@link
+ * GPXPath#replaceAll}: taken over, never copied, so the peak is the old columns plus the new ones).
+ * Used by the resamplers, which build their output column by column. A column that was {@linkplain
+ * GPXPath#isDerived(PropertyKeys) derived} stays derived.
  */
 final class PathColumns {
-
-    private static final PropertyKeys[] KEYS = PropertyKeys.values();
 
     private PathColumns() {}
 
@@ -23,37 +21,8 @@ final class PathColumns {
      * @param segments the new segment index of every point
      */
     static void replace(GPXPath path, int newSize, double[][] columns, int[] segments) {
-        int n = path.size();
-        // a column resampled from a derived one stays derived (the writers leave it out)
-        boolean[] derived = new boolean[KEYS.length];
-        for (PropertyKeys key : KEYS) {
-            derived[key.ordinal()] = path.isDerived(key);
-        }
-        if (newSize < n) {
-            boolean[] keep = new boolean[n];
-            for (int i = 0; i < newSize; i++) {
-                keep[i] = true;
-            }
-            path.retain(keep);
-        } else {
-            for (int i = n; i < newSize; i++) {
-                path.addPoint(0.0, 0.0);
-            }
-        }
-        for (PropertyKeys key : KEYS) {
-            double[] c = columns[key.ordinal()];
-            if (c != null) {
-                path.setValues(key, c);
-                if (derived[key.ordinal()]) {
-                    path.setDerived(key, true);
-                }
-            } else if (path.rawColumn(key) != null && key != PropertyKeys.lat && key != PropertyKeys.lon) {
-                path.clear(key);
-            }
-        }
-        for (int i = 0; i < newSize; i++) {
-            path.setSegment(i, segments[i]);
-        }
+        // the new columns are taken over as they are: the old ones are never grown to the new size
+        path.replaceAll(newSize, columns, segments);
         path.computeArrays();
     }
 

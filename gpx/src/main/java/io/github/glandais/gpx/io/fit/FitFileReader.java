@@ -465,6 +465,7 @@ public final class FitFileReader {
         if (path.isEmpty()) {
             return null;
         }
+        path.trimToSize();
         path.computeArrays();
         return path;
     }

@@ -365,6 +365,7 @@ public final class GPXFileReader {
         List<GPXPath> paths = parser.gpx.getPaths();
         for (int k = 0; k < paths.size(); k++) {
             GPXPath path = paths.get(k);
+            path.trimToSize();
             SpikeReport.Finding ele = GpsSpikeFilter.clearImplausibleElevations(path);
             path.computeArrays();
             for (String w : GpsSpikeFilter.readerWarnings(k, ele, SPIKES.detect(path))) {
