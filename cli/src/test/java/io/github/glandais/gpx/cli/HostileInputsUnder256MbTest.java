@@ -116,7 +116,7 @@ class HostileInputsUnder256MbTest {
 
     /**
      * Writes a valid timed ride of {@code points} points 1.1 m apart heading north from 40° N, 1 s
-     * apart, its elevation a 400 m wave of 138 km (climbs all along).
+     * apart, its elevation an 800 m high wave of 27.6 km (a climb of 5.8 % every 27.6 km).
      */
     static void writeRide(Path file, int points) throws IOException {
         long t0 = Instant.parse("2024-06-01T06:00:00Z").getEpochSecond();
@@ -129,7 +129,7 @@ class HostileInputsUnder256MbTest {
                 b.append("<trkpt lat=\"")
                         .append(String.format(Locale.ROOT, "%.7f", 40 + i * 1.1 / 111_195.0))
                         .append("\" lon=\"6.0000000\"><ele>")
-                        .append(Math.round(10 * (600 + 400 * Math.sin(i / 20_000.0))) / 10.0)
+                        .append(Math.round(10 * (600 + 400 * Math.sin(i / 4_000.0))) / 10.0)
                         .append("</ele><time>")
                         .append(Instant.ofEpochSecond(t0 + i))
                         .append("</time></trkpt>\n");
@@ -220,12 +220,12 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs readlimits (climbs in bounded memory, issue 19 item 2)")
     void climbsOnAValid800000PointRideGiveAResult() throws Exception {
         Run r = gpx2web(dir, "climbs", bigRide.toString(), "--json");
         assertNoTrace(r);
         assertEquals(0, r.exitCode(), r.err());
-        assertTrue(r.out().contains("HC") || r.out().contains("CAT_1"), r.out());
+        assertTrue(r.out().contains("\"climbs\" : [ {"), r.out());
+        assertTrue(r.out().contains("\"distanceM\" : 880"), r.out());
     }
 
     @Test
