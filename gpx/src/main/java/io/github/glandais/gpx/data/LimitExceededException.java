@@ -10,7 +10,9 @@ import java.util.Locale;
  * resampling every 10.0 m would create 200 158 431 points, more than the limit of 1 000 000
  * (Limits.maxPoints)}; for a read limit it names the source, what was counted, the limit and where
  * the reader stopped, e.g. {@code big.gpx: 10 001 paths in one document, more than the limit of 10
- * 000 (ReadLimits.maxPathsPerDocument), at line 20 002, column 6}.
+ * 000 (ReadLimits.maxPathsPerDocument), at line 20 002, column 6}; an operation that would need more
+ * of a bounded resource (terrain tiles, image pixels) than its options allow gives its own
+ * message.
  */
 public final class LimitExceededException extends IllegalArgumentException {
 
@@ -86,6 +88,36 @@ public final class LimitExceededException extends IllegalArgumentException {
     public static LimitExceededException ofRead(
             String source, String unit, long count, boolean atLeast, long limit, String limitName, String where) {
         return new LimitExceededException(source, unit, count, atLeast, limit, limitName, where);
+    }
+
+    /**
+     * A limit other than {@link Limits}' (tiles of an elevation fix, pixels of a map): the message is
+     * given whole and must name what was asked for, how many and the limit (and the option that sets
+     * it).
+     *
+     * @param message the one-line message, e.g. {@code "elevation fix of 'ride.gpx': the points need
+     *     3 007 distinct terrain tiles, more than the limit of 1 200 (ElevationFixOptions.maxTilesPerDocument)"}
+     * @param unit what is counted ({@code "tiles"}, {@code "pixels"}…)
+     * @param requested how many were asked for
+     * @param limit the limit
+     */
+    public LimitExceededException(String message, String unit, double requested, double limit) {
+        super(message);
+        this.pathName = null;
+        this.requested = requested;
+        this.limit = limit;
+        this.unit = unit;
+        this.source = null;
+        this.limitName = null;
+        this.where = null;
+    }
+
+    /**
+     * @param v a count
+     * @return it with spaces as thousands separators ({@code 1 200}), as the messages write it
+     */
+    public static String amountOf(double v) {
+        return amount(v);
     }
 
     private static String message(String operation, String pathName, String unit, double requested, double limit) {
