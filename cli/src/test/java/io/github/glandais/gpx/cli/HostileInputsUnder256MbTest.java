@@ -219,7 +219,6 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs tiles")
     void fixElevationOf3000ScatteredPointsIsOneLineBeforeAnyDownload() throws Exception {
         Path file = dir.resolve("scattered.gpx");
         Random random = new Random(19);
@@ -255,7 +254,6 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs tiles")
     void virtualizeOfA1000KmRouteWithTheElevationFixRides() throws Exception {
         // 10 000 route points 100 m apart along 45.5° N: 1 000 km over about 145 tiles of zoom 12
         Path file = dir.resolve("route-1000km.gpx");

@@ -95,9 +95,9 @@ public final class FileOperations {
                         options.keepSpikes(),
                         new GPXElevationFixer(
                                 mapterhorn(options),
-                                ElevationFixOptions.defaults()
+                                options.withTileBudget(ElevationFixOptions.defaults()
                                         .withSmooth(!options.noSmooth())
-                                        .withDensifyMaxStepM(options.densifyM())),
+                                        .withDensifyMaxStepM(options.densifyM()))),
                         options.readLimits());
             case VIRTUALIZE:
                 return virtualize(
@@ -477,7 +477,8 @@ public final class FileOperations {
         if (options.noElevationFix()) {
             return ElevationStep.smoothFileElevations();
         }
-        return new GPXElevationFixer(mapterhorn(options))::fixElevation;
+        return new GPXElevationFixer(mapterhorn(options), options.withTileBudget(ElevationFixOptions.defaults()))
+                ::fixElevation;
     }
 
     private static HeartRateModel heartRateModel(JobOptions options, Configuration conf) throws IOException {

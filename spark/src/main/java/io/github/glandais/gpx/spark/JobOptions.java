@@ -1,10 +1,12 @@
 package io.github.glandais.gpx.spark;
 
 import io.github.glandais.gpx.data.ReadLimits;
+import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import java.io.Serializable;
+import java.time.Duration;
 import java.time.Instant;
 import java.time.LocalDate;
 import java.time.LocalDateTime;
@@ -88,6 +90,11 @@ import java.util.Set;
  *     --max-paths-per-document})
  * @param maxWaypointsPerDocument every operation: {@link ReadLimits#maxWaypointsPerDocument()}
  *     ({@code --max-waypoints-per-document})
+ * @param maxTiles fix-elevation, virtualize, climbs: the most distinct elevation tiles one file may
+ *     need ({@code --max-tiles}, {@link ElevationFixOptions#maxTilesPerDocument()}), or {@code null}
+ *     for the default
+ * @param tilesDeadlineS fix-elevation, virtualize, climbs: the longest time getting one file's tiles
+ *     may take, seconds ({@code --tiles-deadline}), or {@code null} for the default
  */
 public record JobOptions(
         Operation operation,
@@ -138,7 +145,9 @@ public record JobOptions(
         int maxPointsPerPath,
         int maxPointsPerDocument,
         int maxPathsPerDocument,
-        int maxWaypointsPerDocument)
+        int maxWaypointsPerDocument,
+        Integer maxTiles,
+        Long tilesDeadlineS)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -188,6 +197,8 @@ public record JobOptions(
         VALUED.put("--tiles", TILES);
         VALUED.put("--cache", TILES);
         FLAGS.put("--offline", TILES);
+        VALUED.put("--max-tiles", TILES);
+        VALUED.put("--tiles-deadline", TILES);
         for (String o : new String[] {
             "--power",
             "--mass",
@@ -271,6 +282,13 @@ public record JobOptions(
         }
         if (maxPathsPerDocument < 1) {
             throw new IllegalArgumentException("--max-paths-per-document must be >= 1, got " + maxPathsPerDocument);
+        }
+        if (maxTiles != null && (maxTiles < 1 || maxTiles > ElevationFixOptions.MAX_TILES_PER_DOCUMENT_LIMIT)) {
+            throw new IllegalArgumentException("--max-tiles must be in [1, "
+                    + ElevationFixOptions.MAX_TILES_PER_DOCUMENT_LIMIT + "], got " + maxTiles);
+        }
+        if (tilesDeadlineS != null && tilesDeadlineS < 1) {
+            throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
         }
         if (maxWaypointsPerDocument < 0) {
             throw new IllegalArgumentException(
@@ -397,7 +415,25 @@ public record JobOptions(
                 count(values, "--max-points-per-path", ReadLimits.DEFAULT_MAX_POINTS_PER_PATH),
                 count(values, "--max-points-per-document", ReadLimits.DEFAULT_MAX_POINTS_PER_DOCUMENT),
                 count(values, "--max-paths-per-document", ReadLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
-                count(values, "--max-waypoints-per-document", ReadLimits.DEFAULT_MAX_WAYPOINTS_PER_DOCUMENT));
+                count(values, "--max-waypoints-per-document", ReadLimits.DEFAULT_MAX_WAYPOINTS_PER_DOCUMENT),
+                values.containsKey("--max-tiles") ? count(values, "--max-tiles", 0) : null,
+                values.containsKey("--tiles-deadline") ? integer(values, "--tiles-deadline", 0) : null);
+    }
+
+    /**
+     * @param fix the operation's elevation fix options
+     * @return them with the tile budget of {@code --max-tiles} and {@code --tiles-deadline}, as the
+     *     command line applies them
+     */
+    ElevationFixOptions withTileBudget(ElevationFixOptions fix) {
+        ElevationFixOptions o = fix;
+        if (maxTiles != null) {
+            o = o.withMaxTilesPerDocument(maxTiles);
+        }
+        if (tilesDeadlineS != null) {
+            o = o.withDocumentDeadline(Duration.ofSeconds(tilesDeadlineS));
+        }
+        return o;
     }
 
     /**
@@ -571,6 +607,8 @@ public record JobOptions(
                 maxPointsPerPath,
                 maxPointsPerDocument,
                 maxPathsPerDocument,
-                maxWaypointsPerDocument);
+                maxWaypointsPerDocument,
+                maxTiles,
+                tilesDeadlineS);
     }
 }

@@ -283,7 +283,9 @@ public final class RideTables {
         static TableServices create(JobOptions options, Configuration conf) {
             return new TableServices(
                     options.fixElevation()
-                            ? new GPXElevationFixer(FileOperations.mapterhorn(options), ElevationFixOptions.defaults())
+                            ? new GPXElevationFixer(
+                                    FileOperations.mapterhorn(options),
+                                    options.withTileBudget(ElevationFixOptions.defaults()))
                             : null);
         }
     }

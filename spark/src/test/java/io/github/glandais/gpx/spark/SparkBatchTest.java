@@ -446,5 +446,15 @@ class SparkBatchTest {
         assertEquals(250, o.powerW());
         assertEquals(3, o.windSpeedMs());
         assertEquals(JobOptions.parseStart("2025-06-01"), JobOptions.parseStart("2025-06-01T08:00:00Z"));
+
+        // the tile budget, as the command line's --max-tiles and --tiles-deadline
+        io.github.glandais.gpx.elevation.fix.ElevationFixOptions fix = JobOptions.parse(
+                        "fix-elevation", "in", "out", "--max-tiles", "5", "--tiles-deadline", "7")
+                .withTileBudget(io.github.glandais.gpx.elevation.fix.ElevationFixOptions.defaults());
+        assertEquals(5, fix.maxTilesPerDocument());
+        assertEquals(java.time.Duration.ofSeconds(7), fix.documentDeadline());
+        e = assertThrows(
+                IllegalArgumentException.class, () -> JobOptions.parse("climbs", "in", "out", "--max-tiles", "0"));
+        assertEquals("--max-tiles must be in [1, 1000000], got 0", e.getMessage());
     }
 }
