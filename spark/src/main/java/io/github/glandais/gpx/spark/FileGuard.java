@@ -7,6 +7,7 @@ import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.NoSuchFileException;
+import java.util.Arrays;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.apache.hadoop.conf.Configuration;
@@ -56,18 +57,30 @@ final class FileGuard {
             throw tooLarge(file, status.getLen(), false, maxBytes);
         }
         try (InputStream in = fs.open(path)) {
-            ByteArrayOutputStream bytes = new ByteArrayOutputStream((int) Math.min(status.getLen(), 1 << 20));
+            // the length is known and within the limit: one array of that size, no copy
+            byte[] bytes = new byte[(int) status.getLen()];
+            int n = in.readNBytes(bytes, 0, bytes.length);
+            if (n < bytes.length) {
+                return Arrays.copyOf(bytes, n);
+            }
+            int next = in.read();
+            if (next < 0) {
+                return bytes;
+            }
+            // the file grew after its length was read: the rest, still within the limit
+            ByteArrayOutputStream more = new ByteArrayOutputStream(bytes.length + (1 << 16));
+            more.write(bytes);
+            more.write(next);
+            long total = bytes.length + 1L;
             byte[] buffer = new byte[1 << 16];
-            long total = 0;
-            for (int n; (n = in.read(buffer)) > 0; ) {
-                total += n;
+            for (int k; (k = in.read(buffer)) > 0; ) {
+                total += k;
                 if (total > maxBytes) {
-                    // the file grew after its length was read
                     throw tooLarge(file, total, true, maxBytes);
                 }
-                bytes.write(buffer, 0, n);
+                more.write(buffer, 0, k);
             }
-            return bytes.toByteArray();
+            return more.toByteArray();
         } catch (FileNotFoundException e) {
             throw new NoSuchFileException(file);
         }

@@ -78,7 +78,8 @@ import java.util.Set;
  * @param simplify virtualize: Douglas-Peucker on the ride
  * @param fixElevation climbs: terrain elevations before detecting
  * @param filesPerTask how many files one Spark task processes, {@code >= 1} (1: one task per file)
- * @param maxFileBytes every operation: the largest input file, bytes, {@code >= 1} ({@code
+ * @param maxFileBytes every operation: the largest input file, bytes, in [14, {@value
+ *     #MAX_FILE_BYTES_LIMIT}] ({@code
  *     --max-file-bytes}, default {@value #DEFAULT_MAX_FILE_BYTES}); a larger file is a failure row,
  *     refused from its length before a byte of it is read, and no file is read past it; it is also
  *     the readers' {@link ReadLimits#maxDocumentBytes()} and {@link ReadLimits#maxFitBytes()}
@@ -158,6 +159,9 @@ public record JobOptions(
      * what one task holds before the readers' own limits apply.
      */
     public static final long DEFAULT_MAX_FILE_BYTES = 64L << 20;
+
+    /** Largest {@link #maxFileBytes()}: a file is held as one array while it is read. */
+    public static final long MAX_FILE_BYTES_LIMIT = Integer.MAX_VALUE - 8;
 
     private static final Set<Operation> CONVERT = EnumSet.of(Operation.CONVERT);
     private static final Set<Operation> SIMPLIFY = EnumSet.of(Operation.SIMPLIFY);
@@ -271,8 +275,9 @@ public record JobOptions(
         if (filesPerTask < 1) {
             throw new IllegalArgumentException("--files-per-task must be >= 1, got " + filesPerTask);
         }
-        if (maxFileBytes < 14) {
-            throw new IllegalArgumentException("--max-file-bytes must be >= 14, got " + maxFileBytes);
+        if (maxFileBytes < 14 || maxFileBytes > MAX_FILE_BYTES_LIMIT) {
+            throw new IllegalArgumentException(
+                    "--max-file-bytes must be in [14, " + MAX_FILE_BYTES_LIMIT + "], got " + maxFileBytes);
         }
         if (maxPointsPerPath < 1) {
             throw new IllegalArgumentException("--max-points-per-path must be >= 1, got " + maxPointsPerPath);

@@ -303,7 +303,7 @@ class SparkBatchTest {
         IllegalArgumentException e = assertThrows(
                 IllegalArgumentException.class,
                 () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "0"));
-        assertEquals("--max-file-bytes must be >= 14, got 0", e.getMessage());
+        assertEquals("--max-file-bytes must be in [14, 2147483639], got 0", e.getMessage());
         e = assertThrows(
                 IllegalArgumentException.class,
                 () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "1e6"));
