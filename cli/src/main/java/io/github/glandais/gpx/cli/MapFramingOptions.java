@@ -1,6 +1,7 @@
 package io.github.glandais.gpx.cli;
 
 import io.github.glandais.gpx.map.mercator.Framing;
+import io.github.glandais.gpx.map.mercator.WebMercator;
 import io.github.glandais.gpx.map.tile.TileServerConfig;
 import java.time.Duration;
 import picocli.CommandLine.Option;
@@ -25,12 +26,15 @@ final class MapFramingOptions {
             paramLabel = "SECONDS",
             description = "longest time getting one map's tiles may take, seconds; the tiles not obtained by then"
                     + " are missing (default: 60)")
+    @OptionRange(min = 1, max = 86_400, unit = "s")
     Long tilesDeadlineS;
 
     @Option(names = "--width", paramLabel = "W", description = "exact image width, pixels (with --height)")
+    @OptionRange(min = 1, max = Framing.MAX_SIZE_PX, unit = "px")
     Integer widthPx;
 
     @Option(names = "--height", paramLabel = "H", description = "exact image height, pixels (with --width)")
+    @OptionRange(min = 1, max = Framing.MAX_SIZE_PX, unit = "px")
     Integer heightPx;
 
     @Option(
@@ -39,12 +43,14 @@ final class MapFramingOptions {
             description = "largest width and height, pixels; the image is as large as the track needs (default: "
                     + DEFAULT_MAX_SIZE_PX + ", or " + DEFAULT_MAX_SIZE_AT_ZOOM_PX + " with --zoom; "
                     + DEFAULT_ELEVATION_MAX_SIZE_AT_ZOOM_PX + " for elevation-map)")
+    @OptionRange(min = 1, max = Framing.MAX_SIZE_PX, unit = "px")
     Integer maxSizePx;
 
     @Option(
             names = "--zoom",
             paramLabel = "Z",
             description = "fixed zoom level (default: the largest at which the track fits)")
+    @OptionRange(min = 0, max = WebMercator.MAX_ZOOM)
     Integer zoom;
 
     @Option(
@@ -52,6 +58,7 @@ final class MapFramingOptions {
             paramLabel = "PX",
             description =
                     "space between the track and the image edge, pixels (default: " + Framing.DEFAULT_MARGIN_PX + ")")
+    @OptionRange(min = 0, max = 1_000, unit = "px")
     Integer marginPx;
 
     /**

@@ -5,6 +5,7 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
@@ -120,6 +121,7 @@ public final class GPXFileReader {
     }
 
     private static final GpsSpikeFilter SPIKES = new GpsSpikeFilter();
+    private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
     private final boolean lenient;
     private final ReadLimits limits;
@@ -371,6 +373,11 @@ public final class GPXFileReader {
             for (String w : GpsSpikeFilter.readerWarnings(k, ele, SPIKES.detect(path))) {
                 if (warnings.size() < GPXReadResult.MAX_WARNINGS) {
                     warnings.add(w);
+                }
+            }
+            for (String w : POWER_SPIKES.detect(path).describe()) {
+                if (warnings.size() < GPXReadResult.MAX_WARNINGS) {
+                    warnings.add(GpsSpikeFilter.label(k, path.getName()) + w);
                 }
             }
         }
