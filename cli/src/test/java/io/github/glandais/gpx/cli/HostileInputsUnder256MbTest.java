@@ -19,7 +19,6 @@ import java.util.Locale;
 import java.util.Random;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -281,7 +280,6 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs outputs")
     void aRideThatFailsOnItsStartLeavesNoFile() throws Exception {
         Path file = dir.resolve("r.gpx");
         writeRouteEast(file, 200, 45.5, 6.0, 0.001);
@@ -304,7 +302,6 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    @Disabled("needs outputs")
     void aKilledConversionLeavesNothingTheNextRunKeeps() throws Exception {
         // 200 000 points (19 MB of GPX to write): long enough a write to kill it in the middle
         Path ride = dir.resolve("ride-200k.gpx");

@@ -4,6 +4,7 @@ import io.github.glandais.gpx.batch.BatchOperations;
 import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.GainPreset;
@@ -101,10 +102,31 @@ public final class FileOperations {
                                         .withDensifyMaxStepM(options.densifyM()))),
                         options.readLimits());
             case VIRTUALIZE:
+                GPXEnhancer enhancer = new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
+                        .withKeepSpikes(options.keepSpikes())
+                        .withStrictQuality(options.strict())
+                        .withPathStart(options.pathStartRule())
+                        .withOutputLimits(options.outputLimits());
+                // before any file (on the driver, where the services are built first): the times the
+                // outputs can hold, for the longest rides the limits allow, as gpx2web virtualize
+                try {
+                    enhancer.checkTimeRange(
+                            options.start(),
+                            options.maxPaths(),
+                            FitFileWriter.MIN_TIME,
+                            FitFileWriter.MAX_TIME,
+                            "a FIT file");
+                    enhancer.checkTimeRange(
+                            options.start(),
+                            options.maxPaths(),
+                            GPXFileWriter.MIN_TIME,
+                            GPXFileWriter.MAX_TIME,
+                            "a GPX document");
+                } catch (IllegalArgumentException e) {
+                    throw new IllegalArgumentException("--" + e.getMessage(), e);
+                }
                 return virtualize(
-                        new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
-                                .withKeepSpikes(options.keepSpikes())
-                                .withStrictQuality(options.strict()),
+                        enhancer,
                         courseFactory(options),
                         options.start(),
                         options.simplify(),
@@ -125,8 +147,8 @@ public final class FileOperations {
 
     /**
      * The FIT writer's options of {@code --climb-points}, {@code --course-speed}, {@code
-     * --pause-threshold}, {@code --time-zone} and {@code --fit-sub-sport}, checked as the command line
-     * checks them.
+     * --pause-threshold}, {@code --time-zone}, {@code --ftp}, {@code --exclude-power-zeros} and {@code
+     * --fit-sub-sport}, checked as the command line checks them.
      *
      * @param o the options
      * @param defaultZone the zone when {@code --time-zone} is not given, may be {@code null}
@@ -156,6 +178,13 @@ public final class FileOperations {
             }
         }
         f = f.withZone(zone);
+        if (o.ftpW() != null) {
+            if (!(o.ftpW() > 0 && o.ftpW() < FitWriteOptions.MAX_THRESHOLD_POWER_W)) {
+                throw new IllegalArgumentException("--ftp must be > 0 and < 65535 W, got " + o.ftpW());
+            }
+            f = f.withThresholdPowerW(o.ftpW());
+        }
+        f = f.withAveragePowerIncludingZeros(!o.excludePowerZeros());
         if (o.fitSubSport() != null) {
             try {
                 f = f.withSubSport(o.fitSubSport());
@@ -278,6 +307,7 @@ public final class FileOperations {
         String fitType = options.fitType();
         boolean drop = options.dropSpikes();
         ReadLimits limits = options.readLimits();
+        OutputLimits outputLimits = options.outputLimits();
         FitWriteOptions fitOptions = fitWriteOptions(options, null);
         // a FIT -> FIT rewrite keeps the sources (timer events, devices, local time) of the input
         Map<GPX, List<FitSource>> sources = Collections.synchronizedMap(new WeakHashMap<>());
@@ -329,6 +359,9 @@ public final class FileOperations {
                 if (gpx.getPaths().isEmpty()) {
                     throw new IllegalArgumentException("no track or route to write as FIT");
                 }
+                // one file per path, at most --max-paths, as gpx2web convert
+                outputLimits.checkPaths(
+                        "FIT conversion", gpx.getName(), gpx.getPaths().size());
                 // encode every path first: a path FIT cannot hold fails the file before any output
                 List<FitSource> from = sources.remove(gpx);
                 FitWriteOptions withWaypoints = fitOptions.withWaypoints(gpx.getWaypoints());

@@ -1,10 +1,12 @@
 package io.github.glandais.gpx.spark;
 
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
+import io.github.glandais.gpx.virtual.PathStart;
 import java.io.Serializable;
 import java.time.Duration;
 import java.time.Instant;
@@ -96,6 +98,14 @@ import java.util.Set;
  *     for the default
  * @param tilesDeadlineS fix-elevation, virtualize, climbs: the longest time getting one file's tiles
  *     may take, seconds ({@code --tiles-deadline}), or {@code null} for the default
+ * @param pathStart virtualize: when the paths of a file after the first start ({@code --path-start}
+ *     {@code sequential}, the default, {@code same} or {@code daily}: {@link PathStart})
+ * @param ftpW convert, virtualize: FIT activity threshold power, W ({@code --ftp}), or {@code null}
+ * @param excludePowerZeros convert, virtualize: FIT average power over the non-zero values only
+ *     ({@code --exclude-power-zeros})
+ * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
+ *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
+ *     OutputLimits#maxPathsPerDocument()})
  */
 public record JobOptions(
         Operation operation,
@@ -148,7 +158,11 @@ public record JobOptions(
         int maxPathsPerDocument,
         int maxWaypointsPerDocument,
         Integer maxTiles,
-        Long tilesDeadlineS)
+        Long tilesDeadlineS,
+        String pathStart,
+        int maxPaths,
+        Double ftpW,
+        boolean excludePowerZeros)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -159,6 +173,9 @@ public record JobOptions(
      * what one task holds before the readers' own limits apply.
      */
     public static final long DEFAULT_MAX_FILE_BYTES = 64L << 20;
+
+    /** Largest {@link #maxPaths()}, as the command line's range. */
+    public static final int MAX_PATHS_LIMIT = 10_000;
 
     /** Largest {@link #maxFileBytes()}: a file is held as one array while it is read. */
     public static final long MAX_FILE_BYTES_LIMIT = Integer.MAX_VALUE - 8;
@@ -194,6 +211,8 @@ public record JobOptions(
         VALUED.put("--pause-threshold", fitOut);
         VALUED.put("--time-zone", fitOut);
         VALUED.put("--fit-sub-sport", fitOut);
+        VALUED.put("--ftp", fitOut);
+        FLAGS.put("--exclude-power-zeros", fitOut);
         VALUED.put("--activity-type", VIRTUALIZE);
         VALUED.put("--tolerance", SIMPLIFY);
         FLAGS.put("--no-smooth", FIX);
@@ -202,6 +221,8 @@ public record JobOptions(
         VALUED.put("--cache", TILES);
         FLAGS.put("--offline", TILES);
         VALUED.put("--max-tiles", TILES);
+        VALUED.put("--path-start", VIRTUALIZE);
+        VALUED.put("--max-paths", EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE));
         VALUED.put("--tiles-deadline", TILES);
         for (String o : new String[] {
             "--power",
@@ -294,6 +315,12 @@ public record JobOptions(
         }
         if (tilesDeadlineS != null && tilesDeadlineS < 1) {
             throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
+        }
+        if (!List.of("sequential", "same", "daily").contains(pathStart)) {
+            throw new IllegalArgumentException("--path-start: sequential, same or daily, got '" + pathStart + "'");
+        }
+        if (maxPaths < 1 || maxPaths > MAX_PATHS_LIMIT) {
+            throw new IllegalArgumentException("--max-paths must be in [1, " + MAX_PATHS_LIMIT + "], got " + maxPaths);
         }
         if (maxWaypointsPerDocument < 0) {
             throw new IllegalArgumentException(
@@ -422,7 +449,21 @@ public record JobOptions(
                 count(values, "--max-paths-per-document", ReadLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
                 count(values, "--max-waypoints-per-document", ReadLimits.DEFAULT_MAX_WAYPOINTS_PER_DOCUMENT),
                 values.containsKey("--max-tiles") ? count(values, "--max-tiles", 0) : null,
-                values.containsKey("--tiles-deadline") ? integer(values, "--tiles-deadline", 0) : null);
+                values.containsKey("--tiles-deadline") ? integer(values, "--tiles-deadline", 0) : null,
+                values.getOrDefault("--path-start", "sequential").toLowerCase(Locale.ROOT),
+                count(values, "--max-paths", OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
+                values.containsKey("--ftp") ? number(values, "--ftp", 0) : null,
+                values.containsKey("--exclude-power-zeros"));
+    }
+
+    /** @return {@link #pathStart()} as the enhancer's rule */
+    public PathStart pathStartRule() {
+        return PathStart.valueOf(pathStart.toUpperCase(Locale.ROOT));
+    }
+
+    /** @return the outputs' limit of {@link #maxPaths()} */
+    public OutputLimits outputLimits() {
+        return OutputLimits.defaults().withMaxPathsPerDocument(maxPaths);
     }
 
     /**
@@ -614,6 +655,10 @@ public record JobOptions(
                 maxPathsPerDocument,
                 maxWaypointsPerDocument,
                 maxTiles,
-                tilesDeadlineS);
+                tilesDeadlineS,
+                pathStart,
+                maxPaths,
+                ftpW,
+                excludePowerZeros);
     }
 }
