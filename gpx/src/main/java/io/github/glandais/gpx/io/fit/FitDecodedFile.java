@@ -8,9 +8,15 @@ import com.garmin.fit.DeviceInfoMesg;
 import com.garmin.fit.Event;
 import com.garmin.fit.EventMesg;
 import com.garmin.fit.EventType;
+import com.garmin.fit.Factory;
+import com.garmin.fit.Field;
+import com.garmin.fit.FieldDefinition;
 import com.garmin.fit.File;
 import com.garmin.fit.FileIdMesg;
+import com.garmin.fit.Fit;
 import com.garmin.fit.Mesg;
+import com.garmin.fit.MesgDefinition;
+import com.garmin.fit.MesgDefinitionListener;
 import com.garmin.fit.MesgListener;
 import com.garmin.fit.MesgNum;
 import com.garmin.fit.RecordMesg;
@@ -31,7 +37,7 @@ import java.util.regex.Pattern;
  * messages (heart-rate monitors that store beats and upload them after the activity) are merged
  * into the records by the SDK's own {@link HrToRecordMesgBroadcastPlugin}.
  */
-final class FitDecodedFile implements MesgListener {
+final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
 
     /** A session: where it starts, its sport and the device's totals. */
     record Session(long startFitS, String sport, FitSessionTotals totals) {}
@@ -62,7 +68,21 @@ final class FitDecodedFile implements MesgListener {
     private boolean newSegmentPending;
     private int segment;
 
-    private FitDecodedFile() {}
+    /** The document being built, {@code null} when messages are not kept. */
+    private final FitDocument.Builder document;
+
+    /** Per record (in {@link #records} order), the index of its message in {@link #document}. */
+    private int[] recordMessage = new int[0];
+
+    /** The current definition of each local message number (only when messages are kept). */
+    private final MesgDefinition[] localDefinitions = new MesgDefinition[16];
+
+    /** The definition of each kept message, in order (only when messages are kept). */
+    private final List<MesgDefinition> definitions = new ArrayList<>();
+
+    private FitDecodedFile(FitDocument.Builder document) {
+        this.document = document;
+    }
 
     /**
      * Decodes one part of the input.
@@ -74,6 +94,8 @@ final class FitDecodedFile implements MesgListener {
      * @param messageBase the number of messages of the previous parts (for the message index)
      * @param recordBase the number of records of the previous parts
      * @param warnings receives lenient-mode problems
+     * @param document when not {@code null}, receives every decoded message (its expanded fields
+     *     removed once the file is decoded)
      * @return the decoded file
      * @throws FitFormatException when the SDK cannot decode the part (strict mode)
      */
@@ -84,13 +106,22 @@ final class FitDecodedFile implements MesgListener {
             boolean lenient,
             int messageBase,
             int recordBase,
-            List<String> warnings)
+            List<String> warnings,
+            FitDocument.Builder document)
             throws FitFormatException {
-        FitDecodedFile file = new FitDecodedFile();
+        FitDecodedFile file = new FitDecodedFile(document);
+        int firstMessage = document == null ? 0 : document.size();
+        if (document != null) {
+            document.startPart();
+        }
         PositionStream in = new PositionStream(data, part.offset(), part.end() - part.offset());
         Decode decode = new Decode();
         try {
-            decode.read(in, file);
+            if (document != null) {
+                decode.read(in, file, file);
+            } else {
+                decode.read(in, file);
+            }
         } catch (RuntimeException e) {
             String detail = sdkMessage(e);
             // the SDK reads ahead: its own "at byte: N" (from the start of this part) is exact
@@ -135,7 +166,65 @@ final class FitDecodedFile implements MesgListener {
                     recordBase + file.records.size(),
                     e);
         }
+        if (document != null) {
+            List<Mesg> all = document.messagesFrom(firstMessage);
+            for (int i = 0; i < all.size(); i++) {
+                unexpand(all.get(i), file.definitions.get(i));
+            }
+        }
         return file;
+    }
+
+    /**
+     * Gives a decoded message back the fields of the file: the decoder's expansions of components
+     * ({@code enhanced_speed} from {@code speed}, {@code data} from {@code data16}, …) are removed,
+     * including the values they appended to a field the file already had, and fields without any
+     * value are dropped. An encoded copy then decodes to the same values (instead of carrying every
+     * expansion twice).
+     */
+    private static void unexpand(Mesg m, MesgDefinition def) {
+        m.removeExpandedFields();
+        List<Field> empty = null;
+        for (Field f : m.getFields()) {
+            if (f.getNumValues() == 0) {
+                if (empty == null) {
+                    empty = new ArrayList<>();
+                }
+                empty.add(f);
+                continue;
+            }
+            FieldDefinition fd = def == null ? null : def.getField(f.getNum());
+            if (fd == null) {
+                continue;
+            }
+            int base = fd.getType() & Fit.BASE_TYPE_NUM_MASK;
+            if (base == Fit.BASE_TYPE_STRING || base >= Fit.baseTypeSizes.length || Fit.baseTypeSizes[base] == 0) {
+                continue;
+            }
+            int declared = fd.getSize() / Fit.baseTypeSizes[base];
+            if (declared > 0 && f.getNumValues() > declared) {
+                Field kept = Factory.createField(m.getNum(), f.getNum());
+                if (kept != null && kept.getNum() == f.getNum()) {
+                    for (int k = 0; k < declared; k++) {
+                        kept.addRawValue(f.getRawValue(k));
+                    }
+                    m.setField(kept);
+                }
+            }
+        }
+        if (empty != null) {
+            for (Field f : empty) {
+                m.removeField(f);
+            }
+        }
+    }
+
+    @Override
+    public void onMesgDefinition(MesgDefinition def) {
+        int local = def.getLocalNum();
+        if (local >= 0 && local < localDefinitions.length) {
+            localDefinitions[local] = def;
+        }
     }
 
     private static String sdkMessage(RuntimeException e) {
@@ -150,6 +239,18 @@ final class FitDecodedFile implements MesgListener {
     @Override
     public void onMesg(Mesg mesg) {
         messageCount++;
+        if (document != null) {
+            if (mesg.getNum() == MesgNum.RECORD) {
+                int r = records.size();
+                if (r == recordMessage.length) {
+                    recordMessage = java.util.Arrays.copyOf(recordMessage, Math.max(64, r * 2));
+                }
+                recordMessage[r] = document.size();
+            }
+            document.add(mesg);
+            int local = mesg.getLocalNum();
+            definitions.add(local >= 0 && local < localDefinitions.length ? localDefinitions[local] : null);
+        }
         switch (mesg.getNum()) {
             case MesgNum.RECORD:
                 onRecord(mesg);
@@ -420,6 +521,14 @@ final class FitDecodedFile implements MesgListener {
     /** @return how many {@code hr} messages the file has */
     int hrMessageCount() {
         return hrMessageCount;
+    }
+
+    /**
+     * @param record a record index (in {@link #records()} order)
+     * @return the index of its message in the document (only when messages are kept)
+     */
+    int recordMessage(int record) {
+        return recordMessage[record];
     }
 
     /** @return how many messages were decoded */

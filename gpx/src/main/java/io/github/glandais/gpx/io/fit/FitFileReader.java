@@ -78,20 +78,22 @@ public final class FitFileReader {
 
     private final boolean lenient;
     private final PositionlessRecords positionless;
+    private final boolean keepDocument;
 
     /** A strict reader that skips records without position. */
     public FitFileReader() {
-        this(false, PositionlessRecords.SKIP);
+        this(false, PositionlessRecords.SKIP, false);
     }
 
-    private FitFileReader(boolean lenient, PositionlessRecords positionless) {
+    private FitFileReader(boolean lenient, PositionlessRecords positionless, boolean keepDocument) {
         this.lenient = lenient;
         this.positionless = Objects.requireNonNull(positionless, "positionless");
+        this.keepDocument = keepDocument;
     }
 
     /** @return a lenient reader: keeps what could be decoded before a truncation or corruption */
     public static FitFileReader lenient() {
-        return new FitFileReader(true, PositionlessRecords.SKIP);
+        return new FitFileReader(true, PositionlessRecords.SKIP, false);
     }
 
     /**
@@ -99,7 +101,25 @@ public final class FitFileReader {
      * @return a reader like this one with that policy
      */
     public FitFileReader withPositionlessRecords(PositionlessRecords policy) {
-        return new FitFileReader(lenient, policy);
+        return new FitFileReader(lenient, policy, keepDocument);
+    }
+
+    /**
+     * A reader like this one that also keeps the SDK's decoded messages ({@link
+     * FitReadResult#document()}), what a FIT → FIT operation edits. Off by default: the messages
+     * take several times the memory of the GPX view. Positionless records are then always skipped
+     * in the view ({@link PositionlessRecords#SKIP}): each point of the view is one record of the
+     * document, which never gains a position it did not have.
+     *
+     * @return the reader
+     */
+    public FitFileReader keepingDocument() {
+        return new FitFileReader(lenient, PositionlessRecords.SKIP, true);
+    }
+
+    /** @return whether this reader keeps the {@link FitDocument} */
+    public boolean isKeepingDocument() {
+        return keepDocument;
     }
 
     /** @return whether this reader is lenient */
@@ -179,7 +199,8 @@ public final class FitFileReader {
 
     private FitReadResult readDetailed(byte[] data, String sourceName) throws FitFormatException {
         List<String> warnings = new ArrayList<>();
-        List<FitDecodedFile> files = decode(data, sourceName, warnings);
+        FitDocument.Builder document = keepDocument ? new FitDocument.Builder() : null;
+        List<FitDecodedFile> files = decode(data, sourceName, warnings, document);
         GPX gpx = new GPX();
         int recordCount = 0;
         int[] counts = new int[2]; // without position, skipped
@@ -192,7 +213,7 @@ public final class FitFileReader {
                 gpx.setName(f.courseName());
             }
             int firstPath = gpx.getPaths().size();
-            toPaths(f, gpx.getPaths(), sources, counts);
+            toPaths(f, gpx.getPaths(), sources, counts, document);
             for (int k = firstPath; k < gpx.getPaths().size(); k++) {
                 GPXPath path = gpx.getPaths().get(k);
                 SpikeReport.Finding ele = GpsSpikeFilter.clearImplausibleElevations(path);
@@ -215,17 +236,32 @@ public final class FitFileReader {
                 }
             }
         }
-        return new FitReadResult(gpx, recordCount, counts[0], counts[1], hr, warnings, sources);
+        return new FitReadResult(
+                gpx,
+                recordCount,
+                counts[0],
+                counts[1],
+                hr,
+                warnings,
+                sources,
+                document == null ? null : document.build());
     }
 
     /** Checks the container and decodes every chained file (package access for tests). */
     List<FitDecodedFile> decode(byte[] data, String sourceName, List<String> warnings) throws FitFormatException {
+        return decode(data, sourceName, warnings, null);
+    }
+
+    private List<FitDecodedFile> decode(
+            byte[] data, String sourceName, List<String> warnings, FitDocument.Builder document)
+            throws FitFormatException {
         List<FitContainer.Part> parts = FitContainer.split(data, sourceName, lenient, warnings);
         List<FitDecodedFile> files = new ArrayList<>(parts.size());
         int messages = 0;
         int records = 0;
         for (FitContainer.Part part : parts) {
-            FitDecodedFile f = FitDecodedFile.decode(data, part, sourceName, lenient, messages, records, warnings);
+            FitDecodedFile f =
+                    FitDecodedFile.decode(data, part, sourceName, lenient, messages, records, warnings, document);
             messages += f.messageCount();
             records += f.records().size();
             files.add(f);
@@ -233,7 +269,8 @@ public final class FitFileReader {
         return files;
     }
 
-    private void toPaths(FitDecodedFile f, List<GPXPath> out, List<FitSource> sources, int[] counts) {
+    private void toPaths(
+            FitDecodedFile f, List<GPXPath> out, List<FitSource> sources, int[] counts, FitDocument.Builder document) {
         FitRecords r = f.records();
         int n = r.size();
         if (n == 0) {
@@ -264,7 +301,18 @@ public final class FitFileReader {
                 List<Integer> kept = new ArrayList<>();
                 GPXPath path = toPath(f, from, i, sport, counts, kept);
                 if (path != null) {
+                    if (sessions.size() > 1 && path.getName() == null) {
+                        // multisport: one path per session, named by sport and session
+                        path.setName((sport == null ? "session" : sport) + " (session " + (sessionOf[from] + 1) + ")");
+                    }
                     out.add(path);
+                    if (document != null) {
+                        int[] messages = new int[kept.size()];
+                        for (int k = 0; k < messages.length; k++) {
+                            messages[k] = f.recordMessage(kept.get(k));
+                        }
+                        document.addPath(messages);
+                    }
                     FitSessionTotals totals = sessions.isEmpty()
                             ? null
                             : sessions.get(Math.min(sessionOf[from], sessions.size() - 1))

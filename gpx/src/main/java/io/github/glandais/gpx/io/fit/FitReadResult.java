@@ -18,6 +18,8 @@ import java.util.Objects;
  *     time glitches, position jumps; see {@link io.github.glandais.gpx.filter.GpsSpikeFilter})
  * @param sources per path of {@code gpx} (same order), what the FIT file said beyond the records:
  *     timer events, devices, local-time offset, the device's session totals (see {@link FitSource})
+ * @param fitDocument the SDK's decoded messages when the reader {@linkplain
+ *     FitFileReader#keepingDocument() keeps them}, {@code null} otherwise (see {@link #document()})
  */
 public record FitReadResult(
         GPX gpx,
@@ -26,7 +28,8 @@ public record FitReadResult(
         int skippedRecords,
         int hrMessageCount,
         List<String> warnings,
-        List<FitSource> sources) {
+        List<FitSource> sources,
+        FitDocument fitDocument) {
 
     /** Validates the counts and copies the warnings. */
     public FitReadResult {
@@ -42,6 +45,23 @@ public record FitReadResult(
             throw new IllegalArgumentException("sources must be empty or one per path: " + sources.size()
                     + " sources for " + gpx.getPaths().size() + " paths");
         }
+    }
+
+    /** A result without a document. */
+    public FitReadResult(
+            GPX gpx,
+            int recordCount,
+            int recordsWithoutPosition,
+            int skippedRecords,
+            int hrMessageCount,
+            List<String> warnings,
+            List<FitSource> sources) {
+        this(gpx, recordCount, recordsWithoutPosition, skippedRecords, hrMessageCount, warnings, sources, null);
+    }
+
+    /** @return the decoded messages, when the reader kept them ({@link FitFileReader#keepingDocument()}) */
+    public java.util.Optional<FitDocument> document() {
+        return java.util.Optional.ofNullable(fitDocument);
     }
 
     /** A result without sources (none known). */

@@ -78,11 +78,16 @@ final class FitRecords {
 
     /** @return whether record {@code i} has a position inside [-90, 90] × [-180, 180] */
     boolean hasPosition(int i) {
-        if (latSc[i] == NO_POSITION || lonSc[i] == NO_POSITION) {
+        return validPosition(latSc[i], lonSc[i]);
+    }
+
+    /** @return whether a position in semicircles is valid and inside [-90, 90] × [-180, 180] */
+    static boolean validPosition(int latSc, int lonSc) {
+        if (latSc == NO_POSITION || lonSc == NO_POSITION) {
             return false;
         }
-        double lat = FitUnits.semicirclesToDeg(latSc[i]);
-        double lon = FitUnits.semicirclesToDeg(lonSc[i]);
+        double lat = FitUnits.semicirclesToDeg(latSc);
+        double lon = FitUnits.semicirclesToDeg(lonSc);
         return lat >= -90 && lat <= 90 && lon >= -180 && lon <= 180;
     }
 }

@@ -1,0 +1,261 @@
+package io.github.glandais.gpx.io.fit;
+
+import com.garmin.fit.BufferEncoder;
+import com.garmin.fit.DeveloperField;
+import com.garmin.fit.Fit;
+import com.garmin.fit.Mesg;
+import com.garmin.fit.MesgDefinition;
+import com.garmin.fit.MesgNum;
+import com.garmin.fit.RecordMesg;
+import io.github.glandais.gpx.util.AtomicFiles;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+
+/**
+ * A FIT file as the Garmin SDK decoded it: every message in file order ({@code file_id}, {@code
+ * developer_data_id}, {@code field_description}, records with their developer field values, laps,
+ * sessions, {@code hrv}, events, {@code device_info}, …), over every chained FIT file of the input.
+ * Message definitions are the SDK's business: the encoder writes one before each message whose
+ * layout changed. Fields the SDK's decoder expands from components (e.g. {@code enhanced_speed} from
+ * {@code speed}) are removed once decoded, so that the messages are those of the file and an encoded
+ * copy decodes to the same values.
+ *
+ * <p>{@link FitFileReader#keepingDocument()} keeps one beside the {@code GPX} view ({@link
+ * FitReadResult#document()}); it is what every FIT → FIT operation edits: {@link FitEdits} returns a
+ * new document that shares the messages it did not change. The document is immutable from outside:
+ * the SDK's messages are not handed out (package code gets copies); {@link #toBytes()} encodes with the SDK's own {@link
+ * BufferEncoder} (no hand-written encoding), one FIT file per chained part.
+ *
+ * <p>Points of the {@code GPX} view map to record messages: {@link #pathRecordMessages(int)} gives,
+ * for each point of a path (as read, before any change to the view), the index of its record message.
+ */
+public final class FitDocument {
+
+    private final List<Mesg> messages;
+    private final int[] partStarts;
+    private final int[][] pathRecords;
+
+    /**
+     * @param messages the messages, in file order (kept, not copied: the caller hands them over)
+     * @param partStarts the index of the first message of each chained FIT file, ascending, the
+     *     first one 0
+     * @param pathRecords per path of the GPX view, the message index of each of its points
+     */
+    FitDocument(List<Mesg> messages, int[] partStarts, int[][] pathRecords) {
+        this.messages = Collections.unmodifiableList(messages);
+        this.partStarts = partStarts.length == 0 ? new int[] {0} : partStarts;
+        this.pathRecords = pathRecords;
+    }
+
+    /** @return the number of messages (definitions aside), over every chained file */
+    public int messageCount() {
+        return messages.size();
+    }
+
+    /** @return the number of chained FIT files (1 for an ordinary file) */
+    public int partCount() {
+        return partStarts.length;
+    }
+
+    /**
+     * @param index a message index, {@code 0 <= index < messageCount()}
+     * @return a copy of that message (changing it does not change the document)
+     * @throws IndexOutOfBoundsException when the index is out of range
+     */
+    Mesg message(int index) {
+        return new Mesg(messages.get(index));
+    }
+
+    /**
+     * @param index a message index
+     * @return its global message number ({@link MesgNum})
+     * @throws IndexOutOfBoundsException when the index is out of range
+     */
+    public int messageNumber(int index) {
+        return messages.get(index).getNum();
+    }
+
+    /**
+     * @param mesgNum a global message number, e.g. {@link MesgNum#RECORD}
+     * @return how many messages of that number the document holds
+     */
+    public int count(int mesgNum) {
+        int n = 0;
+        for (Mesg m : messages) {
+            if (m.getNum() == mesgNum) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /** @return message name → count, in the order the names first appear */
+    public Map<String, Integer> countsByName() {
+        Map<String, Integer> counts = new LinkedHashMap<>();
+        for (Mesg m : messages) {
+            counts.merge(name(m), 1, Integer::sum);
+        }
+        return counts;
+    }
+
+    /** @return how many developer field values the messages carry (one per developer field) */
+    public int developerFieldCount() {
+        int n = 0;
+        for (Mesg m : messages) {
+            for (DeveloperField ignored : m.getDeveloperFields()) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /** @return how many record messages have a valid position (latitude and longitude) */
+    public int recordsWithPosition() {
+        int n = 0;
+        for (Mesg m : messages) {
+            if (m.getNum() == MesgNum.RECORD && hasPosition(m)) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /**
+     * @param pathIndex a path of the GPX view read with this document
+     * @return for each point of that path as read, the index of its record message (a copy)
+     * @throws IndexOutOfBoundsException when there is no such path
+     */
+    public int[] pathRecordMessages(int pathIndex) {
+        return pathRecords[pathIndex].clone();
+    }
+
+    /** @return the number of paths of the GPX view read with this document */
+    public int pathCount() {
+        return pathRecords.length;
+    }
+
+    /**
+     * Encodes the document with the SDK's encoder (protocol 2.0), one FIT file per chained part.
+     *
+     * @return the FIT bytes
+     * @throws IllegalStateException when the SDK refuses a message (its message names it)
+     */
+    public byte[] toBytes() {
+        if (partStarts.length == 1) {
+            return encode(0, messages.size());
+        }
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        for (int p = 0; p < partStarts.length; p++) {
+            int to = p + 1 < partStarts.length ? partStarts[p + 1] : messages.size();
+            out.writeBytes(encode(partStarts[p], to));
+        }
+        return out.toByteArray();
+    }
+
+    /**
+     * Writes {@link #toBytes()} to a file (through a temporary, moved into place once complete).
+     *
+     * @param file the file
+     * @throws IOException when it cannot be written
+     */
+    public void write(Path file) throws IOException {
+        Objects.requireNonNull(file, "file");
+        AtomicFiles.write(file, toBytes());
+    }
+
+    private byte[] encode(int from, int to) {
+        BufferEncoder encoder = new BufferEncoder(Fit.ProtocolVersion.V2_0);
+        MesgDefinition[] current = new MesgDefinition[16];
+        for (int i = from; i < to; i++) {
+            try {
+                Mesg m = messages.get(i);
+                // one definition per field layout: the encoder would otherwise reuse a wider
+                // definition and fill the missing fields with invalid values of the wrong base type
+                int local = m.getLocalNum() & 0x0F;
+                MesgDefinition def = new MesgDefinition(m);
+                if (!def.equals(current[local])) {
+                    encoder.write(def);
+                    current[local] = def;
+                }
+                encoder.write(m);
+            } catch (RuntimeException e) {
+                throw new IllegalStateException(
+                        "the FIT encoder refused message " + i + " (" + name(messages.get(i)) + "): " + e.getMessage(),
+                        e);
+            }
+        }
+        return encoder.close();
+    }
+
+    /** @return the messages, read-only, for the edits and the diff (never handed out) */
+    List<Mesg> messages() {
+        return messages;
+    }
+
+    int[][] pathRecords() {
+        return pathRecords;
+    }
+
+    int[] partStarts() {
+        return partStarts.clone();
+    }
+
+    static boolean hasPosition(Mesg m) {
+        Integer lat = m.getFieldIntegerValue(RecordMesg.PositionLatFieldNum);
+        Integer lon = m.getFieldIntegerValue(RecordMesg.PositionLongFieldNum);
+        return lat != null && lon != null && FitRecords.validPosition(lat, lon);
+    }
+
+    static String name(Mesg m) {
+        String n = m.getName();
+        return n == null || n.isEmpty() || "unknown".equals(n) ? "mesg_" + m.getNum() : n;
+    }
+
+    @Override
+    public String toString() {
+        return "FitDocument{messages=" + messages.size() + ", parts=" + partStarts.length + ", paths="
+                + pathRecords.length + '}';
+    }
+
+    /** Builds a document while decoding. */
+    static final class Builder {
+        private final List<Mesg> messages = new ArrayList<>();
+        private final List<Integer> partStarts = new ArrayList<>();
+        private final List<int[]> paths = new ArrayList<>();
+
+        void startPart() {
+            partStarts.add(messages.size());
+        }
+
+        void add(Mesg m) {
+            messages.add(m);
+        }
+
+        int size() {
+            return messages.size();
+        }
+
+        List<Mesg> messagesFrom(int from) {
+            return messages.subList(from, messages.size());
+        }
+
+        void addPath(int[] recordMessages) {
+            paths.add(recordMessages);
+        }
+
+        FitDocument build() {
+            int[] starts = new int[partStarts.size()];
+            for (int i = 0; i < starts.length; i++) {
+                starts[i] = partStarts.get(i);
+            }
+            return new FitDocument(messages, starts, paths.toArray(new int[0][]));
+        }
+    }
+}
