@@ -3,14 +3,16 @@ package io.github.glandais.gpx.cli;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitDocument;
+import io.github.glandais.gpx.io.fit.FitEditResult;
+import io.github.glandais.gpx.io.fit.FitEdits;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitReadResult;
-import io.github.glandais.gpx.io.fit.FitSource;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
-import io.github.glandais.gpx.io.fit.PositionlessRecords;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
@@ -35,7 +37,10 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true,
         description = {
             "Converts a GPX or FIT file. The output format follows OUT's extension: .gpx, .fit, .json or .csv.",
-            "A FIT file holds one path: a document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ...",
+            "A FIT file holds one path: a GPX document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ...",
+            "FIT -> FIT is an edit: OUT holds the source's messages (every lap and session, multisport"
+                    + " included), changed only by --drop-spikes (each change listed on stderr).",
+            "A FIT ride without positions converts to FIT, JSON and CSV, not to GPX.",
             "With a folder as IN, every .gpx/.fit file under it is converted into the folder OUT, in the format"
                     + " given by --to."
         })
@@ -134,29 +139,42 @@ final class ConvertCommand implements Callable<Integer> {
                 target = dir.resolve(TrackFiles.baseName(file) + "." + to.name());
             }
             GPX gpx;
-            List<FitSource> sources = List.of();
-            if (formatOf(target) == Format.fit && TrackFiles.isFit(file)) {
-                // a FIT -> FIT rewrite keeps every record (positionless ones at the last fix) and the
-                // source's timer events, devices and local time
-                FitReadResult r = new FitFileReader()
-                        .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
-                        .readDetailed(file);
-                gpx = r.gpx();
-                sources = r.sources();
+            if (TrackFiles.isFit(file) && Files.isRegularFile(file)) {
+                FitReadResult r = new FitFileReader().keepingDocument().readDetailed(file);
                 for (String w : r.warnings()) {
                     if (w.contains(" read as missing ")) {
                         err.println("gpx2web convert: " + file + ": " + w);
                     }
                 }
+                gpx = r.gpx();
+                FitDocument document = r.document().orElseThrow();
+                if (formatOf(target) == Format.fit) {
+                    // FIT -> FIT is an edit of the source's messages, not a rebuild from the GPX view
+                    return editFit(file, target, document, gpx, out, err);
+                }
+                if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty()) {
+                    if (formatOf(target) == Format.gpx) {
+                        throw new IllegalArgumentException(FitEditNotes.positionless(r.recordCount()));
+                    }
+                    // JSON and CSV need no position: every record, with the device's distance
+                    gpx = document.recordsView();
+                    if (gpx.getPointCount() > 0) {
+                        err.println("gpx2web convert: " + file + ": " + FitEditNotes.count(gpx.getPointCount())
+                                + " records without a position written with the device's distance");
+                    }
+                }
             } else {
                 gpx = SpikeOptions.readWarningElevations(file, err, "gpx2web convert");
+            }
+            if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty()) {
+                throw new IllegalArgumentException("no point and no waypoint: nothing to write");
             }
             if (dropSpikes) {
                 SpikeOptions.drop(gpx, file, err, "gpx2web convert");
             } else {
                 SpikeOptions.warnKept(gpx, file, err, "gpx2web convert");
             }
-            List<Path> written = write(gpx, sources, target);
+            List<Path> written = write(gpx, target);
             out.printf(
                     Locale.ROOT,
                     "%s -> %s%n",
@@ -168,7 +186,40 @@ final class ConvertCommand implements Callable<Integer> {
         return code;
     }
 
-    private List<Path> write(GPX gpx, List<FitSource> sources, Path target) throws IOException {
+    /**
+     * FIT -> FIT: the source's messages written back with the SDK's encoder, edited only by what was
+     * asked ({@code --drop-spikes}), every change listed on stderr.
+     */
+    private int editFit(Path file, Path target, FitDocument document, GPX view, PrintWriter out, PrintWriter err)
+            throws IOException {
+        FitDocument result = document;
+        if (dropSpikes) {
+            FitEditResult edit = FitEdits.dropSpikes(document, view, new GpsSpikeFilter());
+            for (String change : edit.changes()) {
+                err.println("gpx2web convert: " + file + ": " + change);
+            }
+            result = edit.document();
+        } else {
+            SpikeOptions.warnKept(view, file, err, "gpx2web convert");
+        }
+        if (fitType != FitType.auto) {
+            err.println("gpx2web convert: " + file + ": --fit-type ignored: a FIT source keeps its own file type");
+        }
+        for (String ignored : fitOptions.givenOptions()) {
+            err.println("gpx2web convert: " + file + ": " + ignored
+                    + " ignored: a FIT source keeps its own messages (FIT -> FIT is an edit)");
+        }
+        err.flush();
+        Path parent = target.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        result.write(target);
+        out.printf(Locale.ROOT, "%s -> %s%n", file, target);
+        return result.count(com.garmin.fit.MesgNum.RECORD);
+    }
+
+    private List<Path> write(GPX gpx, Path target) throws IOException {
         Path parent = target.toAbsolutePath().getParent();
         if (parent != null) {
             Files.createDirectories(parent);
@@ -193,8 +244,7 @@ final class ConvertCommand implements Callable<Integer> {
                     Path file = i == 0
                             ? target
                             : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit");
-                    FitSource source = i < sources.size() ? sources.get(i) : null;
-                    writer.write(path, file, fitTypeFor(path), options.withSource(source));
+                    writer.write(path, file, fitTypeFor(path), options);
                     written.add(file);
                 }
                 return written;

@@ -80,4 +80,25 @@ final class FitOutputOptions {
         }
         return o;
     }
+
+    /** @return the options given on the command line, by name (they do not apply to a FIT → FIT edit) */
+    java.util.List<String> givenOptions() {
+        java.util.List<String> given = new java.util.ArrayList<>();
+        if (climbPoints) {
+            given.add("--climb-points");
+        }
+        if (courseSpeedKmh != null) {
+            given.add("--course-speed");
+        }
+        if (pauseThresholdS != null) {
+            given.add("--pause-threshold");
+        }
+        if (timeZone != null) {
+            given.add("--time-zone");
+        }
+        if (subSport != null) {
+            given.add("--fit-sub-sport");
+        }
+        return given;
+    }
 }

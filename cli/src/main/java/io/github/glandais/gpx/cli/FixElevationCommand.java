@@ -8,6 +8,13 @@ import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.filter.GpsSpikeFilter;
+import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitDocument;
+import io.github.glandais.gpx.io.fit.FitEditResult;
+import io.github.glandais.gpx.io.fit.FitEdits;
+import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.fit.FitReadResult;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -33,6 +40,8 @@ import picocli.CommandLine.Spec;
         description = {
             "Replaces the elevation of every point (and waypoint) of a GPX or FIT file by the terrain elevation"
                     + " from Mapterhorn tiles (zoom 12, bilinear), smooths it over 150 m, and writes a GPX file.",
+            "A FIT input may be written as .fit: an edit of its messages (record altitudes, the ascent, descent"
+                    + " and altitude range of its laps and sessions), everything else kept.",
             "With a folder IN (or an existing folder OUT), every .gpx/.fit file under IN is fixed into"
                     + " OUT/<name>.gpx, sub-folders kept, with a progress bar on stderr; the tiles are shared.",
             "Elevation data (c) Mapterhorn and its upstream sources, mostly CC BY 4.0: credit them when you publish."
@@ -69,9 +78,14 @@ final class FixElevationCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         String cmd = "gpx2web fix-elevation: ";
         boolean folders = Files.isDirectory(input) || Files.isDirectory(output);
-        if (!folders
-                && !output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gpx")) {
-            err.println(cmd + output + ": the output must be a .gpx file");
+        String outName = output.getFileName().toString().toLowerCase(Locale.ROOT);
+        boolean fitToFit = !folders && outName.endsWith(".fit") && isFit(input);
+        if (!folders && !outName.endsWith(".gpx") && !fitToFit) {
+            err.println(cmd + output + ": the output must be a .gpx file (or a .fit file for a FIT input)");
+            return 2;
+        }
+        if (fitToFit && densifyM > 0) {
+            err.println(cmd + "--densify adds points, a FIT -> FIT edit keeps the device's records: write a .gpx");
             return 2;
         }
         MapterhornConfig config;
@@ -92,11 +106,19 @@ final class FixElevationCommand implements Callable<Integer> {
                     err,
                     "gpx2web fix-elevation");
         }
+        if (fitToFit) {
+            return fixFit(input, output, new GPXElevationFixer(config, options), out, err);
+        }
         GPX gpx;
         try {
             gpx = spikes.read(input, err, "gpx2web fix-elevation");
         } catch (IOException | RuntimeException e) {
             err.println(cmd + Cli.failure(input, e));
+            return 1;
+        }
+        if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty()) {
+            err.println(cmd + input + ": " + (isFit(input) ? "no record with a position" : "no point")
+                    + ": GPX needs positions, nothing written");
             return 1;
         }
         GPXElevationFixer fixer = new GPXElevationFixer(config, options);
@@ -115,6 +137,54 @@ final class FixElevationCommand implements Callable<Integer> {
         out.println(summary(gpx, fixer));
         out.flush();
         return 0;
+    }
+
+    /**
+     * FIT -> FIT: the altitudes of the source's records (and the altitude totals of their laps and
+     * sessions) replaced, everything else kept; each change on stderr.
+     */
+    private int fixFit(Path input, Path output, GPXElevationFixer fixer, PrintWriter out, PrintWriter err) {
+        String cmd = "gpx2web fix-elevation: ";
+        try {
+            FitReadResult r = new FitFileReader().keepingDocument().readDetailed(input);
+            for (String w : r.warnings()) {
+                if (w.contains(" read as missing ")) {
+                    err.println(cmd + input + ": " + w);
+                }
+            }
+            GPX view = r.gpx();
+            FitDocument document = r.document().orElseThrow();
+            if (view.getPointCount() == 0) {
+                err.println(cmd + input + ": "
+                        + FitEditNotes.positionless(r.recordCount())
+                                .replace("GPX needs positions", "nothing to fix, nothing written"));
+                return 1;
+            }
+            if (!spikes.keepSpikes) {
+                FitEditResult dropped = FitEdits.dropSpikes(document, view, new GpsSpikeFilter());
+                dropped.changes().forEach(c -> err.println(cmd + input + ": " + c));
+                document = dropped.document();
+            }
+            fixer.fixElevation(view);
+            FitEditResult fixed = FitEdits.replaceAltitudes(document, view);
+            fixed.changes().forEach(c -> err.println(cmd + input + ": " + c));
+            err.flush();
+            fixed.document().write(output);
+            out.println(summary(view, fixer));
+            out.flush();
+            return 0;
+        } catch (IOException | RuntimeException e) {
+            err.println(cmd + Cli.failure(input, e));
+            return 1;
+        }
+    }
+
+    private static boolean isFit(Path file) {
+        try {
+            return Files.isRegularFile(file) && TrackFiles.isFit(file);
+        } catch (IOException e) {
+            return false; // reading it fails later, with its own message
+        }
     }
 
     private String summary(GPX gpx, GPXElevationFixer fixer) {

@@ -28,6 +28,7 @@ import picocli.CommandLine.ScopeType;
             ClimbsCommand.class,
             SimplifyCommand.class,
             FixElevationCommand.class,
+            FitDiffCommand.class,
             MapCommand.class,
             ElevationMapCommand.class,
             ProfileCommand.class,

@@ -136,6 +136,81 @@ public final class FitDocument {
         return pathRecords[pathIndex].clone();
     }
 
+    /**
+     * A view of every record for the outputs that need no position (JSON, CSV), such as an indoor
+     * ride's: one path (named by the first session's sport) holding every record in file order, with
+     * its time, altitude, speed, heart rate, cadence, power and temperature; latitude and longitude
+     * are missing ({@code NaN}) where the record has no position, and {@code dist} is the device's
+     * own {@code distance} (missing where the record has none), never one computed from positions.
+     * The derived columns are not computed.
+     *
+     * @return the view, without any path when the document has no record
+     */
+    public io.github.glandais.gpx.data.GPX recordsView() {
+        io.github.glandais.gpx.data.GPX gpx = new io.github.glandais.gpx.data.GPX();
+        String sport = null;
+        int n = 0;
+        for (Mesg m : messages) {
+            if (m.getNum() == MesgNum.RECORD) {
+                n++;
+            } else if (sport == null && m.getNum() == MesgNum.SESSION) {
+                sport = FitDecodedFile.sportName(new com.garmin.fit.SessionMesg(m).getSport());
+            }
+        }
+        if (n == 0) {
+            return gpx;
+        }
+        io.github.glandais.gpx.data.GPXPath path =
+                new io.github.glandais.gpx.data.GPXPath(null, io.github.glandais.gpx.data.PathType.TRACK);
+        path.setActivityType(sport);
+        double[] dist = new double[n];
+        int k = 0;
+        for (Mesg m : messages) {
+            if (m.getNum() != MesgNum.RECORD) {
+                continue;
+            }
+            double lat = Double.NaN;
+            double lon = Double.NaN;
+            if (hasPosition(m)) {
+                lat = FitUnits.semicirclesToDeg(m.getFieldIntegerValue(RecordMesg.PositionLatFieldNum));
+                lon = FitUnits.semicirclesToDeg(m.getFieldIntegerValue(RecordMesg.PositionLongFieldNum));
+            }
+            int i = path.addPoint(lat, lon);
+            Long ts = m.getFieldLongValue(RecordMesg.TimestampFieldNum);
+            path.set(
+                    io.github.glandais.gpx.data.PropertyKeys.time,
+                    i,
+                    ts == null || ts < FitUnits.MIN_UTC_FIT_S ? Double.NaN : FitUnits.fitToUnixSeconds(ts));
+            path.set(
+                    io.github.glandais.gpx.data.PropertyKeys.ele,
+                    i,
+                    num(m, RecordMesg.EnhancedAltitudeFieldNum, RecordMesg.AltitudeFieldNum));
+            path.set(
+                    io.github.glandais.gpx.data.PropertyKeys.speed,
+                    i,
+                    num(m, RecordMesg.EnhancedSpeedFieldNum, RecordMesg.SpeedFieldNum));
+            path.set(io.github.glandais.gpx.data.PropertyKeys.heartRate, i, num(m, RecordMesg.HeartRateFieldNum, -1));
+            path.set(io.github.glandais.gpx.data.PropertyKeys.cadence, i, num(m, RecordMesg.CadenceFieldNum, -1));
+            path.set(io.github.glandais.gpx.data.PropertyKeys.power, i, num(m, RecordMesg.PowerFieldNum, -1));
+            path.set(
+                    io.github.glandais.gpx.data.PropertyKeys.temperature,
+                    i,
+                    num(m, RecordMesg.TemperatureFieldNum, -1));
+            dist[k++] = num(m, RecordMesg.DistanceFieldNum, -1);
+        }
+        path.setValues(io.github.glandais.gpx.data.PropertyKeys.dist, dist);
+        gpx.getPaths().add(path);
+        return gpx;
+    }
+
+    private static double num(Mesg m, int field, int fallback) {
+        Double v = m.getFieldDoubleValue(field);
+        if (v == null && fallback >= 0) {
+            v = m.getFieldDoubleValue(fallback);
+        }
+        return v == null ? Double.NaN : v;
+    }
+
     /** @return the number of paths of the GPX view read with this document */
     public int pathCount() {
         return pathRecords.length;
