@@ -7,6 +7,8 @@ import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.io.TrackFiles;
+import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.fit.FitReadResult;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import io.github.glandais.gpx.util.Checks;
 import java.io.IOException;
@@ -64,14 +66,31 @@ public final class BatchOperations {
     }
 
     /**
-     * Converts every file as read to a format.
+     * Converts every file as read to a format. A FIT input converted to FIT is an edit, not a
+     * rebuild: its messages as decoded, written back with the SDK's encoder ({@link
+     * io.github.glandais.gpx.io.fit.FitDocument}), one file whatever its sessions (the reader is not
+     * used for it).
      *
      * @param reader how to read the inputs ({@link #STRICT} or {@link #LENIENT})
      * @param format the output format
      * @return the operation
      */
     public static BatchOperation convert(Reader reader, OutputFormat format) {
-        return of(reader, Transform.NONE, format);
+        BatchOperation rebuild = of(reader, Transform.NONE, format);
+        if (format != OutputFormat.FIT_ACTIVITY && format != OutputFormat.FIT_COURSE) {
+            return rebuild;
+        }
+        // FIT -> FIT is an edit: the source's messages written back (every lap and session, one file
+        // even for a multisport ride), never a rebuild from the GPX view
+        return (input, outputs) -> {
+            if (!TrackFiles.isFit(input)) {
+                return rebuild.process(input, outputs);
+            }
+            FitReadResult r = new FitFileReader().keepingDocument().readDetailed(input);
+            byte[] bytes = r.document().orElseThrow().toBytes();
+            outputs.write(".fit", out -> out.write(bytes));
+            return r.gpx().getPointCount();
+        };
     }
 
     /**

@@ -74,6 +74,10 @@ public enum OutputFormat implements BatchOperations.Writer {
 
     @Override
     public void write(GPX gpx, BatchOutputs outputs) throws IOException {
+        if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty()) {
+            // never an empty output (a FIT ride without positions has no point to write)
+            throw new IllegalArgumentException("nothing to write: no point with a position and no waypoint");
+        }
         switch (this) {
             case GPX:
                 outputs.write(extension, out -> GPX_WRITER.write(gpx, out));

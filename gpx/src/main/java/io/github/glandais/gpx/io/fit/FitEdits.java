@@ -26,8 +26,10 @@ import java.util.Objects;
  * <ul>
  *   <li>{@link #replaceAltitudes}: the record altitudes ({@code altitude} and {@code
  *       enhanced_altitude}, whichever the record has) from the GPX view after an elevation fix, then
- *       {@code total_ascent}, {@code total_descent} and the min/max/avg altitude fields of the laps
- *       and sessions whose time range holds a changed record, from their records' altitudes.
+ *       {@code total_ascent}, {@code total_descent} and the min/max/avg altitude fields (those the
+ *       message has) of the laps and sessions whose time range holds a changed record, from the new
+ *       altitudes of their records (sum of the positive and of the negative steps of that profile;
+ *       the records without position, which keep the device's altitude, are left out).
  *   <li>{@link #dropSpikes}: removes the records the spike filter drops from the GPX view, then in the
  *       laps and sessions that held them: the maxima (speed, power, heart rate, cadence) from the
  *       records left when a dropped record reached the device's maximum, the averages (power, heart
@@ -185,6 +187,7 @@ public final class FitEdits {
         if (replaced > 0) {
             RecordTimes times = new RecordTimes(messages);
             int[] updated = new int[2];
+            java.util.Set<String> names = new java.util.LinkedHashSet<>();
             for (int i = 0; i < messages.size(); i++) {
                 Mesg m = messages.get(i);
                 Totals t = totalsOf(m);
@@ -196,16 +199,13 @@ public final class FitEdits {
                     continue;
                 }
                 Mesg copy = new Mesg(m);
-                if (setAltitudeTotals(copy, t, times.altitudes(range))) {
+                if (setAltitudeTotals(copy, t, times.altitudes(range, changed), names)) {
                     messages.set(i, copy);
                     updated[t == LAP ? 0 : 1]++;
                 }
             }
             if (updated[0] + updated[1] > 0) {
-                changes.add(String.format(
-                        Locale.ROOT,
-                        "total_ascent, total_descent, min/max/avg altitude recomputed in %s",
-                        lapsAndSessions(updated)));
+                changes.add(String.join(", ", names) + " recomputed in " + lapsAndSessions(updated));
             }
         }
         return new FitEditResult(
@@ -247,6 +247,12 @@ public final class FitEdits {
             double[] after = path.values(PropertyKeys.speedMax);
             for (String line : report.describe()) {
                 changes.add(GpsSpikeFilter.label(k, report.pathName()) + line);
+            }
+            if (report.timeGlitches().found()) {
+                changes.add(GpsSpikeFilter.label(k, report.pathName())
+                        + report.timeGlitches().count()
+                        + " record time" + (report.timeGlitches().count() == 1 ? "" : "s")
+                        + " kept in the FIT file (a FIT record keeps its timestamp)");
             }
             int[] records = pathRecords[k];
             boolean[] keptPoint = new boolean[n];
@@ -516,7 +522,7 @@ public final class FitEdits {
         return changed;
     }
 
-    private static boolean setAltitudeTotals(Mesg m, Totals t, double[] alt) {
+    private static boolean setAltitudeTotals(Mesg m, Totals t, double[] alt, java.util.Set<String> names) {
         if (alt.length == 0) {
             return false;
         }
@@ -536,15 +542,26 @@ public final class FitEdits {
             max = Math.max(max, alt[i]);
             sum += alt[i];
         }
+        int[] fields = {
+            t.ascent(), t.descent(), t.minAlt(), t.maxAlt(), t.avgAlt(), t.enhMinAlt(), t.enhMaxAlt(), t.enhAvgAlt()
+        };
+        Object[] values = {
+            (int) Math.round(up),
+            (int) Math.round(down),
+            (float) min,
+            (float) max,
+            (float) (sum / alt.length),
+            (float) min,
+            (float) max,
+            (float) (sum / alt.length)
+        };
         boolean changed = false;
-        changed |= setIfPresent(m, t.ascent(), (int) Math.round(up));
-        changed |= setIfPresent(m, t.descent(), (int) Math.round(down));
-        changed |= setIfPresent(m, t.minAlt(), (float) min);
-        changed |= setIfPresent(m, t.maxAlt(), (float) max);
-        changed |= setIfPresent(m, t.avgAlt(), (float) (sum / alt.length));
-        changed |= setIfPresent(m, t.enhMinAlt(), (float) min);
-        changed |= setIfPresent(m, t.enhMaxAlt(), (float) max);
-        changed |= setIfPresent(m, t.enhAvgAlt(), (float) (sum / alt.length));
+        for (int f = 0; f < fields.length; f++) {
+            if (setIfPresent(m, fields[f], values[f])) {
+                changed = true;
+                names.add(m.getField(fields[f]).getName());
+            }
+        }
         return changed;
     }
 
@@ -678,11 +695,12 @@ public final class FitEdits {
             return false;
         }
 
-        double[] altitudes(long[] range) {
+        /** @return the new altitudes in the range, in file order (the device's ones left out) */
+        double[] altitudes(long[] range, boolean[] changed) {
             double[] out = new double[index.length];
             int n = 0;
             for (int k = 0; k < index.length; k++) {
-                if (time[k] >= range[0] && time[k] <= range[1] && !Double.isNaN(alt[k])) {
+                if (changed[index[k]] && time[k] >= range[0] && time[k] <= range[1] && !Double.isNaN(alt[k])) {
                     out[n++] = alt[k];
                 }
             }
