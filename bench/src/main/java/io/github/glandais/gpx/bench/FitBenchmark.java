@@ -5,6 +5,9 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
+import io.github.glandais.gpx.io.fit.FitReadResult;
+import io.github.glandais.gpx.io.fit.FitWriteOptions;
+import io.github.glandais.gpx.io.fit.PositionlessRecords;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.util.concurrent.TimeUnit;
@@ -24,7 +27,12 @@ import org.openjdk.jmh.annotations.Warmup;
  * {@code readOurs}: {@link FitFileReader} into a {@code GPX}; {@code decodeGarminSdk}: the Garmin SDK
  * decoder alone with a listener that only counts messages — the floor of any reader built on the SDK,
  * ours included. {@code writeActivity}/{@code writeCourse}: {@link FitFileWriter} of the path read.
- * The {@code bytes} counter gives bytes/s of FIT read or written.
+ * {@code fitToFitEdit}: FIT → FIT as the CLI does it now (read keeping the {@link
+ * io.github.glandais.gpx.io.fit.FitDocument}, encode its messages back with the SDK);
+ * {@code fitToFitRebuild}: the former way (read with the held positions, rebuild an activity from the
+ * path with the source's {@link FitWriteOptions#withSource timer events and devices}). {@code
+ * readKeepingDocument}: the reader when it keeps the document. The {@code bytes} counter gives
+ * bytes/s of FIT read or written.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.Throughput)
@@ -38,6 +46,9 @@ public class FitBenchmark {
     GPXPath path;
     private final FitFileReader reader = new FitFileReader();
     private final FitFileWriter writer = new FitFileWriter();
+    private final FitFileReader documentReader = new FitFileReader().keepingDocument();
+    private final FitFileReader heldReader =
+            new FitFileReader().withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION);
 
     @Setup
     public void setup() throws IOException {
@@ -55,6 +66,29 @@ public class FitBenchmark {
     public Object readOurs(Counters.Bytes b) throws IOException {
         b.bytes += fit.length;
         return reader.read(new ByteArrayInputStream(fit), "bwr.fit");
+    }
+
+    @Benchmark
+    public Object readKeepingDocument(Counters.Bytes b) throws IOException {
+        b.bytes += fit.length;
+        return documentReader.readDetailed(new ByteArrayInputStream(fit), "bwr.fit");
+    }
+
+    @Benchmark
+    public byte[] fitToFitEdit(Counters.Bytes b) throws IOException {
+        b.bytes += fit.length;
+        FitReadResult r = documentReader.readDetailed(new ByteArrayInputStream(fit), "bwr.fit");
+        return r.document().orElseThrow().toBytes();
+    }
+
+    @Benchmark
+    public byte[] fitToFitRebuild(Counters.Bytes b) throws IOException {
+        b.bytes += fit.length;
+        FitReadResult r = heldReader.readDetailed(new ByteArrayInputStream(fit), "bwr.fit");
+        return writer.toBytes(
+                r.gpx().getPaths().get(0),
+                FitFileType.ACTIVITY,
+                FitWriteOptions.defaults().withSource(r.source(0).orElseThrow()));
     }
 
     @Benchmark

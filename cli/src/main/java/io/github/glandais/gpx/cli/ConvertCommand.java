@@ -140,24 +140,32 @@ final class ConvertCommand implements Callable<Integer> {
             }
             GPX gpx;
             if (TrackFiles.isFit(file) && Files.isRegularFile(file)) {
-                FitReadResult r = new FitFileReader().keepingDocument().readDetailed(file);
+                // the messages are kept for FIT -> FIT (an edit of them), or for a ride without
+                // positions to JSON/CSV (written from its records): read again only then
+                boolean edit = formatOf(target) == Format.fit;
+                FitReadResult r =
+                        (edit ? new FitFileReader().keepingDocument() : new FitFileReader()).readDetailed(file);
                 for (String w : r.warnings()) {
                     if (w.contains(" read as missing ")) {
                         err.println("gpx2web convert: " + file + ": " + w);
                     }
                 }
                 gpx = r.gpx();
-                FitDocument document = r.document().orElseThrow();
-                if (formatOf(target) == Format.fit) {
+                if (edit) {
                     // FIT -> FIT is an edit of the source's messages, not a rebuild from the GPX view
-                    return editFit(file, target, document, gpx, out, err);
+                    return editFit(file, target, r.document().orElseThrow(), gpx, out, err);
                 }
                 if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty()) {
                     if (formatOf(target) == Format.gpx) {
                         throw new IllegalArgumentException(FitEditNotes.positionless(r.recordCount()));
                     }
                     // JSON and CSV need no position: every record, with the device's distance
-                    gpx = document.recordsView();
+                    gpx = new FitFileReader()
+                            .keepingDocument()
+                            .readDetailed(file)
+                            .document()
+                            .orElseThrow()
+                            .recordsView();
                     if (gpx.getPointCount() > 0) {
                         err.println("gpx2web convert: " + file + ": " + FitEditNotes.count(gpx.getPointCount())
                                 + " records without a position written with the device's distance");

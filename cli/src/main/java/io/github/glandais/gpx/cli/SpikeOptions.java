@@ -71,6 +71,11 @@ final class SpikeOptions {
             FitReadResult r = new FitFileReader().readDetailed(file);
             gpx = r.gpx();
             warnings = r.warnings();
+            if (gpx.getPointCount() == 0 && r.recordCount() > 0) {
+                // an indoor ride: nothing this command can place, never an empty output
+                throw new IllegalArgumentException(FitEditNotes.positionless(r.recordCount())
+                        .replace("GPX needs", command.replace("gpx2web ", "") + " needs"));
+            }
         } else {
             GPXReadResult r = new GPXFileReader().readDetailed(file);
             gpx = r.gpx();

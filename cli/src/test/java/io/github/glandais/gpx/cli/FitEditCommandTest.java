@@ -45,7 +45,7 @@ class FitEditCommandTest {
         CliRun run = CliRun.of("convert", in.toString(), fit.toString());
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(FitDiff.compare(in, fit).equal(), "the source's messages field for field");
-        FitValidator.assertValid(Files.readAllBytes(fit), "indoor FIT -> FIT");
+        FitValidator.assertNoNewFailures(Files.readAllBytes(in), Files.readAllBytes(fit), "indoor FIT -> FIT");
 
         Path gpx = dir.resolve("x.gpx");
         run = CliRun.of("convert", in.toString(), gpx.toString());
@@ -153,6 +153,6 @@ class FitEditCommandTest {
                 .anyMatch(d -> d.key().equals("record.altitude") || d.key().equals("record.enhanced_altitude")));
         FitDiff.Result rest = diff.except(d -> d.field() != null && fields.contains(d.field()));
         assertTrue(rest.differences().isEmpty(), String.join("\n", rest.lines(20)));
-        FitValidator.assertValid(Files.readAllBytes(out), "fix-elevation FIT -> FIT");
+        FitValidator.assertNoNewFailures(Files.readAllBytes(in), Files.readAllBytes(out), "fix-elevation FIT -> FIT");
     }
 }

@@ -119,7 +119,9 @@ class FitOutputCommandTest {
         Path out = dir.resolve("edge.fit");
         CliRun run = CliRun.of("convert", in.toString(), out.toString());
         assertEquals(0, run.exitCode(), run.err());
-        FitValidator.assertValid(Files.readAllBytes(out), "FIT -> FIT");
+        // an edit keeps the device's messages: the validator finds what it finds in the source
+        // (no local_timestamp, records out of order after the Edge 500's 2-year time glitch), no more
+        FitValidator.assertNoNewFailures(Files.readAllBytes(in), Files.readAllBytes(out), "FIT -> FIT");
         List<Mesg> m = decode(out);
         SessionMesg session = of(m, MesgNum.SESSION, SessionMesg::new).get(0);
         assertEquals(6799, session.getTotalTimerTime(), 2.0, "the device's 6 799 s");

@@ -367,6 +367,9 @@ class FitFileReaderTest {
         double lastEnd = Double.NEGATIVE_INFINITY;
         for (GPXPath p : paths) {
             sports.add(p.getActivityType());
+            assertTrue(
+                    p.getName().startsWith(p.getActivityType() + " (session "),
+                    "named by sport and session: " + p.getName());
             points += p.size();
             assertTrue(p.get(PropertyKeys.time, 0) >= lastEnd, "sessions in time order");
             lastEnd = p.get(PropertyKeys.time, p.size() - 1);

@@ -70,4 +70,23 @@ public final class FitValidator {
         List<String> failed = failures(fit);
         assertTrue(failed.isEmpty(), what + ": SDK validator failures: " + failed);
     }
+
+    /**
+     * For a FIT → FIT edit, which keeps the device's messages: asserts that the validator finds no
+     * failure in {@code written} that it does not find in {@code source} (a device file that fails a
+     * check, e.g. without {@code local_timestamp}, still fails it after an edit that does not touch
+     * that message).
+     */
+    public static void assertNoNewFailures(byte[] source, byte[] written, String what) {
+        List<ActivityFileValidationResult> results = validate(written);
+        assertTrue(results.size() >= 20, what + ": the validator ran only " + results.size() + " checks");
+        Set<String> before = new java.util.HashSet<>(failures(source));
+        List<String> added = new ArrayList<>();
+        for (String f : failures(written)) {
+            if (!before.contains(f)) {
+                added.add(f);
+            }
+        }
+        assertTrue(added.isEmpty(), what + ": SDK validator failures the source did not have: " + added);
+    }
 }
