@@ -39,7 +39,8 @@ import picocli.CommandLine.Spec;
             "Converts a GPX or FIT file. The output format follows OUT's extension: .gpx, .fit, .json or .csv.",
             "A FIT file holds one path: a GPX document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ...",
             "FIT -> FIT is an edit: OUT holds the source's messages (every lap and session, multisport"
-                    + " included), changed only by --drop-spikes (each change listed on stderr).",
+                    + " included), changed only by --drop-spikes (each change listed on stderr); with"
+                    + " --fit-type course a course is built from the positions instead.",
             "A FIT ride without positions converts to FIT, JSON and CSV, not to GPX.",
             "With a folder as IN, every .gpx/.fit file under it is converted into the folder OUT, in the format"
                     + " given by --to."
@@ -142,7 +143,7 @@ final class ConvertCommand implements Callable<Integer> {
             if (TrackFiles.isFit(file) && Files.isRegularFile(file)) {
                 // the messages are kept for FIT -> FIT (an edit of them), or for a ride without
                 // positions to JSON/CSV (written from its records): read again only then
-                boolean edit = formatOf(target) == Format.fit;
+                boolean edit = formatOf(target) == Format.fit && fitType != FitType.course;
                 FitReadResult r =
                         (edit ? new FitFileReader().keepingDocument() : new FitFileReader()).readDetailed(file);
                 for (String w : r.warnings()) {
@@ -209,9 +210,6 @@ final class ConvertCommand implements Callable<Integer> {
             result = edit.document();
         } else {
             SpikeOptions.warnKept(view, file, err, "gpx2web convert");
-        }
-        if (fitType != FitType.auto) {
-            err.println("gpx2web convert: " + file + ": --fit-type ignored: a FIT source keeps its own file type");
         }
         for (String ignored : fitOptions.givenOptions()) {
             err.println("gpx2web convert: " + file + ": " + ignored

@@ -177,19 +177,32 @@ class SpikeOptionsTest {
         double km = ride.get("distanceM").asDouble() / 1000;
         assertTrue(km > 41 && km < 43, km + " km, not 1 100 km more");
         assertTrue(
-                r.err().contains("path 1 'Col de l'Exemple': 1 GPS spike (first at point 0, 1113.2 km off the"
-                        + " track), dropped"),
+                r.err()
+                        .contains("path 1 'Col de l'Exemple': 1 GPS spike (first at point 0, 1113.2 km off the"
+                                + " track), dropped"),
                 r.err());
 
         Path kept = dir.resolve("kept.gpx");
         CliRun c = CliRun.of("convert", far.toString(), kept.toString());
         assertEquals(0, c.exitCode(), c.err());
         assertTrue(c.err().contains("1 GPS spike (first at point 0, 1113.2 km off the track), kept"), c.err());
-        assertEquals(2163, json(CliRun.of("info", kept.toString(), "--json").out()).get("paths").get(0).get("points").asInt());
+        assertEquals(
+                2163,
+                json(CliRun.of("info", kept.toString(), "--json").out())
+                        .get("paths")
+                        .get(0)
+                        .get("points")
+                        .asInt());
         Path dropped = dir.resolve("dropped.gpx");
         CliRun d = CliRun.of("convert", far.toString(), dropped.toString(), "--drop-spikes");
         assertEquals(0, d.exitCode(), d.err());
-        assertEquals(2162, json(CliRun.of("info", dropped.toString(), "--json").out()).get("paths").get(0).get("points").asInt());
+        assertEquals(
+                2162,
+                json(CliRun.of("info", dropped.toString(), "--json").out())
+                        .get("paths")
+                        .get(0)
+                        .get("points")
+                        .asInt());
     }
 
     @Test

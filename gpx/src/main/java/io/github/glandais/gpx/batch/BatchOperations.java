@@ -66,8 +66,8 @@ public final class BatchOperations {
     }
 
     /**
-     * Converts every file as read to a format. A FIT input converted to FIT is an edit, not a
-     * rebuild: its messages as decoded, written back with the SDK's encoder ({@link
+     * Converts every file as read to a format. A FIT input converted to a FIT activity is an edit,
+     * not a rebuild: its messages as decoded, written back with the SDK's encoder ({@link
      * io.github.glandais.gpx.io.fit.FitDocument}), one file whatever its sessions (the reader is not
      * used for it).
      *
@@ -77,8 +77,8 @@ public final class BatchOperations {
      */
     public static BatchOperation convert(Reader reader, OutputFormat format) {
         BatchOperation rebuild = of(reader, Transform.NONE, format);
-        if (format != OutputFormat.FIT_ACTIVITY && format != OutputFormat.FIT_COURSE) {
-            return rebuild;
+        if (format != OutputFormat.FIT_ACTIVITY) {
+            return rebuild; // a course is made from the path, whatever the source
         }
         // FIT -> FIT is an edit: the source's messages written back (every lap and session, one file
         // even for a multisport ride), never a rebuild from the GPX view

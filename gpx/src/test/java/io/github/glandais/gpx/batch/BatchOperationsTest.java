@@ -52,7 +52,19 @@ class BatchOperationsTest {
         Map<Path, Long> expectedPoints = new HashMap<>();
         for (BatchInput in : inputs) {
             try {
-                expectedPoints.put(in.file(), TrackFiles.read(in.file()).getPointCount());
+                io.github.glandais.gpx.data.GPX read = TrackFiles.read(in.file());
+                if (read.getPointCount() == 0 && read.getWaypoints().isEmpty()) {
+                    // never an empty output: a document with nothing to write is a failure
+                    expectedErrors.put(
+                            in.file(),
+                            BatchFailure.of(
+                                            in.file(),
+                                            new IllegalArgumentException(
+                                                    "nothing to write: no point with a position and no waypoint"))
+                                    .message());
+                } else {
+                    expectedPoints.put(in.file(), read.getPointCount());
+                }
             } catch (IOException | RuntimeException e) {
                 expectedErrors.put(in.file(), BatchFailure.of(in.file(), e).message());
             }

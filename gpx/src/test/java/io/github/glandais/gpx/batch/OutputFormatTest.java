@@ -78,7 +78,7 @@ class OutputFormatTest {
     }
 
     @Test
-    void aDocumentWithoutPointsCannotBeFitButIsFineAsGpx() throws Exception {
+    void aDocumentWithoutPointsOrWaypointsIsNeverWritten() throws Exception {
         Path empty = gpxFile("empty.gpx", new GPXPath("nothing", PathType.TRACK));
         BatchSummary fit = run(OutputFormat.FIT_COURSE, empty);
         assertEquals(1, fit.filesFailed());
@@ -86,7 +86,10 @@ class OutputFormatTest {
                 fit.failures().get(0).message().contains("no point"),
                 fit.failures().get(0).message());
         BatchSummary gpx = run(OutputFormat.GPX, empty);
-        assertTrue(gpx.allOk());
+        assertEquals(1, gpx.filesFailed(), "no empty output");
+        assertTrue(
+                gpx.failures().get(0).message().contains("nothing to write"),
+                gpx.failures().get(0).message());
     }
 
     @Test
