@@ -2,6 +2,7 @@ package io.github.glandais.gpx.io.fit;
 
 import com.garmin.fit.BufferEncoder;
 import com.garmin.fit.DeveloperField;
+import com.garmin.fit.Field;
 import com.garmin.fit.Fit;
 import com.garmin.fit.Mesg;
 import com.garmin.fit.MesgDefinition;
@@ -12,6 +13,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -247,26 +249,72 @@ public final class FitDocument {
 
     private byte[] encode(int from, int to) {
         BufferEncoder encoder = new BufferEncoder(Fit.ProtocolVersion.V2_0);
-        MesgDefinition[] current = new MesgDefinition[16];
+        int[][] layouts = new int[16][];
+        int[] layout = new int[64];
         for (int i = from; i < to; i++) {
+            Mesg m = messages.get(i);
             try {
-                Mesg m = messages.get(i);
                 // one definition per field layout: the encoder would otherwise reuse a wider
                 // definition and fill the missing fields with invalid values of the wrong base type
                 int local = m.getLocalNum() & 0x0F;
-                MesgDefinition def = new MesgDefinition(m);
-                if (!def.equals(current[local])) {
-                    encoder.write(def);
-                    current[local] = def;
+                layout = layout(m, layout);
+                int[] last = layouts[local];
+                if (last == null || !Arrays.equals(last, 0, last.length, layout, 1, layout[0] + 1)) {
+                    encoder.write(new MesgDefinition(m));
+                    layouts[local] = Arrays.copyOfRange(layout, 1, layout[0] + 1);
                 }
                 encoder.write(m);
             } catch (RuntimeException e) {
                 throw new IllegalStateException(
-                        "the FIT encoder refused message " + i + " (" + name(messages.get(i)) + "): " + e.getMessage(),
-                        e);
+                        "the FIT encoder refused message " + i + " (" + name(m) + "): " + e.getMessage(), e);
             }
         }
         return encoder.close();
+    }
+
+    /**
+     * The field layout of a message, cheap to compare: message number, then per field its number,
+     * type and value count (and for a string its length), then the same for the developer fields.
+     *
+     * @return {@code buf} (or a larger copy) with the length at index 0
+     */
+    private static int[] layout(Mesg m, int[] buf) {
+        int n = 1;
+        buf[n++] = m.getNum();
+        for (Field f : m.getFields()) {
+            if (n + 6 > buf.length) {
+                buf = Arrays.copyOf(buf, buf.length * 2);
+            }
+            buf[n++] = f.getNum();
+            buf[n++] = f.getType();
+            buf[n++] = f.getNumValues();
+            buf[n++] = (f.getType() & Fit.BASE_TYPE_NUM_MASK) == Fit.BASE_TYPE_STRING ? stringSize(f) : 0;
+        }
+        buf[n++] = -1;
+        for (DeveloperField f : m.getDeveloperFields()) {
+            if (n + 6 > buf.length) {
+                buf = Arrays.copyOf(buf, buf.length * 2);
+            }
+            buf[n++] = f.getDeveloperDataIndex();
+            buf[n++] = f.getNum();
+            buf[n++] = f.getType();
+            buf[n++] = f.getNumValues();
+            buf[n++] = (f.getType() & Fit.BASE_TYPE_NUM_MASK) == Fit.BASE_TYPE_STRING ? stringSize(f) : 0;
+        }
+        if (n + 1 > buf.length) {
+            buf = Arrays.copyOf(buf, buf.length * 2);
+        }
+        buf[0] = n - 1;
+        return buf;
+    }
+
+    private static int stringSize(com.garmin.fit.FieldBase f) {
+        int size = 0;
+        for (int k = 0; k < f.getNumValues(); k++) {
+            Object v = f.getValue(k);
+            size = size * 31 + (v == null ? 0 : v.toString().getBytes(java.nio.charset.StandardCharsets.UTF_8).length);
+        }
+        return size;
     }
 
     /** @return the messages, read-only, for the edits and the diff (never handed out) */
