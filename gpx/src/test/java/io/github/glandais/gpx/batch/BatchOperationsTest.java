@@ -123,6 +123,11 @@ class BatchOperationsTest {
         BatchSummary s = RUNNER.run(List.of(corpus), out, BatchOperations.convert(OutputFormat.GPX));
         assertTrue(s.filesOk() > 20, s.toString());
         for (BatchFailure f : s.failures()) {
+            if (f.message().contains("nothing to write")) {
+                // readable but without a position (indoor rides, settings, monitoring): never an empty GPX
+                assertEquals(0, TrackFiles.read(f.file()).getPointCount(), f.toString());
+                continue;
+            }
             IOException e = assertThrows(IOException.class, () -> TrackFiles.read(f.file()));
             assertEquals(BatchFailure.of(f.file(), e).message(), f.message());
         }
