@@ -8,7 +8,6 @@ import com.garmin.fit.DeviceInfoMesg;
 import com.garmin.fit.Event;
 import com.garmin.fit.EventMesg;
 import com.garmin.fit.EventType;
-import com.garmin.fit.Factory;
 import com.garmin.fit.Field;
 import com.garmin.fit.FieldDefinition;
 import com.garmin.fit.File;
@@ -203,13 +202,7 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             }
             int declared = fd.getSize() / Fit.baseTypeSizes[base];
             if (declared > 0 && f.getNumValues() > declared) {
-                Field kept = Factory.createField(m.getNum(), f.getNum());
-                if (kept != null && kept.getNum() == f.getNum()) {
-                    for (int k = 0; k < declared; k++) {
-                        kept.addRawValue(f.getRawValue(k));
-                    }
-                    m.setField(kept);
-                }
+                m.setField(new TrimmedField(f, declared));
             }
         }
         if (empty != null) {
@@ -534,6 +527,16 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     /** @return how many messages were decoded */
     int messageCount() {
         return messageCount;
+    }
+
+    /** A copy of a field with only its first values (those the file declared). */
+    private static final class TrimmedField extends Field {
+        TrimmedField(Field f, int count) {
+            super(f);
+            while (values.size() > count) {
+                values.remove(values.size() - 1);
+            }
+        }
     }
 
     /** A byte array stream that tells how far the decoder has read. */
