@@ -15,12 +15,14 @@ final class TileBudgetOptions {
             paramLabel = "N",
             description = "most distinct elevation tiles one file may need (default: "
                     + ElevationFixOptions.DEFAULT_MAX_TILES_PER_DOCUMENT + ", a 2 000 km ride at zoom 12)")
+    @OptionRange(min = 1, max = ElevationFixOptions.MAX_TILES_PER_DOCUMENT_LIMIT)
     Integer maxTiles;
 
     @Option(
             names = "--tiles-deadline",
             paramLabel = "SECONDS",
             description = "longest time getting one file's elevation tiles may take, seconds (default: " + "300)")
+    @OptionRange(min = 1, max = 86_400, unit = "s")
     Long tilesDeadlineS;
 
     /**

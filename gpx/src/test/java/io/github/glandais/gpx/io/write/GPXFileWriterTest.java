@@ -229,8 +229,9 @@ class GPXFileWriterTest {
                 s.contains("<gpxtpx:TrackPointExtension><gpxtpx:atemp>21.5</gpxtpx:atemp><gpxtpx:hr>120</gpxtpx:hr>"
                         + "<gpxtpx:cad>80</gpxtpx:cad><gpxtpx:speed>"),
                 s);
-        assertTrue(s.contains(
-                "<gpxpx:PowerExtension><gpxpx:PowerInWatts>200</gpxpx:PowerInWatts></gpxpx:PowerExtension>"));
+        assertTrue(
+                s.contains("</gpxtpx:TrackPointExtension><gpxpx:PowerInWatts>200</gpxpx:PowerInWatts></extensions>"));
+        assertFalse(s.contains("PowerExtension>"), "no wrapper: the schema declares only PowerInWatts");
         assertFalse(s.contains("<power>"));
         assertTrue(
                 s.contains("lat=\"45.1234567\" lon=\"-6.7654321\"><ele>1000.0</ele><time>2024-05-18T07:50:00Z</time>"),
@@ -558,5 +559,24 @@ class GPXFileWriterTest {
         if (!Double.isNaN(x)) {
             assertEquals(x, y, tolerance, what);
         }
+    }
+
+    @Test
+    void aTimeOutsideXsDateTimeYearsIsRefusedBeforeWriting() {
+        GPXPath path = new GPXPath("late", PathType.TRACK);
+        path.addPoint(45, 6);
+        path.addPoint(45.001, 6);
+        path.set(PropertyKeys.time, 0, GPXFileWriter.MAX_TIME.getEpochSecond());
+        // one second later: year 10000, which xs:dateTime as GPX writes it cannot hold
+        path.set(PropertyKeys.time, 1, GPXFileWriter.MAX_TIME.getEpochSecond() + 1);
+        path.computeArrays();
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new GPXFileWriter()
+                .write(new GPX("late", List.of(path), List.of()), out));
+        assertTrue(e.getMessage().contains("point 1: time +10000-01-01T00:00:00Z cannot be written"), e.getMessage());
+        assertEquals(0, out.size());
+        GPX metadata = new GPX("early", List.of(), List.of());
+        metadata.setTime(Instant.parse("-0001-06-01T00:00:00Z"));
+        assertThrows(IllegalArgumentException.class, () -> new GPXFileWriter().write(metadata, out));
     }
 }
