@@ -23,6 +23,7 @@ import com.garmin.fit.SessionMesg;
 import com.garmin.fit.Sport;
 import com.garmin.fit.TimestampCorrelationMesg;
 import com.garmin.fit.plugins.HrToRecordMesgBroadcastPlugin;
+import io.github.glandais.gpx.data.GPXWaypoint;
 import java.io.ByteArrayInputStream;
 import java.util.ArrayList;
 import java.util.List;
@@ -45,7 +46,7 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     record TimerEvent(long fitTime, boolean start) {}
 
     /** A course point: a named place of a course. */
-    record CoursePoint(String name, int latSc, int lonSc, long fitTime) {}
+    record CoursePoint(String name, int latSc, int lonSc, long fitTime, String symbol) {}
 
     /** The SDK's own error position, "Error at byte: N" (from the start of the decoded stream). */
     private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
@@ -53,6 +54,7 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     private final FitRecords records = new FitRecords();
     private final List<Session> sessions = new ArrayList<>();
     private final List<CoursePoint> coursePoints = new ArrayList<>();
+    private final List<GPXWaypoint> locations = new ArrayList<>();
     private final List<TimerEvent> timerEvents = new ArrayList<>();
     private final List<DeviceInfoMesg> deviceInfos = new ArrayList<>();
     private Long localOffsetS;
@@ -274,6 +276,12 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             case MesgNum.COURSE_POINT:
                 onCoursePoint(new CoursePointMesg(mesg));
                 break;
+            case FitLocations.LOCATION_MESG_NUM:
+                GPXWaypoint location = FitLocations.fromLocation(mesg);
+                if (location != null) {
+                    locations.add(location);
+                }
+                break;
             case MesgNum.DEVICE_INFO:
                 deviceInfos.add(new DeviceInfoMesg(mesg));
                 break;
@@ -421,7 +429,12 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             return;
         }
         DateTime t = p.getTimestamp();
-        coursePoints.add(new CoursePoint(p.getName(), lat, lon, t == null ? FitRecords.NO_TIME : t.getTimestamp()));
+        coursePoints.add(new CoursePoint(
+                p.getName(),
+                lat,
+                lon,
+                t == null ? FitRecords.NO_TIME : t.getTimestamp(),
+                FitLocations.symbol(p.getType())));
     }
 
     private void onTimestampCorrelation(TimestampCorrelationMesg m) {
@@ -508,6 +521,11 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     /** @return the course points */
     List<CoursePoint> coursePoints() {
         return coursePoints;
+    }
+
+    /** @return the {@code location} messages with a position, as waypoints ({@link FitLocations}) */
+    List<GPXWaypoint> locations() {
+        return locations;
     }
 
     /** @return the file_id type, {@code null} when absent */
