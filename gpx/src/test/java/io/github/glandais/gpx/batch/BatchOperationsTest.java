@@ -52,7 +52,19 @@ class BatchOperationsTest {
         Map<Path, Long> expectedPoints = new HashMap<>();
         for (BatchInput in : inputs) {
             try {
-                expectedPoints.put(in.file(), TrackFiles.read(in.file()).getPointCount());
+                io.github.glandais.gpx.data.GPX read = TrackFiles.read(in.file());
+                if (read.getPointCount() == 0 && read.getWaypoints().isEmpty()) {
+                    // never an empty output: a document with nothing to write is a failure
+                    expectedErrors.put(
+                            in.file(),
+                            BatchFailure.of(
+                                            in.file(),
+                                            new IllegalArgumentException(
+                                                    "nothing to write: no point with a position and no waypoint"))
+                                    .message());
+                } else {
+                    expectedPoints.put(in.file(), read.getPointCount());
+                }
             } catch (IOException | RuntimeException e) {
                 expectedErrors.put(in.file(), BatchFailure.of(in.file(), e).message());
             }
@@ -111,6 +123,11 @@ class BatchOperationsTest {
         BatchSummary s = RUNNER.run(List.of(corpus), out, BatchOperations.convert(OutputFormat.GPX));
         assertTrue(s.filesOk() > 20, s.toString());
         for (BatchFailure f : s.failures()) {
+            if (f.message().contains("nothing to write")) {
+                // readable but without a position (indoor rides, settings, monitoring): never an empty GPX
+                assertEquals(0, TrackFiles.read(f.file()).getPointCount(), f.toString());
+                continue;
+            }
             IOException e = assertThrows(IOException.class, () -> TrackFiles.read(f.file()));
             assertEquals(BatchFailure.of(f.file(), e).message(), f.message());
         }

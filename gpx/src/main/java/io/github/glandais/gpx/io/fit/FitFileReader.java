@@ -86,21 +86,23 @@ public final class FitFileReader {
     private final boolean lenient;
     private final PositionlessRecords positionless;
     private final ReadLimits limits;
+    private final boolean keepDocument;
 
     /** A strict reader that skips records without position, with the default {@link ReadLimits}. */
     public FitFileReader() {
-        this(false, PositionlessRecords.SKIP, ReadLimits.defaults());
+        this(false, PositionlessRecords.SKIP, ReadLimits.defaults(), false);
     }
 
-    private FitFileReader(boolean lenient, PositionlessRecords positionless, ReadLimits limits) {
+    private FitFileReader(boolean lenient, PositionlessRecords positionless, ReadLimits limits, boolean keepDocument) {
         this.lenient = lenient;
         this.positionless = Objects.requireNonNull(positionless, "positionless");
         this.limits = Objects.requireNonNull(limits, "limits");
+        this.keepDocument = keepDocument;
     }
 
     /** @return a lenient reader: keeps what could be decoded before a truncation or corruption */
     public static FitFileReader lenient() {
-        return new FitFileReader(true, PositionlessRecords.SKIP, ReadLimits.defaults());
+        return new FitFileReader(true, PositionlessRecords.SKIP, ReadLimits.defaults(), false);
     }
 
     /**
@@ -108,7 +110,7 @@ public final class FitFileReader {
      * @return a reader like this one with that policy
      */
     public FitFileReader withPositionlessRecords(PositionlessRecords policy) {
-        return new FitFileReader(lenient, policy, limits);
+        return new FitFileReader(lenient, policy, limits, keepDocument);
     }
 
     /**
@@ -123,12 +125,30 @@ public final class FitFileReader {
      * @return a reader like this one with those limits
      */
     public FitFileReader withReadLimits(ReadLimits limits) {
-        return new FitFileReader(lenient, positionless, limits);
+        return new FitFileReader(lenient, positionless, limits, keepDocument);
     }
 
     /** @return the bounds of one input */
     public ReadLimits getReadLimits() {
         return limits;
+    }
+
+    /**
+     * A reader like this one that also keeps the SDK's decoded messages ({@link
+     * FitReadResult#document()}), what a FIT → FIT operation edits. Off by default: the messages
+     * take several times the memory of the GPX view. Positionless records are then always skipped
+     * in the view ({@link PositionlessRecords#SKIP}): each point of the view is one record of the
+     * document, which never gains a position it did not have.
+     *
+     * @return the reader
+     */
+    public FitFileReader keepingDocument() {
+        return new FitFileReader(lenient, PositionlessRecords.SKIP, limits, true);
+    }
+
+    /** @return whether this reader keeps the {@link FitDocument} */
+    public boolean isKeepingDocument() {
+        return keepDocument;
     }
 
     /** @return whether this reader is lenient */
@@ -244,7 +264,8 @@ public final class FitFileReader {
 
     private FitReadResult readDetailed(byte[] data, String sourceName) throws FitFormatException {
         List<String> warnings = new ArrayList<>();
-        List<FitDecodedFile> files = decode(data, sourceName, warnings);
+        FitDocument.Builder document = keepDocument ? new FitDocument.Builder() : null;
+        List<FitDecodedFile> files = decode(data, sourceName, warnings, document);
         GPX gpx = new GPX();
         int recordCount = 0;
         int[] counts = new int[2]; // without position, skipped
@@ -257,7 +278,7 @@ public final class FitFileReader {
                 gpx.setName(f.courseName());
             }
             int firstPath = gpx.getPaths().size();
-            toPaths(f, gpx.getPaths(), sources, counts, sourceName);
+            toPaths(f, gpx.getPaths(), sources, counts, sourceName, document);
             for (int k = firstPath; k < gpx.getPaths().size(); k++) {
                 GPXPath path = gpx.getPaths().get(k);
                 SpikeReport.Finding ele = GpsSpikeFilter.clearImplausibleElevations(path);
@@ -288,7 +309,15 @@ public final class FitFileReader {
             gpx.getWaypoints().addAll(f.locations());
         }
         describe(gpx, files);
-        return new FitReadResult(gpx, recordCount, counts[0], counts[1], hr, warnings, sources);
+        return new FitReadResult(
+                gpx,
+                recordCount,
+                counts[0],
+                counts[1],
+                hr,
+                warnings,
+                sources,
+                document == null ? null : document.build());
     }
 
     /**
@@ -334,13 +363,19 @@ public final class FitFileReader {
 
     /** Checks the container and decodes every chained file (package access for tests). */
     List<FitDecodedFile> decode(byte[] data, String sourceName, List<String> warnings) throws FitFormatException {
+        return decode(data, sourceName, warnings, null);
+    }
+
+    private List<FitDecodedFile> decode(
+            byte[] data, String sourceName, List<String> warnings, FitDocument.Builder document)
+            throws FitFormatException {
         List<FitContainer.Part> parts = FitContainer.split(data, sourceName, lenient, warnings);
         List<FitDecodedFile> files = new ArrayList<>(parts.size());
         int messages = 0;
         int records = 0;
         for (FitContainer.Part part : parts) {
-            FitDecodedFile f =
-                    FitDecodedFile.decode(data, part, sourceName, lenient, messages, records, warnings, limits);
+            FitDecodedFile f = FitDecodedFile.decode(
+                    data, part, sourceName, lenient, messages, records, warnings, limits, document);
             messages += f.messageCount();
             records += f.records().size();
             files.add(f);
@@ -349,7 +384,12 @@ public final class FitFileReader {
     }
 
     private void toPaths(
-            FitDecodedFile f, List<GPXPath> out, List<FitSource> sources, int[] counts, String sourceName) {
+            FitDecodedFile f,
+            List<GPXPath> out,
+            List<FitSource> sources,
+            int[] counts,
+            String sourceName,
+            FitDocument.Builder document) {
         FitRecords r = f.records();
         int n = r.size();
         if (n == 0) {
@@ -400,7 +440,18 @@ public final class FitFileReader {
                             "record " + from);
                 }
                 if (path != null) {
+                    if (sessions.size() > 1 && path.getName() == null) {
+                        // multisport: one path per session, named by sport and session
+                        path.setName((sport == null ? "session" : sport) + " (session " + (sessionOf[from] + 1) + ")");
+                    }
                     out.add(path);
+                    if (document != null) {
+                        int[] messages = new int[kept.size()];
+                        for (int k = 0; k < messages.length; k++) {
+                            messages[k] = f.recordMessage(kept.get(k));
+                        }
+                        document.addPath(messages);
+                    }
                     FitSessionTotals totals = sessions.isEmpty()
                             ? null
                             : sessions.get(Math.min(sessionOf[from], sessions.size() - 1))
