@@ -30,6 +30,7 @@ import java.io.ByteArrayInputStream;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.function.Consumer;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
@@ -88,9 +89,6 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     /** The current definition of each local message number (only when messages are kept). */
     private final MesgDefinition[] localDefinitions = new MesgDefinition[16];
 
-    /** The definition of each kept message, in order (only when messages are kept). */
-    private final List<MesgDefinition> definitions = new ArrayList<>();
-
     private FitDecodedFile(FitDocument.Builder document) {
         this.document = document;
     }
@@ -107,8 +105,8 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
      * @param warnings receives lenient-mode problems
      * @param limits the bounds of the input: messages, records, sessions and course points are
      *     counted as they are decoded, before they are kept
-     * @param document when not {@code null}, receives every decoded message (its expanded fields
-     *     removed once the file is decoded)
+     * @param document when not {@code null}, counts the decoded messages of this part (its {@link
+     *     FitDocument} decodes them again with {@link #redecode} when it needs them)
      * @return the decoded file
      * @throws FitFormatException when the SDK cannot decode the part (strict mode)
      * @throws LimitExceededException when the input passes one of the limits (both modes)
@@ -125,9 +123,8 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             FitDocument.Builder document)
             throws FitFormatException {
         FitDecodedFile file = new FitDecodedFile(document);
-        int firstMessage = document == null ? 0 : document.size();
         if (document != null) {
-            document.startPart();
+            document.startPart(part.offset(), part.end() - part.offset());
         }
         PositionStream in = new PositionStream(data, part.offset(), part.end() - part.offset());
         file.limits = limits;
@@ -180,6 +177,9 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
                         detail));
             }
         }
+        if (document != null) {
+            document.endPart();
+        }
         try {
             file.mergeHeartRates();
         } catch (RuntimeException e) {
@@ -191,13 +191,47 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
                     recordBase + file.records.size(),
                     e);
         }
-        if (document != null) {
-            List<Mesg> all = document.messagesFrom(firstMessage);
-            for (int i = 0; i < all.size(); i++) {
-                unexpand(all.get(i), file.definitions.get(i));
+        return file;
+    }
+
+    /**
+     * Decodes a part again for its {@link FitDocument}, with the SDK's decoder as {@link #decode} did:
+     * each message, its expansions removed ({@link #unexpand}), goes to {@code sink} as soon as it is
+     * decoded; none is kept here. A decoding error ends the part (the reader, lenient, stopped there
+     * too; strict, it had none).
+     *
+     * @param data the whole input
+     * @param offset the offset of the part
+     * @param length its length in bytes
+     * @param expected the number of messages the reader counted: no more are given
+     * @param sink receives the messages, in file order
+     */
+    static void redecode(byte[] data, int offset, int length, int expected, Consumer<Mesg> sink) {
+        MesgDefinition[] local = new MesgDefinition[16];
+        int[] n = new int[1];
+        MesgListener listener = m -> {
+            if (n[0]++ < expected) {
+                int l = m.getLocalNum();
+                unexpand(m, l >= 0 && l < local.length ? local[l] : null);
+                sink.accept(m);
+            }
+        };
+        MesgDefinitionListener definitions = def -> {
+            int l = def.getLocalNum();
+            if (l >= 0 && l < local.length) {
+                local[l] = def;
+            }
+        };
+        try {
+            new Decode().read(new ByteArrayInputStream(data, offset, length), listener, definitions);
+        } catch (RuntimeException e) {
+            if (n[0] < expected) {
+                throw new IllegalStateException(
+                        "the FIT decoder failed again after " + n[0] + " of " + expected + " messages: "
+                                + sdkMessage(e),
+                        e);
             }
         }
-        return file;
     }
 
     /**
@@ -207,7 +241,7 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
      * value are dropped. An encoded copy then decodes to the same values (instead of carrying every
      * expansion twice).
      */
-    private static void unexpand(Mesg m, MesgDefinition def) {
+    static void unexpand(Mesg m, MesgDefinition def) {
         m.removeExpandedFields();
         List<Field> empty = null;
         for (Field f : m.getFields()) {
@@ -273,9 +307,6 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
                 }
                 recordMessage[r] = document.size();
             }
-            document.add(mesg);
-            int local = mesg.getLocalNum();
-            definitions.add(local >= 0 && local < localDefinitions.length ? localDefinitions[local] : null);
         }
         switch (mesg.getNum()) {
             case MesgNum.RECORD:
@@ -329,6 +360,15 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
                 break;
             default:
                 break;
+        }
+        if (document != null) {
+            // after the view took its values: the record is given back the fields of the file in
+            // place (nothing else keeps it); any other message is copied first (the hr plugin keeps
+            // its messages, expanded, until the merge)
+            Mesg kept = mesg.getNum() == MesgNum.RECORD ? mesg : new Mesg(mesg);
+            int local = mesg.getLocalNum();
+            unexpand(kept, local >= 0 && local < localDefinitions.length ? localDefinitions[local] : null);
+            document.add(kept);
         }
     }
 

@@ -40,7 +40,13 @@ import java.util.Objects;
  */
 public final class FitDocument {
 
-    private final List<Mesg> messages;
+    /** The messages once decoded ({@code null} until needed when the document holds the source). */
+    private volatile List<Mesg> messages;
+
+    /** The source the messages are decoded from on demand ({@code null} for an edited document). */
+    private final Source source;
+
+    private final int messageCount;
     private final int[] partStarts;
     private final int[][] pathRecords;
 
@@ -52,13 +58,40 @@ public final class FitDocument {
      */
     FitDocument(List<Mesg> messages, int[] partStarts, int[][] pathRecords) {
         this.messages = Collections.unmodifiableList(messages);
+        this.source = null;
+        this.messageCount = messages.size();
         this.partStarts = partStarts.length == 0 ? new int[] {0} : partStarts;
         this.pathRecords = pathRecords;
     }
 
+    /**
+     * A document read from {@code source}: its messages are decoded again by the SDK only when
+     * needed (an edit, a count, a diff), so that reading keeps no decoded message alive; {@link
+     * #toBytes()} of the unchanged document is the encoding made while reading.
+     */
+    private FitDocument(Source source, int[] partStarts, int[][] pathRecords) {
+        this.messages = null;
+        this.source = source;
+        int n = 0;
+        for (int c : source.counts) {
+            n += c;
+        }
+        this.messageCount = n;
+        this.partStarts = partStarts.length == 0 ? new int[] {0} : partStarts;
+        this.pathRecords = pathRecords;
+    }
+
+    /**
+     * The input of a read document: the bytes (owned by the document, never handed out), each
+     * decoded part ({@code offset}, {@code length}), the number of messages the reader kept of it, and
+     * those messages as the SDK's encoder wrote them while they were decoded ({@code null} when it
+     * refused one).
+     */
+    private record Source(byte[] data, int[] offsets, int[] lengths, int[] counts, byte[] encoded) {}
+
     /** @return the number of messages (definitions aside), over every chained file */
     public int messageCount() {
-        return messages.size();
+        return messageCount;
     }
 
     /** @return the number of chained FIT files (1 for an ordinary file) */
@@ -72,7 +105,7 @@ public final class FitDocument {
      * @throws IndexOutOfBoundsException when the index is out of range
      */
     Mesg message(int index) {
-        return new Mesg(messages.get(index));
+        return new Mesg(messages().get(index));
     }
 
     /**
@@ -81,7 +114,7 @@ public final class FitDocument {
      * @throws IndexOutOfBoundsException when the index is out of range
      */
     public int messageNumber(int index) {
-        return messages.get(index).getNum();
+        return messages().get(index).getNum();
     }
 
     /**
@@ -90,7 +123,7 @@ public final class FitDocument {
      */
     public int count(int mesgNum) {
         int n = 0;
-        for (Mesg m : messages) {
+        for (Mesg m : messages()) {
             if (m.getNum() == mesgNum) {
                 n++;
             }
@@ -101,7 +134,7 @@ public final class FitDocument {
     /** @return message name → count, in the order the names first appear */
     public Map<String, Integer> countsByName() {
         Map<String, Integer> counts = new LinkedHashMap<>();
-        for (Mesg m : messages) {
+        for (Mesg m : messages()) {
             counts.merge(name(m), 1, Integer::sum);
         }
         return counts;
@@ -110,7 +143,7 @@ public final class FitDocument {
     /** @return how many developer field values the messages carry (one per developer field) */
     public int developerFieldCount() {
         int n = 0;
-        for (Mesg m : messages) {
+        for (Mesg m : messages()) {
             for (DeveloperField ignored : m.getDeveloperFields()) {
                 n++;
             }
@@ -121,7 +154,7 @@ public final class FitDocument {
     /** @return how many record messages have a valid position (latitude and longitude) */
     public int recordsWithPosition() {
         int n = 0;
-        for (Mesg m : messages) {
+        for (Mesg m : messages()) {
             if (m.getNum() == MesgNum.RECORD && hasPosition(m)) {
                 n++;
             }
@@ -152,7 +185,7 @@ public final class FitDocument {
         io.github.glandais.gpx.data.GPX gpx = new io.github.glandais.gpx.data.GPX();
         String sport = null;
         int n = 0;
-        for (Mesg m : messages) {
+        for (Mesg m : messages()) {
             if (m.getNum() == MesgNum.RECORD) {
                 n++;
             } else if (sport == null && m.getNum() == MesgNum.SESSION) {
@@ -167,7 +200,7 @@ public final class FitDocument {
         path.setActivityType(sport);
         double[] dist = new double[n];
         int k = 0;
-        for (Mesg m : messages) {
+        for (Mesg m : messages()) {
             if (m.getNum() != MesgNum.RECORD) {
                 continue;
             }
@@ -225,13 +258,30 @@ public final class FitDocument {
      * @throws IllegalStateException when the SDK refuses a message (its message names it)
      */
     public byte[] toBytes() {
-        if (partStarts.length == 1) {
-            return encode(0, messages.size());
+        if (messages == null && source.encoded != null) {
+            // unchanged since read: the SDK's encoding of the messages, made while decoding them
+            return source.encoded.clone();
+        }
+        List<Mesg> decoded = messages();
+        byte[][] files = new byte[partStarts.length][];
+        for (int p = 0; p < partStarts.length; p++) {
+            int to = p + 1 < partStarts.length ? partStarts[p + 1] : decoded.size();
+            Encoder encoder = new Encoder(partStarts[p]);
+            for (int i = partStarts[p]; i < to; i++) {
+                encoder.write(decoded.get(i));
+            }
+            files[p] = encoder.close();
+        }
+        return concat(files);
+    }
+
+    private static byte[] concat(byte[][] files) {
+        if (files.length == 1) {
+            return files[0];
         }
         ByteArrayOutputStream out = new ByteArrayOutputStream();
-        for (int p = 0; p < partStarts.length; p++) {
-            int to = p + 1 < partStarts.length ? partStarts[p + 1] : messages.size();
-            out.writeBytes(encode(partStarts[p], to));
+        for (byte[] f : files) {
+            out.writeBytes(f);
         }
         return out.toByteArray();
     }
@@ -247,12 +297,19 @@ public final class FitDocument {
         AtomicFiles.write(file, toBytes());
     }
 
-    private byte[] encode(int from, int to) {
-        BufferEncoder encoder = new BufferEncoder(Fit.ProtocolVersion.V2_0);
-        int[][] layouts = new int[16][];
-        int[] layout = new int[64];
-        for (int i = from; i < to; i++) {
-            Mesg m = messages.get(i);
+    /** One FIT file written by the SDK's encoder, a definition before each change of layout. */
+    private static final class Encoder {
+        private final BufferEncoder encoder = new BufferEncoder(Fit.ProtocolVersion.V2_0);
+        private final int[][] layouts = new int[16][];
+        private int[] layout = new int[64];
+        private int index;
+
+        /** @param firstIndex the document index of the first message (for messages) */
+        Encoder(int firstIndex) {
+            this.index = firstIndex;
+        }
+
+        void write(Mesg m) {
             try {
                 // one definition per field layout: the encoder would otherwise reuse a wider
                 // definition and fill the missing fields with invalid values of the wrong base type
@@ -266,10 +323,45 @@ public final class FitDocument {
                 encoder.write(m);
             } catch (RuntimeException e) {
                 throw new IllegalStateException(
-                        "the FIT encoder refused message " + i + " (" + name(m) + "): " + e.getMessage(), e);
+                        "the FIT encoder refused message " + index + " (" + name(m) + "): " + e.getMessage(), e);
             }
+            index++;
         }
-        return encoder.close();
+
+        byte[] close() {
+            return encoder.close();
+        }
+    }
+
+    /**
+     * Decodes the messages of a document read from a source, with the SDK's decoder as the reader
+     * did (its expansions removed by {@link FitDecodedFile#unexpand}).
+     *
+     * @return the messages, read-only
+     */
+    private List<Mesg> decodeAll() {
+        List<Mesg> all = new ArrayList<>(messageCount);
+        for (int p = 0; p < source.counts.length; p++) {
+            decodePart(p, all::add);
+        }
+        return Collections.unmodifiableList(all);
+    }
+
+    /**
+     * Decodes one part again, giving {@code sink} exactly the messages the reader counted: a lenient
+     * read that stopped at a decoding error stops at the same message.
+     */
+    private void decodePart(int part, java.util.function.Consumer<Mesg> sink) {
+        int expected = source.counts[part];
+        int[] n = new int[1];
+        FitDecodedFile.redecode(source.data, source.offsets[part], source.lengths[part], expected, m -> {
+            n[0]++;
+            sink.accept(m);
+        });
+        if (n[0] != expected) {
+            throw new IllegalStateException("the FIT decoder gave " + n[0] + " messages for part " + part
+                    + " where the reader kept " + expected);
+        }
     }
 
     /**
@@ -319,7 +411,17 @@ public final class FitDocument {
 
     /** @return the messages, read-only, for the edits and the diff (never handed out) */
     List<Mesg> messages() {
-        return messages;
+        List<Mesg> m = messages;
+        if (m == null) {
+            synchronized (this) {
+                m = messages;
+                if (m == null) {
+                    m = decodeAll();
+                    messages = m;
+                }
+            }
+        }
+        return m;
     }
 
     int[][] pathRecords() {
@@ -343,42 +445,87 @@ public final class FitDocument {
 
     @Override
     public String toString() {
-        return "FitDocument{messages=" + messages.size() + ", parts=" + partStarts.length + ", paths="
-                + pathRecords.length + '}';
+        return "FitDocument{messages=" + messageCount + ", parts=" + partStarts.length + ", paths=" + pathRecords.length
+                + '}';
     }
 
-    /** Builds a document while decoding. */
+    /**
+     * Builds a document while decoding: counts the messages of each part and encodes each of them,
+     * as soon as decoded, with the SDK's encoder (what {@link #toBytes()} of the unchanged document
+     * gives); keeps none of them.
+     */
     static final class Builder {
-        private final List<Mesg> messages = new ArrayList<>();
         private final List<Integer> partStarts = new ArrayList<>();
+        private final List<int[]> parts = new ArrayList<>();
         private final List<int[]> paths = new ArrayList<>();
+        private final ByteArrayOutputStream encoded = new ByteArrayOutputStream();
+        private Encoder encoder;
+        private boolean encodingFailed;
+        private int size;
+        private int partCount;
 
-        void startPart() {
-            partStarts.add(messages.size());
+        /**
+         * @param offset the offset of the part in the input
+         * @param length its length in bytes
+         */
+        void startPart(int offset, int length) {
+            endPart();
+            partStarts.add(size);
+            parts.add(new int[] {offset, length, 0});
+            partCount = 0;
+            encoder = new Encoder(size);
         }
 
+        /** Ends the current part (if any): its message count, its encoded file. */
+        void endPart() {
+            if (encoder == null) {
+                return;
+            }
+            parts.get(parts.size() - 1)[2] = partCount;
+            if (!encodingFailed) {
+                encoded.writeBytes(encoder.close());
+            }
+            encoder = null;
+        }
+
+        /** @param m a decoded message, its expansions removed (the builder does not keep it) */
         void add(Mesg m) {
-            messages.add(m);
+            size++;
+            partCount++;
+            if (!encodingFailed) {
+                try {
+                    encoder.write(m);
+                } catch (IllegalStateException e) {
+                    // not a reading problem: toBytes() encodes the decoded messages and reports it
+                    encodingFailed = true;
+                }
+            }
         }
 
         int size() {
-            return messages.size();
-        }
-
-        List<Mesg> messagesFrom(int from) {
-            return messages.subList(from, messages.size());
+            return size;
         }
 
         void addPath(int[] recordMessages) {
             paths.add(recordMessages);
         }
 
-        FitDocument build() {
+        /** @param data the whole input (handed over: the document keeps it, the caller drops it) */
+        FitDocument build(byte[] data) {
+            endPart();
             int[] starts = new int[partStarts.size()];
+            int[] offsets = new int[parts.size()];
+            int[] lengths = new int[parts.size()];
+            int[] counts = new int[parts.size()];
             for (int i = 0; i < starts.length; i++) {
                 starts[i] = partStarts.get(i);
+                offsets[i] = parts.get(i)[0];
+                lengths[i] = parts.get(i)[1];
+                counts[i] = parts.get(i)[2];
             }
-            return new FitDocument(messages, starts, paths.toArray(new int[0][]));
+            byte[] bytes = encodingFailed || parts.isEmpty() ? null : encoded.toByteArray();
+            return new FitDocument(
+                    new Source(data, offsets, lengths, counts, bytes), starts, paths.toArray(new int[0][]));
         }
     }
 }

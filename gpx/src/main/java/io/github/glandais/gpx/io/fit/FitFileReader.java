@@ -317,7 +317,7 @@ public final class FitFileReader {
                 hr,
                 warnings,
                 sources,
-                document == null ? null : document.build());
+                document == null ? null : document.build(data));
     }
 
     /**

@@ -281,6 +281,26 @@ class FitEditCorpusTest {
         assertTrue(new FitFileReader().readDetailed(file).document().isEmpty());
     }
 
+    /**
+     * The reader encodes the messages while it decodes them (and keeps none): the unchanged
+     * document's bytes are exactly the SDK's encoding of the messages it decodes again on demand.
+     */
+    @ParameterizedTest
+    @MethodSource("fits")
+    void theBytesMadeWhileReadingAreTheEncodingOfTheDecodedMessages(Path file) throws IOException {
+        FitDocument doc = read(file).document().orElseThrow();
+        byte[] made = doc.toBytes();
+        made[made.length - 1]++;
+        byte[] again = doc.toBytes();
+        assertFalse(java.util.Arrays.equals(made, again), "toBytes() hands out a copy");
+        FitDocument decoded = new FitDocument(new ArrayList<>(doc.messages()), doc.partStarts(), doc.pathRecords());
+        assertEquals(doc.messageCount(), decoded.messageCount(), file.toString());
+        org.junit.jupiter.api.Assertions.assertArrayEquals(decoded.toBytes(), again, file.toString());
+        // once decoded (e.g. for a count), the document encodes its messages: the same bytes
+        assertTrue(doc.count(MesgNum.FILE_ID) >= 1 || doc.messageCount() == 0);
+        org.junit.jupiter.api.Assertions.assertArrayEquals(again, doc.toBytes(), file.toString());
+    }
+
     @Test
     void theViewsPointsMapToTheirRecords() throws IOException {
         Path file = TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit");
