@@ -12,15 +12,17 @@ import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GPXFilter;
+import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.hr.HRSimulator;
+import io.github.glandais.gpx.io.fit.FitDocument;
+import io.github.glandais.gpx.io.fit.FitEditResult;
+import io.github.glandais.gpx.io.fit.FitEdits;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitReadResult;
-import io.github.glandais.gpx.io.fit.FitSource;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
-import io.github.glandais.gpx.io.fit.PositionlessRecords;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
@@ -55,6 +57,8 @@ import java.util.Map;
 import java.util.WeakHashMap;
 import org.apache.hadoop.conf.Configuration;
 import org.apache.hadoop.fs.FileSystem;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * The built-in {@link FileOperation}s, each writing what the corresponding {@code gpx2web} command
@@ -64,6 +68,8 @@ import org.apache.hadoop.fs.FileSystem;
  *   <li>{@code convert --to gpx|json|csv}: {@code <name>.gpx|.json|.csv}; {@code --to fit}: {@code
  *       <name>.fit} for the first path, {@code <name>-2.fit}, {@code <name>-3.fit}, … for the others
  *       (course or activity by {@code --fit-type}, {@code auto}: activity when every point is timed);
+ *       a FIT source not asked for a course is an edit of its messages ({@link FitEdits}, spikes
+ *       dropped with {@code --drop-spikes}), one {@code <name>.fit} whatever its sessions;
  *   <li>{@code simplify}, {@code fix-elevation}: {@code <name>.gpx}, GPS spikes dropped first (as
  *       {@link BatchOperations#simplify(double)} and {@link BatchOperations#fixElevation});
  *   <li>{@code virtualize}: per non-empty path a track {@code <name>.gpx} and a FIT activity {@code
@@ -73,6 +79,8 @@ import org.apache.hadoop.fs.FileSystem;
  * </ul>
  */
 public final class FileOperations {
+
+    private static final Logger LOG = LoggerFactory.getLogger(FileOperations.class);
 
     private FileOperations() {}
 
@@ -309,23 +317,27 @@ public final class FileOperations {
         ReadLimits limits = options.readLimits();
         OutputLimits outputLimits = options.outputLimits();
         FitWriteOptions fitOptions = fitWriteOptions(options, null);
-        // a FIT -> FIT rewrite keeps the sources (timer events, devices, local time) of the input
-        Map<GPX, List<FitSource>> sources = Collections.synchronizedMap(new WeakHashMap<>());
+        // FIT -> FIT is an edit of the source's messages (as gpx2web convert): kept per document read
+        Map<GPX, FitDocument> documents = Collections.synchronizedMap(new WeakHashMap<>());
         return new FileOperation() {
             @Override
             public GPX read(String source, byte[] bytes) throws IOException {
-                GPX gpx;
-                if (to.equals("fit") && FileOperation.isFit(bytes)) {
-                    // as gpx2web convert: every record kept, positionless ones at the last fix
+                if (to.equals("fit") && !fitType.equals("course") && FileOperation.isFit(bytes)) {
                     FitReadResult r = new FitFileReader()
                             .withReadLimits(limits)
-                            .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
+                            .keepingDocument()
                             .readDetailed(new ByteArrayInputStream(bytes), source);
-                    gpx = r.gpx();
-                    sources.put(gpx, r.sources());
-                } else {
-                    gpx = FileOperation.readTrack(source, bytes, limits);
+                    GPX gpx = r.gpx();
+                    FitDocument document = r.document().orElseThrow();
+                    if (drop) {
+                        FitEditResult edit = FitEdits.dropSpikes(document, gpx, new GpsSpikeFilter());
+                        edit.changes().forEach(change -> LOG.info("{}: {}", source, change));
+                        document = edit.document();
+                    }
+                    documents.put(gpx, document);
+                    return gpx;
                 }
+                GPX gpx = FileOperation.readTrack(source, bytes, limits);
                 if (drop) {
                     BatchOperations.dropSpikes(file -> gpx).read(Path.of(source));
                 }
@@ -356,6 +368,13 @@ public final class FileOperations {
             }
 
             private void writeFit(GPX gpx, BatchOutputs outputs) throws IOException {
+                FitDocument document = documents.remove(gpx);
+                if (document != null) {
+                    // the source's messages written back with the SDK's encoder: one file, every session
+                    byte[] bytes = document.toBytes();
+                    outputs.write(".fit", out -> out.write(bytes));
+                    return;
+                }
                 if (gpx.getPaths().isEmpty()) {
                     throw new IllegalArgumentException("no track or route to write as FIT");
                 }
@@ -363,13 +382,11 @@ public final class FileOperations {
                 outputLimits.checkPaths(
                         "FIT conversion", gpx.getName(), gpx.getPaths().size());
                 // encode every path first: a path FIT cannot hold fails the file before any output
-                List<FitSource> from = sources.remove(gpx);
                 FitWriteOptions withWaypoints = fitOptions.withWaypoints(gpx.getWaypoints());
                 List<byte[]> files = new ArrayList<>();
                 for (int i = 0; i < gpx.getPaths().size(); i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    FitSource source = from != null && i < from.size() ? from.get(i) : null;
-                    files.add(fitWriter.toBytes(path, fitType(path), withWaypoints.withSource(source)));
+                    files.add(fitWriter.toBytes(path, fitType(path), withWaypoints));
                 }
                 for (int i = 0; i < files.size(); i++) {
                     byte[] bytes = files.get(i);
