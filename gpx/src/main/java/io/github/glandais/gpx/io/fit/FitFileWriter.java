@@ -2,7 +2,6 @@ package io.github.glandais.gpx.io.fit;
 
 import com.garmin.fit.Activity;
 import com.garmin.fit.ActivityMesg;
-import com.garmin.fit.BufferEncoder;
 import com.garmin.fit.CourseMesg;
 import com.garmin.fit.CoursePoint;
 import com.garmin.fit.CoursePointMesg;
@@ -38,12 +37,15 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.util.AtomicFiles;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
+import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.time.Clock;
 import java.time.Instant;
+import java.time.ZoneOffset;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
@@ -205,7 +207,12 @@ public final class FitFileWriter {
      * @throws IllegalArgumentException when the path cannot be written as {@code type}
      */
     public void write(GPXPath path, Path file, FitFileType type, FitWriteOptions options) throws IOException {
-        AtomicFiles.write(file, toBytes(path, type, options));
+        Objects.requireNonNull(path, "path");
+        Objects.requireNonNull(type, "type");
+        Objects.requireNonNull(options, "options");
+        Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
+        long dataBytes = count(path, type, options, once); // checks the path before the file is created
+        AtomicFiles.write(file, out -> writeTo(path, type, options, out, dataBytes, once));
     }
 
     /**
@@ -218,8 +225,41 @@ public final class FitFileWriter {
      * @throws IllegalArgumentException when the path cannot be written as {@code type}
      */
     public void write(GPXPath path, OutputStream out, FitFileType type) throws IOException {
-        out.write(toBytes(path, type));
+        Objects.requireNonNull(path, "path");
+        Objects.requireNonNull(type, "type");
+        FitWriteOptions options = FitWriteOptions.defaults();
+        Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
+        writeTo(path, type, options, out, count(path, type, options, once), once);
         out.flush();
+    }
+
+    /*
+     * Bounded memory: a file is encoded twice by a ChunkedFitEncoder, once to count its data bytes
+     * (the header holds them), then to its stream; the clock is read once so both passes agree.
+     */
+
+    private static long count(GPXPath path, FitFileType type, FitWriteOptions options, Clock once) {
+        ChunkedFitEncoder counter = ChunkedFitEncoder.counting();
+        new Encoding(path, type, options, once).encode(counter);
+        try {
+            return counter.finish();
+        } catch (IOException e) {
+            throw new UncheckedIOException(e); // never: counting writes nowhere
+        }
+    }
+
+    private static void writeTo(
+            GPXPath path, FitFileType type, FitWriteOptions options, OutputStream out, long dataBytes, Clock once)
+            throws IOException {
+        ChunkedFitEncoder encoder = ChunkedFitEncoder.writing(out, dataBytes);
+        try {
+            new Encoding(path, type, options, once).encode(encoder);
+        } catch (UncheckedIOException e) {
+            throw e.getCause();
+        }
+        if (encoder.finish() != dataBytes) {
+            throw new IllegalStateException("FIT encoding is not deterministic: " + dataBytes + " bytes counted");
+        }
     }
 
     /**
@@ -247,7 +287,15 @@ public final class FitFileWriter {
         Objects.requireNonNull(path, "path");
         Objects.requireNonNull(type, "type");
         Objects.requireNonNull(options, "options");
-        return new Encoding(path, type, options, clock).encode();
+        Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
+        long dataBytes = count(path, type, options, once);
+        ByteArrayOutputStream out = new ByteArrayOutputStream((int) Math.min(Integer.MAX_VALUE - 16, dataBytes + 16));
+        try {
+            writeTo(path, type, options, out, dataBytes, once);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e); // never: a byte array
+        }
+        return out.toByteArray();
     }
 
     /** A message to write among the records: just before record {@code beforeRecord} ({@code n}: after all). */
@@ -271,7 +319,7 @@ public final class FitFileWriter {
         private final double[] power;
         private final double[] temp;
         private final long createdFitS;
-        private final BufferEncoder encoder = new BufferEncoder(Fit.ProtocolVersion.V2_0);
+        private ChunkedFitEncoder encoder;
 
         Encoding(GPXPath path, FitFileType type, FitWriteOptions options, Clock clock) {
             this.path = path;
@@ -324,12 +372,27 @@ public final class FitFileWriter {
                         + " holds (49.7 days): this path runs from " + GPXPath.toInstant(time[0]) + " to "
                         + GPXPath.toInstant(time[n - 1]) + "; split it or write a COURSE");
             }
-            ele = path.values(PropertyKeys.ele);
-            speed = path.values(PropertyKeys.speed);
-            hr = path.values(PropertyKeys.heartRate);
-            cad = path.values(PropertyKeys.cadence);
-            power = path.values(PropertyKeys.power);
-            temp = path.values(PropertyKeys.temperature);
+            // bounded memory at the point limit: one shared all-NaN array for every absent column
+            double[][] absent = new double[1][];
+            ele = column(path, PropertyKeys.ele, absent);
+            speed = column(path, PropertyKeys.speed, absent);
+            hr = column(path, PropertyKeys.heartRate, absent);
+            cad = column(path, PropertyKeys.cadence, absent);
+            power = column(path, PropertyKeys.power, absent);
+            temp = column(path, PropertyKeys.temperature, absent);
+        }
+
+        /** The column's values, or the shared all-NaN array (read only) when the path has none. */
+        private static double[] column(GPXPath path, PropertyKeys key, double[][] absent) {
+            double[] c = path.rawColumn(key);
+            if (c != null) {
+                return c;
+            }
+            if (absent[0] == null) {
+                absent[0] = new double[path.size()];
+                Arrays.fill(absent[0], Double.NaN);
+            }
+            return absent[0];
         }
 
         /**
@@ -419,7 +482,8 @@ public final class FitFileWriter {
             return d;
         }
 
-        byte[] encode() {
+        void encode(ChunkedFitEncoder to) {
+            encoder = to;
             FitSource source = options.source();
             FitTimer timer;
             if (type == FitFileType.COURSE) {
@@ -497,7 +561,6 @@ public final class FitFileWriter {
                 activity.setLocalTimestamp(summary.endFitS + localOffsetS(source));
                 encoder.write(activity);
             }
-            return encoder.close();
         }
 
         /**
