@@ -146,8 +146,7 @@ public final class ColdCacheHarness {
         }
     }
 
-    private static void serve(HttpExchange ex, Path root, long latencyMs, AtomicInteger requests)
-            throws IOException {
+    private static void serve(HttpExchange ex, Path root, long latencyMs, AtomicInteger requests) throws IOException {
         try {
             requests.incrementAndGet();
             Thread.sleep(latencyMs);

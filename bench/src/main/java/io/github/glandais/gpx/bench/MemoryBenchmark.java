@@ -21,6 +21,7 @@ import org.openjdk.jmh.annotations.Level;
 import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
@@ -40,7 +41,11 @@ import org.openjdk.jol.info.GraphLayout;
  *   <li>{@code loadedOurs100k} / {@code loadedJpx100k}: its first 100 k points, read by ours and by
  *       jpx 3.2.1 (jpx does not load the 1 M-point file in 8 GB of heap);
  *   <li>{@code builtOurs}: a 1 M-point path built in memory with 8 recorded columns (adds hr, power,
- *       cadence, temperature) and the computed ones.
+ *       cadence, temperature) and the computed ones;
+ *   <li>{@code analysisHeap}: for each analysis ({@code climbs}, {@code perDistance}, {@code
+ *       perSecond}, {@code smooth}, {@code fit} writing, and {@code path} alone), the heap it needs
+ *       on a 1 M-point ride, found as the smallest {@code -Xmx} of a child JVM that runs it ({@link
+ *       AnalysisHeap}): {@code bytesPerPoint} is that heap per point, {@code totalMB} the heap.
  * </ul>
  */
 @BenchmarkMode(Mode.SingleShotTime)
@@ -164,5 +169,21 @@ public class MemoryBenchmark {
     @Benchmark
     public long builtOurs(Built b, Footprint footprint) {
         return footprint.set(b.path, b.path.size());
+    }
+
+    /** The analysis whose heap {@link #analysisHeap} measures. */
+    @State(Scope.Benchmark)
+    public static class Analysis {
+        /** One of {@link AnalysisHeap#OPERATIONS}. */
+        @Param({"path", "climbs", "perDistance", "perSecond", "smooth", "fit"})
+        public String op;
+    }
+
+    @Benchmark
+    public long analysisHeap(Analysis a, Footprint footprint) {
+        int mb = AnalysisHeap.minimalHeapMb(a.op);
+        footprint.bytesPerPoint = mb * 1048576.0 / AnalysisHeap.POINTS;
+        footprint.totalMB = mb * 1.048576;
+        return mb;
     }
 }
