@@ -150,14 +150,83 @@ final class MarkupGuard {
      */
     void accept(int c) throws IOException {
         if (++total > limits.maxDocumentBytes()) {
-            throw new LimitRefused(
-                    unit + " in one document",
-                    total,
-                    limits.maxDocumentBytes(),
-                    "ReadLimits.maxDocumentBytes",
-                    line,
-                    column);
+            throw documentTooLong();
         }
+        step(c);
+    }
+
+    private LimitRefused documentTooLong() {
+        return new LimitRefused(
+                unit + " in one document",
+                total,
+                limits.maxDocumentBytes(),
+                "ReadLimits.maxDocumentBytes",
+                line,
+                column);
+    }
+
+    /**
+     * As {@link #accept} for every byte of {@code b[off, off + len)} (UTF-8 bytes): the states that
+     * hold most of a document (text, tags, quoted values) are scanned in tight loops up to the next
+     * byte that matters.
+     *
+     * @throws IOException as {@link #accept}
+     */
+    void acceptAll(byte[] b, int off, int len) throws IOException {
+        long room = limits.maxDocumentBytes() - total;
+        int end = len > room ? off + (int) Math.max(room, 0) : off + len;
+        total += end - off;
+        int i = off;
+        while (i < end) {
+            if (state == OUT) {
+                while (i < end) {
+                    int c = b[i];
+                    if (c == '<') {
+                        break;
+                    }
+                    if (c == '\n') {
+                        line++;
+                        column = 1;
+                    } else if (c >= -64) { // not a continuation byte (0x80-0xBF)
+                        column++;
+                    }
+                    i++;
+                }
+            } else if (state == TAG || state == TAG_QUOTED) {
+                int stop = state == TAG ? -1 : quote;
+                long limit = runLimit;
+                long r = run;
+                while (i < end) {
+                    int c = b[i];
+                    if (stop < 0 ? c == '>' || c == '"' || c == '\'' : c == stop) {
+                        break;
+                    }
+                    if (++r > limit) {
+                        run = r;
+                        refuseRun();
+                    }
+                    if (c == '\n') {
+                        line++;
+                        column = 1;
+                    } else if (c >= -64) {
+                        column++;
+                    }
+                    i++;
+                }
+                run = r;
+            }
+            if (i < end) {
+                step(b[i] & 0xFF);
+                i++;
+            }
+        }
+        if (end < off + len) {
+            total++;
+            throw documentTooLong();
+        }
+    }
+
+    private void step(int c) throws IOException {
         int atLine = line;
         int atColumn = column;
         if (c == '\n') {

@@ -202,9 +202,7 @@ final class Utf8Input {
                 checkEnd();
                 return n;
             }
-            for (int i = off, end = off + n; i < end; i++) {
-                guard.accept(buf[i] & 0xFF);
-            }
+            guard.acceptAll(buf, off, n);
             for (int i = off, end = off + n; i < end; i++) {
                 byte b = buf[i];
                 if (b >= 0 && pending == 0) {
