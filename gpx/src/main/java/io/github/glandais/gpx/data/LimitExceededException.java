@@ -4,14 +4,15 @@ import java.util.Locale;
 
 /**
  * An algorithm refused to create more points (or cover more time) than its {@link Limits} allow,
- * or a reader refused a document past one of its {@link ReadLimits}, or an operation refused to
- * need more of a bounded resource (terrain tiles, image pixels) than its options allow. It is an
- * {@link IllegalArgumentException}: the input is not a ride the library is configured for. The
- * message names the path, the operation, the size asked for and the limit, e.g. {@code path 'pole
- * to pole': resampling every 10.0 m would create 200 158 431 points, more than the limit of 1 000
- * 000 (Limits.maxPoints)}; for a read limit it names the source, what was counted, the limit and
- * where the reader stopped, e.g. {@code big.gpx: 10 001 paths in one document, more than the limit
- * of 10 000 (ReadLimits.maxPathsPerDocument), at line 20 002, column 6}.
+ * or a reader refused a document past one of its {@link ReadLimits}. It is an {@link
+ * IllegalArgumentException}: the input is not a ride the library is configured for. The message
+ * names the path, the operation, the size asked for and the limit, e.g. {@code path 'pole to pole':
+ * resampling every 10.0 m would create 200 158 431 points, more than the limit of 1 000 000
+ * (Limits.maxPoints)}; for a read limit it names the source, what was counted, the limit and where
+ * the reader stopped, e.g. {@code big.gpx: 10 001 paths in one document, more than the limit of 10
+ * 000 (ReadLimits.maxPathsPerDocument), at line 20 002, column 6}; an operation that would need more
+ * of a bounded resource (terrain tiles, image pixels) than its options allow gives its own
+ * message.
  */
 public final class LimitExceededException extends IllegalArgumentException {
 

@@ -4,7 +4,9 @@ import io.github.glandais.gpx.batch.BatchOperations;
 import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
@@ -89,20 +91,42 @@ public final class FileOperations {
             case CONVERT:
                 return convert(options);
             case SIMPLIFY:
-                return simplify(options.toleranceM(), options.keepSpikes());
+                return simplify(options.toleranceM(), options.keepSpikes(), options.readLimits());
             case FIX_ELEVATION:
                 return fixElevation(
                         options.keepSpikes(),
                         new GPXElevationFixer(
                                 mapterhorn(options),
-                                ElevationFixOptions.defaults()
+                                options.withTileBudget(ElevationFixOptions.defaults()
                                         .withSmooth(!options.noSmooth())
-                                        .withDensifyMaxStepM(options.densifyM())));
+                                        .withDensifyMaxStepM(options.densifyM()))),
+                        options.readLimits());
             case VIRTUALIZE:
+                GPXEnhancer enhancer = new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
+                        .withKeepSpikes(options.keepSpikes())
+                        .withStrictQuality(options.strict())
+                        .withPathStart(options.pathStartRule())
+                        .withOutputLimits(options.outputLimits());
+                // before any file (on the driver, where the services are built first): the times the
+                // outputs can hold, for the longest rides the limits allow, as gpx2web virtualize
+                try {
+                    enhancer.checkTimeRange(
+                            options.start(),
+                            options.maxPaths(),
+                            FitFileWriter.MIN_TIME,
+                            FitFileWriter.MAX_TIME,
+                            "a FIT file");
+                    enhancer.checkTimeRange(
+                            options.start(),
+                            options.maxPaths(),
+                            GPXFileWriter.MIN_TIME,
+                            GPXFileWriter.MAX_TIME,
+                            "a GPX document");
+                } catch (IllegalArgumentException e) {
+                    throw new IllegalArgumentException("--" + e.getMessage(), e);
+                }
                 return virtualize(
-                        new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
-                                .withKeepSpikes(options.keepSpikes())
-                                .withStrictQuality(options.strict()),
+                        enhancer,
                         courseFactory(options),
                         options.start(),
                         options.simplify(),
@@ -113,7 +137,8 @@ public final class FileOperations {
                                         options,
                                         options.startOffset() == null ? null : ZoneId.of(options.startOffset()))
                                 // elevations from the terrain model (or the file's, smoothed over 150 m)
-                                .withGainPreset(options.noElevationFix() ? GainPreset.GPS : GainPreset.DEM));
+                                .withGainPreset(options.noElevationFix() ? GainPreset.GPS : GainPreset.DEM),
+                        options.readLimits());
             default:
                 throw new IllegalArgumentException(
                         options.operation().command() + " is a table, not a batch operation");
@@ -122,8 +147,8 @@ public final class FileOperations {
 
     /**
      * The FIT writer's options of {@code --climb-points}, {@code --course-speed}, {@code
-     * --pause-threshold}, {@code --time-zone} and {@code --fit-sub-sport}, checked as the command line
-     * checks them.
+     * --pause-threshold}, {@code --time-zone}, {@code --ftp}, {@code --exclude-power-zeros} and {@code
+     * --fit-sub-sport}, checked as the command line checks them.
      *
      * @param o the options
      * @param defaultZone the zone when {@code --time-zone} is not given, may be {@code null}
@@ -153,6 +178,13 @@ public final class FileOperations {
             }
         }
         f = f.withZone(zone);
+        if (o.ftpW() != null) {
+            if (!(o.ftpW() > 0 && o.ftpW() < FitWriteOptions.MAX_THRESHOLD_POWER_W)) {
+                throw new IllegalArgumentException("--ftp must be > 0 and < 65535 W, got " + o.ftpW());
+            }
+            f = f.withThresholdPowerW(o.ftpW());
+        }
+        f = f.withAveragePowerIncludingZeros(!o.excludePowerZeros());
         if (o.fitSubSport() != null) {
             try {
                 f = f.withSubSport(o.fitSubSport());
@@ -188,11 +220,21 @@ public final class FileOperations {
      * @return {@code simplify}: every path simplified, written as {@code <name>.gpx}
      */
     public static FileOperation simplify(double toleranceM, boolean keepSpikes) {
+        return simplify(toleranceM, keepSpikes, ReadLimits.defaults());
+    }
+
+    /**
+     * @param toleranceM the Douglas-Peucker tolerance, metres
+     * @param keepSpikes keep the GPS spikes (by default dropped first, as the batch's simplify)
+     * @param limits the readers' limits
+     * @return {@code simplify}: every path simplified, written as {@code <name>.gpx}
+     */
+    public static FileOperation simplify(double toleranceM, boolean keepSpikes, ReadLimits limits) {
         GPXFileWriter writer = new GPXFileWriter();
         return new FileOperation() {
             @Override
             public GPX read(String source, byte[] bytes) throws IOException {
-                return keepSpikes ? FileOperation.readTrack(source, bytes) : dropSpikes(source, bytes);
+                return keepSpikes ? FileOperation.readTrack(source, bytes, limits) : dropSpikes(source, bytes, limits);
             }
 
             @Override
@@ -217,11 +259,21 @@ public final class FileOperations {
      * @return {@code fix-elevation}: terrain elevations, written as {@code <name>.gpx}
      */
     public static FileOperation fixElevation(boolean keepSpikes, GPXElevationFixer fixer) {
+        return fixElevation(keepSpikes, fixer, ReadLimits.defaults());
+    }
+
+    /**
+     * @param keepSpikes keep the GPS spikes (by default dropped first, as the batch's fix-elevation)
+     * @param fixer the elevation fixer, shared by every file (and so its tile caches)
+     * @param limits the readers' limits
+     * @return {@code fix-elevation}: terrain elevations, written as {@code <name>.gpx}
+     */
+    public static FileOperation fixElevation(boolean keepSpikes, GPXElevationFixer fixer, ReadLimits limits) {
         GPXFileWriter writer = new GPXFileWriter();
         return new FileOperation() {
             @Override
             public GPX read(String source, byte[] bytes) throws IOException {
-                return keepSpikes ? FileOperation.readTrack(source, bytes) : dropSpikes(source, bytes);
+                return keepSpikes ? FileOperation.readTrack(source, bytes, limits) : dropSpikes(source, bytes, limits);
             }
 
             @Override
@@ -241,8 +293,8 @@ public final class FileOperations {
      * Reads a file as the batch's simplify and fix-elevation do: GPS spikes, (0, 0) positions and
      * glitched times dropped, each finding logged ({@link BatchOperations#dropSpikes}).
      */
-    private static GPX dropSpikes(String source, byte[] bytes) throws IOException {
-        return BatchOperations.dropSpikes(file -> FileOperation.readTrack(source, bytes))
+    private static GPX dropSpikes(String source, byte[] bytes, ReadLimits limits) throws IOException {
+        return BatchOperations.dropSpikes(file -> FileOperation.readTrack(source, bytes, limits))
                 .read(Path.of(source));
     }
 
@@ -254,6 +306,8 @@ public final class FileOperations {
         FitFileWriter fitWriter = new FitFileWriter();
         String fitType = options.fitType();
         boolean drop = options.dropSpikes();
+        ReadLimits limits = options.readLimits();
+        OutputLimits outputLimits = options.outputLimits();
         FitWriteOptions fitOptions = fitWriteOptions(options, null);
         // a FIT -> FIT rewrite keeps the sources (timer events, devices, local time) of the input
         Map<GPX, List<FitSource>> sources = Collections.synchronizedMap(new WeakHashMap<>());
@@ -264,12 +318,13 @@ public final class FileOperations {
                 if (to.equals("fit") && FileOperation.isFit(bytes)) {
                     // as gpx2web convert: every record kept, positionless ones at the last fix
                     FitReadResult r = new FitFileReader()
+                            .withReadLimits(limits)
                             .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
                             .readDetailed(new ByteArrayInputStream(bytes), source);
                     gpx = r.gpx();
                     sources.put(gpx, r.sources());
                 } else {
-                    gpx = FileOperation.readTrack(source, bytes);
+                    gpx = FileOperation.readTrack(source, bytes, limits);
                 }
                 if (drop) {
                     BatchOperations.dropSpikes(file -> gpx).read(Path.of(source));
@@ -304,6 +359,9 @@ public final class FileOperations {
                 if (gpx.getPaths().isEmpty()) {
                     throw new IllegalArgumentException("no track or route to write as FIT");
                 }
+                // one file per path, at most --max-paths, as gpx2web convert
+                outputLimits.checkPaths(
+                        "FIT conversion", gpx.getName(), gpx.getPaths().size());
                 // encode every path first: a path FIT cannot hold fails the file before any output
                 List<FitSource> from = sources.remove(gpx);
                 FitWriteOptions withWaypoints = fitOptions.withWaypoints(gpx.getWaypoints());
@@ -376,9 +434,48 @@ public final class FileOperations {
             FitFileType fitType,
             String activityType,
             FitWriteOptions fitOptions) {
+        return virtualize(
+                enhancer,
+                courseFactory,
+                start,
+                simplify,
+                power,
+                fitType,
+                activityType,
+                fitOptions,
+                ReadLimits.defaults());
+    }
+
+    /**
+     * @param enhancer the pipeline
+     * @param courseFactory the rider, bike and providers of each path
+     * @param start the start of the first path
+     * @param simplify whether the pipeline simplifies the ride
+     * @param power how the GPX writes power ({@code --strava-power})
+     * @param fitType the FIT output, activity or course ({@code --fit-type})
+     * @param activityType the rides' activity type ({@code --activity-type})
+     * @param fitOptions the FIT writer's options (the file's waypoints are added)
+     * @param limits the readers' limits
+     * @return the operation
+     */
+    public static FileOperation virtualize(
+            GPXEnhancer enhancer,
+            CourseFactory courseFactory,
+            Instant start,
+            boolean simplify,
+            PowerEncoding power,
+            FitFileType fitType,
+            String activityType,
+            FitWriteOptions fitOptions,
+            ReadLimits limits) {
         GPXFileWriter gpxWriter = new GPXFileWriter(power);
         FitFileWriter fitWriter = new FitFileWriter();
         return new FileOperation() {
+            @Override
+            public GPX read(String source, byte[] bytes) throws IOException {
+                return FileOperation.readTrack(source, bytes, limits);
+            }
+
             @Override
             public void process(GPX gpx) throws IOException {
                 if (gpx.getPaths().isEmpty() || gpx.getPaths().stream().allMatch(GPXPath::isEmpty)) {
@@ -414,7 +511,8 @@ public final class FileOperations {
         if (options.noElevationFix()) {
             return ElevationStep.smoothFileElevations();
         }
-        return new GPXElevationFixer(mapterhorn(options))::fixElevation;
+        return new GPXElevationFixer(mapterhorn(options), options.withTileBudget(ElevationFixOptions.defaults()))
+                ::fixElevation;
     }
 
     private static HeartRateModel heartRateModel(JobOptions options, Configuration conf) throws IOException {

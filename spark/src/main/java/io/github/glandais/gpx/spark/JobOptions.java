@@ -1,9 +1,14 @@
 package io.github.glandais.gpx.spark;
 
+import io.github.glandais.gpx.data.OutputLimits;
+import io.github.glandais.gpx.data.ReadLimits;
+import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
+import io.github.glandais.gpx.virtual.PathStart;
 import java.io.Serializable;
+import java.time.Duration;
 import java.time.Instant;
 import java.time.LocalDate;
 import java.time.LocalDateTime;
@@ -75,6 +80,32 @@ import java.util.Set;
  * @param simplify virtualize: Douglas-Peucker on the ride
  * @param fixElevation climbs: terrain elevations before detecting
  * @param filesPerTask how many files one Spark task processes, {@code >= 1} (1: one task per file)
+ * @param maxFileBytes every operation: the largest input file, bytes, in [14, {@value
+ *     #MAX_FILE_BYTES_LIMIT}] ({@code
+ *     --max-file-bytes}, default {@value #DEFAULT_MAX_FILE_BYTES}); a larger file is a failure row,
+ *     refused from its length before a byte of it is read, and no file is read past it; it is also
+ *     the readers' {@link ReadLimits#maxDocumentBytes()} and {@link ReadLimits#maxFitBytes()}
+ * @param maxPointsPerPath every operation: the readers' {@link ReadLimits#maxPointsPerPath()}
+ *     ({@code --max-points-per-path})
+ * @param maxPointsPerDocument every operation: {@link ReadLimits#maxPointsPerDocument()} ({@code
+ *     --max-points-per-document})
+ * @param maxPathsPerDocument every operation: {@link ReadLimits#maxPathsPerDocument()} ({@code
+ *     --max-paths-per-document})
+ * @param maxWaypointsPerDocument every operation: {@link ReadLimits#maxWaypointsPerDocument()}
+ *     ({@code --max-waypoints-per-document})
+ * @param maxTiles fix-elevation, virtualize, climbs: the most distinct elevation tiles one file may
+ *     need ({@code --max-tiles}, {@link ElevationFixOptions#maxTilesPerDocument()}), or {@code null}
+ *     for the default
+ * @param tilesDeadlineS fix-elevation, virtualize, climbs: the longest time getting one file's tiles
+ *     may take, seconds ({@code --tiles-deadline}), or {@code null} for the default
+ * @param pathStart virtualize: when the paths of a file after the first start ({@code --path-start}
+ *     {@code sequential}, the default, {@code same} or {@code daily}: {@link PathStart})
+ * @param ftpW convert, virtualize: FIT activity threshold power, W ({@code --ftp}), or {@code null}
+ * @param excludePowerZeros convert, virtualize: FIT average power over the non-zero values only
+ *     ({@code --exclude-power-zeros})
+ * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
+ *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
+ *     OutputLimits#maxPathsPerDocument()})
  */
 public record JobOptions(
         Operation operation,
@@ -120,10 +151,34 @@ public record JobOptions(
         String hrModel,
         boolean simplify,
         boolean fixElevation,
-        int filesPerTask)
+        int filesPerTask,
+        long maxFileBytes,
+        int maxPointsPerPath,
+        int maxPointsPerDocument,
+        int maxPathsPerDocument,
+        int maxWaypointsPerDocument,
+        Integer maxTiles,
+        Long tilesDeadlineS,
+        String pathStart,
+        int maxPaths,
+        Double ftpW,
+        boolean excludePowerZeros)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
+
+    /**
+     * Default {@link #maxFileBytes()}: 64 MiB, the FIT readers' limit (a 1 000 km ride recorded every
+     * second is about 30 MB of GPX). A file is held in memory once while it is read, so this bounds
+     * what one task holds before the readers' own limits apply.
+     */
+    public static final long DEFAULT_MAX_FILE_BYTES = 64L << 20;
+
+    /** Largest {@link #maxPaths()}, as the command line's range. */
+    public static final int MAX_PATHS_LIMIT = 10_000;
+
+    /** Largest {@link #maxFileBytes()}: a file is held as one array while it is read. */
+    public static final long MAX_FILE_BYTES_LIMIT = Integer.MAX_VALUE - 8;
 
     private static final Set<Operation> CONVERT = EnumSet.of(Operation.CONVERT);
     private static final Set<Operation> SIMPLIFY = EnumSet.of(Operation.SIMPLIFY);
@@ -156,6 +211,8 @@ public record JobOptions(
         VALUED.put("--pause-threshold", fitOut);
         VALUED.put("--time-zone", fitOut);
         VALUED.put("--fit-sub-sport", fitOut);
+        VALUED.put("--ftp", fitOut);
+        FLAGS.put("--exclude-power-zeros", fitOut);
         VALUED.put("--activity-type", VIRTUALIZE);
         VALUED.put("--tolerance", SIMPLIFY);
         FLAGS.put("--no-smooth", FIX);
@@ -163,6 +220,10 @@ public record JobOptions(
         VALUED.put("--tiles", TILES);
         VALUED.put("--cache", TILES);
         FLAGS.put("--offline", TILES);
+        VALUED.put("--max-tiles", TILES);
+        VALUED.put("--path-start", VIRTUALIZE);
+        VALUED.put("--max-paths", EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE));
+        VALUED.put("--tiles-deadline", TILES);
         for (String o : new String[] {
             "--power",
             "--mass",
@@ -189,6 +250,11 @@ public record JobOptions(
         FLAGS.put("--simplify", VIRTUALIZE);
         FLAGS.put("--fix-elevation", CLIMBS);
         VALUED.put("--files-per-task", ALL);
+        VALUED.put("--max-file-bytes", ALL);
+        VALUED.put("--max-points-per-path", ALL);
+        VALUED.put("--max-points-per-document", ALL);
+        VALUED.put("--max-paths-per-document", ALL);
+        VALUED.put("--max-waypoints-per-document", ALL);
     }
 
     /** Validates the options. */
@@ -229,6 +295,36 @@ public record JobOptions(
         }
         if (filesPerTask < 1) {
             throw new IllegalArgumentException("--files-per-task must be >= 1, got " + filesPerTask);
+        }
+        if (maxFileBytes < 14 || maxFileBytes > MAX_FILE_BYTES_LIMIT) {
+            throw new IllegalArgumentException(
+                    "--max-file-bytes must be in [14, " + MAX_FILE_BYTES_LIMIT + "], got " + maxFileBytes);
+        }
+        if (maxPointsPerPath < 1) {
+            throw new IllegalArgumentException("--max-points-per-path must be >= 1, got " + maxPointsPerPath);
+        }
+        if (maxPointsPerDocument < 1) {
+            throw new IllegalArgumentException("--max-points-per-document must be >= 1, got " + maxPointsPerDocument);
+        }
+        if (maxPathsPerDocument < 1) {
+            throw new IllegalArgumentException("--max-paths-per-document must be >= 1, got " + maxPathsPerDocument);
+        }
+        if (maxTiles != null && (maxTiles < 1 || maxTiles > ElevationFixOptions.MAX_TILES_PER_DOCUMENT_LIMIT)) {
+            throw new IllegalArgumentException("--max-tiles must be in [1, "
+                    + ElevationFixOptions.MAX_TILES_PER_DOCUMENT_LIMIT + "], got " + maxTiles);
+        }
+        if (tilesDeadlineS != null && tilesDeadlineS < 1) {
+            throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
+        }
+        if (!List.of("sequential", "same", "daily").contains(pathStart)) {
+            throw new IllegalArgumentException("--path-start: sequential, same or daily, got '" + pathStart + "'");
+        }
+        if (maxPaths < 1 || maxPaths > MAX_PATHS_LIMIT) {
+            throw new IllegalArgumentException("--max-paths must be in [1, " + MAX_PATHS_LIMIT + "], got " + maxPaths);
+        }
+        if (maxWaypointsPerDocument < 0) {
+            throw new IllegalArgumentException(
+                    "--max-waypoints-per-document must be >= 0, got " + maxWaypointsPerDocument);
         }
     }
 
@@ -346,7 +442,59 @@ public record JobOptions(
                 values.get("--hr-model"),
                 values.containsKey("--simplify"),
                 values.containsKey("--fix-elevation"),
-                (int) number(values, "--files-per-task", 1));
+                (int) number(values, "--files-per-task", 1),
+                integer(values, "--max-file-bytes", DEFAULT_MAX_FILE_BYTES),
+                count(values, "--max-points-per-path", ReadLimits.DEFAULT_MAX_POINTS_PER_PATH),
+                count(values, "--max-points-per-document", ReadLimits.DEFAULT_MAX_POINTS_PER_DOCUMENT),
+                count(values, "--max-paths-per-document", ReadLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
+                count(values, "--max-waypoints-per-document", ReadLimits.DEFAULT_MAX_WAYPOINTS_PER_DOCUMENT),
+                values.containsKey("--max-tiles") ? count(values, "--max-tiles", 0) : null,
+                values.containsKey("--tiles-deadline") ? integer(values, "--tiles-deadline", 0) : null,
+                values.getOrDefault("--path-start", "sequential").toLowerCase(Locale.ROOT),
+                count(values, "--max-paths", OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
+                values.containsKey("--ftp") ? number(values, "--ftp", 0) : null,
+                values.containsKey("--exclude-power-zeros"));
+    }
+
+    /** @return {@link #pathStart()} as the enhancer's rule */
+    public PathStart pathStartRule() {
+        return PathStart.valueOf(pathStart.toUpperCase(Locale.ROOT));
+    }
+
+    /** @return the outputs' limit of {@link #maxPaths()} */
+    public OutputLimits outputLimits() {
+        return OutputLimits.defaults().withMaxPathsPerDocument(maxPaths);
+    }
+
+    /**
+     * @param fix the operation's elevation fix options
+     * @return them with the tile budget of {@code --max-tiles} and {@code --tiles-deadline}, as the
+     *     command line applies them
+     */
+    ElevationFixOptions withTileBudget(ElevationFixOptions fix) {
+        ElevationFixOptions o = fix;
+        if (maxTiles != null) {
+            o = o.withMaxTilesPerDocument(maxTiles);
+        }
+        if (tilesDeadlineS != null) {
+            o = o.withDocumentDeadline(Duration.ofSeconds(tilesDeadlineS));
+        }
+        return o;
+    }
+
+    /**
+     * @return the readers' limits of this run: the library's defaults ({@link ReadLimits#defaults()})
+     *     with the bytes of a document (GPX and FIT) at {@link #maxFileBytes()} and the counts given
+     *     by the options
+     */
+    public ReadLimits readLimits() {
+        return ReadLimits.defaults()
+                .withMaxDocumentBytes(maxFileBytes)
+                .withMaxFitBytes(maxFileBytes)
+                .withMaxPointsPerPath(maxPointsPerPath)
+                .withMaxPointsPerDocument(maxPointsPerDocument)
+                .withMaxPathsPerDocument(maxPathsPerDocument)
+                .withMaxWaypointsPerDocument(maxWaypointsPerDocument);
     }
 
     /** @return the option names this parser knows (with and without a value) */
@@ -385,6 +533,26 @@ public record JobOptions(
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException(name + ": not a number: '" + v + "'", e);
         }
+    }
+
+    private static long integer(Map<String, String> values, String name, long defaultValue) {
+        String v = values.get(name);
+        if (v == null) {
+            return defaultValue;
+        }
+        try {
+            return Long.parseLong(v.trim());
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(name + ": not a whole number: '" + v + "'", e);
+        }
+    }
+
+    private static int count(Map<String, String> values, String name, int defaultValue) {
+        long v = integer(values, name, defaultValue);
+        if (v > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException(name + " must be <= " + Integer.MAX_VALUE + ", got " + v);
+        }
+        return (int) Math.max(Integer.MIN_VALUE, v);
     }
 
     /**
@@ -480,6 +648,17 @@ public record JobOptions(
                 hrModel,
                 simplify,
                 fixElevation,
-                1);
+                1,
+                maxFileBytes,
+                maxPointsPerPath,
+                maxPointsPerDocument,
+                maxPathsPerDocument,
+                maxWaypointsPerDocument,
+                maxTiles,
+                tilesDeadlineS,
+                pathStart,
+                maxPaths,
+                ftpW,
+                excludePowerZeros);
     }
 }

@@ -226,6 +226,122 @@ class SparkBatchTest {
         }
     }
 
+    /** A factory whose operation dies with an {@link Error} (not the file's kind) on every attempt at {@code a.gpx}. */
+    static FileOperation alwaysDyingOnA(JobOptions options, Configuration conf) throws IOException {
+        FileOperation real = FileOperations.of(options, conf);
+        return new FileOperation() {
+            @Override
+            public void process(GPX gpx) throws IOException {
+                real.process(gpx);
+            }
+
+            @Override
+            public long write(GPX gpx, BatchOutputs outputs) throws IOException {
+                if (outputs.baseName().equals("a")) {
+                    throw new Error("attempt " + TaskContext.get().attemptNumber() + " lost");
+                }
+                return real.write(gpx, outputs);
+            }
+        };
+    }
+
+    @Test
+    void anErrorOnEveryAttemptIsTheFilesFailureRowOnTheLastOne() throws Exception {
+        Path in = tmp.resolve("two");
+        Files.createDirectories(in);
+        Files.copy(SAMPLE, in.resolve("a.gpx"));
+        Files.copy(SAMPLE, in.resolve("b.gpx"));
+        Path out = tmp.resolve("out");
+        SparkBatch.Report report = SparkBatch.run(spark, virtualize(in, out), SparkBatchTest::alwaysDyingOnA);
+        assertEquals(1, report.filesOk(), () -> report.results().toString());
+        FileResult f = report.failures().get(0);
+        assertTrue(f.file().endsWith("/two/a.gpx"), f.toString());
+        assertEquals("write", f.stage());
+        // local[2,2]: the first attempt failed the task, the second (the last) recorded the row
+        assertEquals("Error: attempt 1 lost", f.error());
+        assertEquals(Set.of("b.fit", "b.gpx"), SparkTesting.files(out).keySet());
+    }
+
+    private static String spaced(long n) {
+        return String.format(java.util.Locale.ROOT, "%,d", n).replace(',', ' ');
+    }
+
+    @Test
+    void aFileLongerThanMaxFileBytesIsRefusedBeforeItIsRead() throws Exception {
+        Path in = tmp.resolve("two");
+        Files.createDirectories(in);
+        Files.copy(SAMPLE, in.resolve("a.gpx"));
+        // b.gpx: the same route without its last newline, one byte shorter
+        String route = Files.readString(SAMPLE, StandardCharsets.UTF_8);
+        Files.writeString(in.resolve("b.gpx"), route.substring(0, route.length() - 1), StandardCharsets.UTF_8);
+        Path out = tmp.resolve("out");
+        long max = Files.size(in.resolve("b.gpx"));
+        JobOptions options = JobOptions.parse(
+                "virtualize",
+                in.toString(),
+                out.toString(),
+                "--no-elevation-fix",
+                "--start",
+                START,
+                "--no-hr",
+                "--max-file-bytes",
+                Long.toString(max));
+        assertEquals(max, options.maxFileBytes());
+        SparkBatch.Report report = SparkBatch.run(spark, options);
+        assertEquals(1, report.filesFailed(), () -> report.results().toString());
+        FileResult f = report.failures().get(0);
+        assertTrue(f.file().endsWith("/two/a.gpx"), f.toString());
+        assertEquals("read", f.stage());
+        assertEquals("LimitExceededException", f.errorType());
+        assertEquals(
+                spaced(Files.size(SAMPLE)) + " bytes in one file, more than the limit of " + spaced(max)
+                        + " (--max-file-bytes)",
+                f.error());
+        // b.gpx, exactly at the limit, is read
+        assertEquals(Set.of("b.fit", "b.gpx"), SparkTesting.files(out).keySet());
+        assertEquals(JobOptions.DEFAULT_MAX_FILE_BYTES, virtualize(in, out).maxFileBytes());
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "0"));
+        assertEquals("--max-file-bytes must be in [14, 2147483639], got 0", e.getMessage());
+        e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("simplify", "in", "out", "--max-file-bytes", "1e6"));
+        assertEquals("--max-file-bytes: not a whole number: '1e6'", e.getMessage());
+    }
+
+    @Test
+    void theReadLimitsOfTheOptionsRefuseAFileWithOneLine() throws Exception {
+        Path in = tmp.resolve("limits");
+        Files.createDirectories(in);
+        StringBuilder gpx = new StringBuilder("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                + "<gpx version=\"1.1\" creator=\"t\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n");
+        for (int i = 0; i < 3; i++) {
+            gpx.append("<trk><trkseg><trkpt lat=\"45.1\" lon=\"6.1\"/><trkpt lat=\"45.2\" lon=\"6.1\"/>"
+                    + "</trkseg></trk>\n");
+        }
+        Files.writeString(in.resolve("three.gpx"), gpx.append("</gpx>\n"), StandardCharsets.UTF_8);
+        Files.copy(SAMPLE, in.resolve("one.gpx"));
+        Path out = tmp.resolve("out");
+        JobOptions options = JobOptions.parse(
+                "convert", in.toString(), out.toString(), "--to", "gpx", "--max-paths-per-document", "2");
+        assertEquals(2, options.readLimits().maxPathsPerDocument());
+        assertEquals(JobOptions.DEFAULT_MAX_FILE_BYTES, options.readLimits().maxDocumentBytes());
+        SparkBatch.Report report = SparkBatch.run(spark, options);
+        assertEquals(1, report.filesFailed(), () -> report.results().toString());
+        FileResult f = report.failures().get(0);
+        assertTrue(f.file().endsWith("/limits/three.gpx"), f.toString());
+        assertEquals("read", f.stage());
+        assertEquals("LimitExceededException", f.errorType());
+        assertTrue(f.error().contains("ReadLimits.maxPathsPerDocument"), f.error());
+        assertTrue(f.error().contains("line 5"), f.error());
+        assertEquals(Set.of("one.gpx"), SparkTesting.files(out).keySet());
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("simplify", "in", "out", "--max-points-per-path", "0"));
+        assertEquals("--max-points-per-path must be >= 1, got 0", e.getMessage());
+    }
+
     @Test
     void speculativeTwinsCommitExactlyOneCompleteFile() throws Exception {
         Path out = tmp.resolve("out");
@@ -292,6 +408,13 @@ class SparkBatchTest {
             Set<String> sparkNames = new TreeSet<>(JobOptions.optionNames(op));
             sparkNames.removeAll(notForSpark);
             sparkNames.remove("--files-per-task");
+            // the per-file limits of the job (the command line reads one file with the library's limits)
+            sparkNames.removeAll(Set.of(
+                    "--max-file-bytes",
+                    "--max-points-per-path",
+                    "--max-points-per-document",
+                    "--max-paths-per-document",
+                    "--max-waypoints-per-document"));
             assertEquals(
                     cliNames,
                     sparkNames,
@@ -323,5 +446,15 @@ class SparkBatchTest {
         assertEquals(250, o.powerW());
         assertEquals(3, o.windSpeedMs());
         assertEquals(JobOptions.parseStart("2025-06-01"), JobOptions.parseStart("2025-06-01T08:00:00Z"));
+
+        // the tile budget, as the command line's --max-tiles and --tiles-deadline
+        io.github.glandais.gpx.elevation.fix.ElevationFixOptions fix = JobOptions.parse(
+                        "fix-elevation", "in", "out", "--max-tiles", "5", "--tiles-deadline", "7")
+                .withTileBudget(io.github.glandais.gpx.elevation.fix.ElevationFixOptions.defaults());
+        assertEquals(5, fix.maxTilesPerDocument());
+        assertEquals(java.time.Duration.ofSeconds(7), fix.documentDeadline());
+        e = assertThrows(
+                IllegalArgumentException.class, () -> JobOptions.parse("climbs", "in", "out", "--max-tiles", "0"));
+        assertEquals("--max-tiles must be in [1, 1000000], got 0", e.getMessage());
     }
 }

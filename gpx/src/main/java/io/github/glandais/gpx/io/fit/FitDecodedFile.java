@@ -8,9 +8,14 @@ import com.garmin.fit.DeviceInfoMesg;
 import com.garmin.fit.Event;
 import com.garmin.fit.EventMesg;
 import com.garmin.fit.EventType;
+import com.garmin.fit.Field;
+import com.garmin.fit.FieldDefinition;
 import com.garmin.fit.File;
 import com.garmin.fit.FileIdMesg;
+import com.garmin.fit.Fit;
 import com.garmin.fit.Mesg;
+import com.garmin.fit.MesgDefinition;
+import com.garmin.fit.MesgDefinitionListener;
 import com.garmin.fit.MesgListener;
 import com.garmin.fit.MesgNum;
 import com.garmin.fit.RecordMesg;
@@ -18,6 +23,7 @@ import com.garmin.fit.SessionMesg;
 import com.garmin.fit.Sport;
 import com.garmin.fit.TimestampCorrelationMesg;
 import com.garmin.fit.plugins.HrToRecordMesgBroadcastPlugin;
+import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.ReadLimits;
 import java.io.ByteArrayInputStream;
@@ -33,7 +39,7 @@ import java.util.regex.Pattern;
  * messages (heart-rate monitors that store beats and upload them after the activity) are merged
  * into the records by the SDK's own {@link HrToRecordMesgBroadcastPlugin}.
  */
-final class FitDecodedFile implements MesgListener {
+final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
 
     /** A session: where it starts, its sport and the device's totals. */
     record Session(long startFitS, String sport, FitSessionTotals totals) {}
@@ -42,7 +48,7 @@ final class FitDecodedFile implements MesgListener {
     record TimerEvent(long fitTime, boolean start) {}
 
     /** A course point: a named place of a course. */
-    record CoursePoint(String name, int latSc, int lonSc, long fitTime) {}
+    record CoursePoint(String name, int latSc, int lonSc, long fitTime, String symbol) {}
 
     /** The SDK's own error position, "Error at byte: N" (from the start of the decoded stream). */
     private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
@@ -50,6 +56,7 @@ final class FitDecodedFile implements MesgListener {
     private final FitRecords records = new FitRecords();
     private final List<Session> sessions = new ArrayList<>();
     private final List<CoursePoint> coursePoints = new ArrayList<>();
+    private final List<GPXWaypoint> locations = new ArrayList<>();
     private final List<TimerEvent> timerEvents = new ArrayList<>();
     private final List<DeviceInfoMesg> deviceInfos = new ArrayList<>();
     private Long localOffsetS;
@@ -72,7 +79,21 @@ final class FitDecodedFile implements MesgListener {
     private int recordBase;
     private PositionStream input;
 
-    private FitDecodedFile() {}
+    /** The document being built, {@code null} when messages are not kept. */
+    private final FitDocument.Builder document;
+
+    /** Per record (in {@link #records} order), the index of its message in {@link #document}. */
+    private int[] recordMessage = new int[0];
+
+    /** The current definition of each local message number (only when messages are kept). */
+    private final MesgDefinition[] localDefinitions = new MesgDefinition[16];
+
+    /** The definition of each kept message, in order (only when messages are kept). */
+    private final List<MesgDefinition> definitions = new ArrayList<>();
+
+    private FitDecodedFile(FitDocument.Builder document) {
+        this.document = document;
+    }
 
     /**
      * Decodes one part of the input.
@@ -86,6 +107,8 @@ final class FitDecodedFile implements MesgListener {
      * @param warnings receives lenient-mode problems
      * @param limits the bounds of the input: messages, records, sessions and course points are
      *     counted as they are decoded, before they are kept
+     * @param document when not {@code null}, receives every decoded message (its expanded fields
+     *     removed once the file is decoded)
      * @return the decoded file
      * @throws FitFormatException when the SDK cannot decode the part (strict mode)
      * @throws LimitExceededException when the input passes one of the limits (both modes)
@@ -98,9 +121,14 @@ final class FitDecodedFile implements MesgListener {
             int messageBase,
             int recordBase,
             List<String> warnings,
-            ReadLimits limits)
+            ReadLimits limits,
+            FitDocument.Builder document)
             throws FitFormatException {
-        FitDecodedFile file = new FitDecodedFile();
+        FitDecodedFile file = new FitDecodedFile(document);
+        int firstMessage = document == null ? 0 : document.size();
+        if (document != null) {
+            document.startPart();
+        }
         PositionStream in = new PositionStream(data, part.offset(), part.end() - part.offset());
         file.limits = limits;
         file.source = source;
@@ -109,7 +137,11 @@ final class FitDecodedFile implements MesgListener {
         file.input = in;
         Decode decode = new Decode();
         try {
-            decode.read(in, file);
+            if (document != null) {
+                decode.read(in, file, file);
+            } else {
+                decode.read(in, file);
+            }
         } catch (RuntimeException e) {
             for (Throwable t = e; t != null; t = t.getCause()) {
                 if (t instanceof LimitExceededException l) {
@@ -159,7 +191,59 @@ final class FitDecodedFile implements MesgListener {
                     recordBase + file.records.size(),
                     e);
         }
+        if (document != null) {
+            List<Mesg> all = document.messagesFrom(firstMessage);
+            for (int i = 0; i < all.size(); i++) {
+                unexpand(all.get(i), file.definitions.get(i));
+            }
+        }
         return file;
+    }
+
+    /**
+     * Gives a decoded message back the fields of the file: the decoder's expansions of components
+     * ({@code enhanced_speed} from {@code speed}, {@code data} from {@code data16}, …) are removed,
+     * including the values they appended to a field the file already had, and fields without any
+     * value are dropped. An encoded copy then decodes to the same values (instead of carrying every
+     * expansion twice).
+     */
+    private static void unexpand(Mesg m, MesgDefinition def) {
+        m.removeExpandedFields();
+        List<Field> empty = null;
+        for (Field f : m.getFields()) {
+            if (f.getNumValues() == 0) {
+                if (empty == null) {
+                    empty = new ArrayList<>();
+                }
+                empty.add(f);
+                continue;
+            }
+            FieldDefinition fd = def == null ? null : def.getField(f.getNum());
+            if (fd == null) {
+                continue;
+            }
+            int base = fd.getType() & Fit.BASE_TYPE_NUM_MASK;
+            if (base == Fit.BASE_TYPE_STRING || base >= Fit.baseTypeSizes.length || Fit.baseTypeSizes[base] == 0) {
+                continue;
+            }
+            int declared = fd.getSize() / Fit.baseTypeSizes[base];
+            if (declared > 0 && f.getNumValues() > declared) {
+                m.setField(new TrimmedField(f, declared));
+            }
+        }
+        if (empty != null) {
+            for (Field f : empty) {
+                m.removeField(f);
+            }
+        }
+    }
+
+    @Override
+    public void onMesgDefinition(MesgDefinition def) {
+        int local = def.getLocalNum();
+        if (local >= 0 && local < localDefinitions.length) {
+            localDefinitions[local] = def;
+        }
     }
 
     private static String sdkMessage(RuntimeException e) {
@@ -180,6 +264,18 @@ final class FitDecodedFile implements MesgListener {
                     (long) messageBase + messageCount,
                     limits.maxMessagesPerDocument(),
                     "maxMessagesPerDocument");
+        }
+        if (document != null) {
+            if (mesg.getNum() == MesgNum.RECORD) {
+                int r = records.size();
+                if (r == recordMessage.length) {
+                    recordMessage = java.util.Arrays.copyOf(recordMessage, Math.max(64, r * 2));
+                }
+                recordMessage[r] = document.size();
+            }
+            document.add(mesg);
+            int local = mesg.getLocalNum();
+            definitions.add(local >= 0 && local < localDefinitions.length ? localDefinitions[local] : null);
         }
         switch (mesg.getNum()) {
             case MesgNum.RECORD:
@@ -208,6 +304,19 @@ final class FitDecodedFile implements MesgListener {
                 break;
             case MesgNum.COURSE_POINT:
                 onCoursePoint(new CoursePointMesg(mesg));
+                break;
+            case FitLocations.LOCATION_MESG_NUM:
+                GPXWaypoint location = FitLocations.fromLocation(mesg);
+                if (location != null) {
+                    if (locations.size() + coursePoints.size() >= limits.maxWaypointsPerDocument()) {
+                        throw refused(
+                                "locations and course points in one FIT file",
+                                locations.size() + coursePoints.size() + 1L,
+                                limits.maxWaypointsPerDocument(),
+                                "maxWaypointsPerDocument");
+                    }
+                    locations.add(location);
+                }
                 break;
             case MesgNum.DEVICE_INFO:
                 deviceInfos.add(new DeviceInfoMesg(mesg));
@@ -374,7 +483,12 @@ final class FitDecodedFile implements MesgListener {
                     "maxWaypointsPerDocument");
         }
         DateTime t = p.getTimestamp();
-        coursePoints.add(new CoursePoint(p.getName(), lat, lon, t == null ? FitRecords.NO_TIME : t.getTimestamp()));
+        coursePoints.add(new CoursePoint(
+                p.getName(),
+                lat,
+                lon,
+                t == null ? FitRecords.NO_TIME : t.getTimestamp(),
+                FitLocations.symbol(p.getType())));
     }
 
     private void onTimestampCorrelation(TimestampCorrelationMesg m) {
@@ -474,6 +588,11 @@ final class FitDecodedFile implements MesgListener {
         return coursePoints;
     }
 
+    /** @return the {@code location} messages with a position, as waypoints ({@link FitLocations}) */
+    List<GPXWaypoint> locations() {
+        return locations;
+    }
+
     /** @return the file_id type, {@code null} when absent */
     File fileType() {
         return fileType;
@@ -504,9 +623,27 @@ final class FitDecodedFile implements MesgListener {
         return hrMessageCount;
     }
 
+    /**
+     * @param record a record index (in {@link #records()} order)
+     * @return the index of its message in the document (only when messages are kept)
+     */
+    int recordMessage(int record) {
+        return recordMessage[record];
+    }
+
     /** @return how many messages were decoded */
     int messageCount() {
         return messageCount;
+    }
+
+    /** A copy of a field with only its first values (those the file declared). */
+    private static final class TrimmedField extends Field {
+        TrimmedField(Field f, int count) {
+            super(f);
+            while (values.size() > count) {
+                values.remove(values.size() - 1);
+            }
+        }
     }
 
     /** A byte array stream that tells how far the decoder has read. */
