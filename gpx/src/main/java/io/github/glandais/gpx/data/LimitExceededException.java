@@ -149,7 +149,7 @@ public final class LimitExceededException extends IllegalArgumentException {
         return limit;
     }
 
-    /** @return {@code "points"} or {@code "seconds"}, or what a reader counted */
+    /** @return {@code "points"}, {@code "seconds"}, or what the limit counts ({@code "tiles"}, {@code "pixels"}, what a reader counted) */
     public String getUnit() {
         return unit;
     }
@@ -159,7 +159,7 @@ public final class LimitExceededException extends IllegalArgumentException {
         return source;
     }
 
-    /** @return the limit's name, e.g. {@code "Limits.maxPoints"} or {@code "ReadLimits.maxCommentBytes"} */
+    /** @return the limit's name, e.g. {@code "Limits.maxPoints"} or {@code "ReadLimits.maxCommentBytes"}; {@code null} for the tile and pixel budgets (their message names the option) */
     public String getLimitName() {
         return limitName;
     }
