@@ -35,6 +35,11 @@ import java.util.Objects;
  * the SDK's messages are not handed out (package code gets copies); {@link #toBytes()} encodes with the SDK's own {@link
  * BufferEncoder} (no hand-written encoding), one FIT file per chained part.
  *
+ * <p>A document read keeps no decoded message (tens of bytes of SDK objects per byte of FIT): the
+ * reader encoded each message as soon as it was decoded, which is what {@link #toBytes()} returns
+ * while the document is unchanged, and the messages are decoded again, by the SDK, the first time an
+ * edit, a count or a diff needs them.
+ *
  * <p>Points of the {@code GPX} view map to record messages: {@link #pathRecordMessages(int)} gives,
  * for each point of a path (as read, before any change to the view), the index of its record message.
  */

@@ -135,8 +135,8 @@ public final class FitFileReader {
 
     /**
      * A reader like this one that also keeps the SDK's decoded messages ({@link
-     * FitReadResult#document()}), what a FIT → FIT operation edits. Off by default: the messages
-     * take several times the memory of the GPX view. Positionless records are then always skipped
+     * FitReadResult#document()}), what a FIT → FIT operation edits. Off by default: the reader then
+     * also encodes every message (the unchanged document's bytes) and keeps the input. Positionless records are then always skipped
      * in the view ({@link PositionlessRecords#SKIP}): each point of the view is one record of the
      * document, which never gains a position it did not have.
      *
