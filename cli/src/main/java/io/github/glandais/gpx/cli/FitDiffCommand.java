@@ -37,6 +37,7 @@ final class FitDiffCommand implements Callable<Integer> {
             paramLabel = "N",
             description = "print at most N differing fields (default: ${DEFAULT-VALUE}); the summary per field"
                     + " is always printed")
+    @OptionRange(min = 0, max = 1_000_000)
     private int max = 50;
 
     @Override

@@ -50,6 +50,7 @@ final class FitOutputOptions {
             paramLabel = "W",
             description = "FIT activity: the rider's threshold power, W: the session gets threshold_power, intensity"
                     + " factor (NP / FTP) and TSS (default: a FIT source's threshold_power, else none)")
+    @OptionRange(min = 0, minExclusive = true, max = 2500, unit = "W")
     Double ftpW;
 
     @Option(
@@ -87,9 +88,7 @@ final class FitOutputOptions {
         }
         o = o.withZone(zone);
         if (ftpW != null) {
-            if (!(ftpW > 0 && ftpW < FitWriteOptions.MAX_THRESHOLD_POWER_W)) {
-                throw new IllegalArgumentException("--ftp must be > 0 and < 65535 W, got " + ftpW);
-            }
+            // in (0, 2500] W (@OptionRange, checked before the command runs)
             o = o.withThresholdPowerW(ftpW);
         }
         o = o.withAveragePowerIncludingZeros(!excludePowerZeros);

@@ -191,7 +191,7 @@ class FitOutputCommandTest {
 
         run = CliRun.of("convert", gpx.toString(), dir.resolve("x.fit").toString(), "--ftp", "0");
         assertEquals(2, run.exitCode());
-        assertTrue(run.err().contains("--ftp must be > 0"), run.err());
+        assertTrue(run.err().contains("--ftp 0: out of range, must be in (0, 2500] W"), run.err());
         assertTrue(!Files.exists(dir.resolve("x.fit")));
     }
 }
