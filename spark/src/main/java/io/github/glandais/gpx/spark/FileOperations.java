@@ -351,6 +351,10 @@ public final class FileOperations {
 
             @Override
             public long write(GPX gpx, BatchOutputs outputs) throws IOException {
+                if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty() && !documents.containsKey(gpx)) {
+                    // never an empty output, as gpx2web convert (a FIT ride without positions has no point)
+                    throw new IllegalArgumentException("no point and no waypoint: nothing to write");
+                }
                 switch (to) {
                     case "gpx":
                         outputs.write(".gpx", out -> gpxWriter.write(gpx, out));
