@@ -165,6 +165,12 @@ final class ConvertCommand implements Callable<Integer> {
                     // FIT -> FIT is an edit of the source's messages, not a rebuild from the GPX view
                     return editFit(file, target, r.document().orElseThrow(), gpx, out, err);
                 }
+                if (r.skippedRecords() > 0 && gpx.getPointCount() > 0) {
+                    // nothing lost silently: the points of GPX, JSON and CSV are the records with a position
+                    err.println("gpx2web convert: " + file + ": " + FitEditNotes.count(r.skippedRecords()) + " of "
+                            + FitEditNotes.count(r.recordCount())
+                            + " records without a position not written (a point needs one; FIT -> FIT keeps them)");
+                }
                 if (gpx.getPointCount() == 0 && gpx.getWaypoints().isEmpty()) {
                     if (formatOf(target) == Format.gpx) {
                         throw new IllegalArgumentException(FitEditNotes.positionless(r.recordCount()));

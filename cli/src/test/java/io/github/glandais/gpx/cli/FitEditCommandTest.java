@@ -69,6 +69,26 @@ class FitEditCommandTest {
     }
 
     @Test
+    void recordsWithoutAPositionLeftOutOfGpxOrCsvAreSaid(@TempDir Path dir) throws IOException {
+        // a ride whose 4 records without a fix cannot be points of GPX or CSV: said, never silent
+        Path in = TestData.file("fit/hr_power/bwr_San_Diego_Waffle_Ride.fit");
+        for (String ext : List.of("gpx", "csv")) {
+            Path out = dir.resolve("x." + ext);
+            CliRun run = CliRun.of("convert", in.toString(), out.toString());
+            assertEquals(0, run.exitCode(), run.err());
+            assertTrue(Files.exists(out));
+            assertTrue(
+                    run.err().contains(in + ": 4 of ") && run.err().contains(" records without a position not written"),
+                    run.err());
+        }
+        // FIT -> FIT keeps them: no such line
+        Path fit = dir.resolve("x.fit");
+        CliRun run = CliRun.of("convert", in.toString(), fit.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertFalse(run.err().contains("records without a position not written"), run.err());
+    }
+
+    @Test
     void aMultisportFitStaysOneFile(@TempDir Path dir) throws IOException {
         Path in = TestData.file("fit/big/gc_MultiSport-2019-11-24.fit");
         Path out = dir.resolve("m.fit");
