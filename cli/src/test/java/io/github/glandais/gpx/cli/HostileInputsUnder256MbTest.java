@@ -175,11 +175,14 @@ class HostileInputsUnder256MbTest {
         Path file = dir.resolve("tracks.gpx");
         writeOnePointTracks(file, 200_000);
         assertTrue(Files.size(file) > 10_000_000L);
-        String line = assertOneLine(gpx2web(dir, "info", file.toString()), "info", file);
-        assertTrue(line.contains("ReadLimits.maxPathsPerDocument"), line);
+        for (String command : List.of("info", "climbs")) {
+            String line = assertOneLine(gpx2web(dir, command, file.toString()), command, file);
+            assertTrue(line.contains(": 10 001 paths"), line);
+            assertTrue(line.contains("(ReadLimits.maxPathsPerDocument), at line 10003, column"), line);
+        }
         // and no FIT file at all from convert
         Path out = dir.resolve("fit");
-        line = assertOneLine(
+        String line = assertOneLine(
                 gpx2web(dir, "convert", file.toString(), out.resolve("t.fit").toString(), "--to", "fit"),
                 "convert",
                 file);
@@ -206,7 +209,7 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
-    void climbsOnAValid800000PointRideGiveAResult() throws Exception {
+    void climbsAndFitOfAValid800000PointRideGiveAResult() throws Exception {
         Path ride = dir.resolve("ride-800k.gpx");
         writeRide(ride, 800_000);
         assertTrue(Files.size(ride) > 70_000_000L, "size " + Files.size(ride));
@@ -215,6 +218,17 @@ class HostileInputsUnder256MbTest {
         assertEquals(0, r.exitCode(), r.err());
         assertTrue(r.out().contains("\"climbs\" : [ {"), r.out());
         assertTrue(r.out().contains("\"distanceM\" : 880"), r.out());
+        // and the same ride converted to a FIT activity
+        Path fit = dir.resolve("ride-800k.fit");
+        Run convert = gpx2web(dir, "convert", ride.toString(), fit.toString());
+        assertNoTrace(convert);
+        assertEquals(0, convert.exitCode(), convert.err());
+        byte[] head = new byte[12];
+        try (var in = Files.newInputStream(fit)) {
+            assertEquals(12, in.readNBytes(head, 0, 12));
+        }
+        assertEquals(".FIT", new String(head, 8, 4, StandardCharsets.US_ASCII));
+        assertTrue(Files.size(fit) > 20_000_000L, "FIT of " + Files.size(fit) + " bytes");
     }
 
     @Test

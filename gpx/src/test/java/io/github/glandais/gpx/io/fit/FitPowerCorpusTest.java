@@ -152,34 +152,23 @@ class FitPowerCorpusTest {
             int[] iv = r.timer().intervalOf(r.t());
             double[] p = withoutSpikes(r);
             double np = FitSummary.normalizedPowerW(r.t(), p, iv);
+            FitSummary.Columns columns = new FitSummary.Columns(
+                    r.t(),
+                    new double[r.t().length],
+                    nan(r.t().length),
+                    nan(r.t().length),
+                    nan(r.t().length),
+                    r.cad(),
+                    r.power(),
+                    nan(r.t().length));
             FitSummary s = FitSummary.of(
-                    new FitSummary.Columns(
-                            r.t(),
-                            new double[r.t().length],
-                            nan(r.t().length),
-                            nan(r.t().length),
-                            nan(r.t().length),
-                            r.cad(),
-                            r.power(),
-                            nan(r.t().length)),
+                    columns,
                     r.timer(),
                     FitFileWriter.RECORDED_1S,
                     null,
                     new FitSummary.PowerRules(r.deviceFtp() > 0 ? r.deviceFtp() : Double.NaN, true));
             FitSummary noZeros = FitSummary.of(
-                    new FitSummary.Columns(
-                            r.t(),
-                            new double[r.t().length],
-                            nan(r.t().length),
-                            nan(r.t().length),
-                            nan(r.t().length),
-                            r.cad(),
-                            r.power(),
-                            nan(r.t().length)),
-                    r.timer(),
-                    FitFileWriter.RECORDED_1S,
-                    null,
-                    new FitSummary.PowerRules(Double.NaN, false));
+                    columns, r.timer(), FitFileWriter.RECORDED_1S, null, new FitSummary.PowerRules(Double.NaN, false));
             if (Math.abs(np - s.normalizedPowerW) > 1e-9) {
                 bad.add(r.file() + ": the summary's NP " + s.normalizedPowerW + " is not normalizedPowerW " + np);
             }
