@@ -373,12 +373,14 @@ final class VirtualizeCommand implements Callable<Integer> {
             for (int k = 0; k < pathCount; k++) {
                 GPXPath path = gpx.getPaths().get(k);
                 if (path.isEmpty()) {
+                    err.println("gpx2web virtualize: " + file + ": " + GpsSpikeFilter.label(k, path.getName())
+                            + "no point, skipped");
                     continue;
                 }
                 GPXPath ride = RideDocuments.asTrack(path);
                 ride.setActivityType(activityType);
                 ridePoints += ride.size();
-                String name = pathCount == 1 ? name0 : name0 + "_" + (k + 1);
+                String name = name0 + RideDocuments.outputSuffix(gpx, k);
                 Path gpxOut = base.resolveSibling(name + ".gpx");
                 Path fitOut = base.resolveSibling(name + ".fit");
                 GPX doc = RideDocuments.document(gpx, ride);
@@ -403,16 +405,22 @@ final class VirtualizeCommand implements Callable<Integer> {
                 r.put("maxSpeedMs", round(s.maxSpeedMs(), 3));
                 r.put("avgPowerW", round(s.avgPowerW(), 1));
                 r.put("avgHrBpm", round(s.avgHrBpm(), 1));
+                r.put("movingTimeS", round(s.movingTimeS(), 1));
+                r.put("pauses", ride.getGapCount());
                 QualityReport q = reportOf.get(k);
                 r.put("spikesDropped", q == null ? 0 : q.spikesDropped());
                 r.put("warnings", q == null ? List.of() : q.warnings());
                 rides.add(r);
                 lines.add(String.format(
                         Locale.ROOT,
-                        "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s",
+                        "%s: %.2f km in %s%s, %.1f km/h (max %.1f), %s, %s",
                         gpxOut,
                         s.distanceM() / 1000,
                         hms(s.totalTimeS()),
+                        ride.getGapCount() == 0
+                                ? ""
+                                : " (" + hms(s.movingTimeS()) + " moving, " + ride.getGapCount() + " pause"
+                                        + (ride.getGapCount() == 1 ? "" : "s") + " between segments)",
                         s.avgSpeedMs() * 3.6,
                         s.maxSpeedMs() * 3.6,
                         Double.isNaN(s.avgPowerW()) ? "no power" : String.format(Locale.ROOT, "%.0f W", s.avgPowerW()),

@@ -547,13 +547,19 @@ public final class GPXPath {
     }
 
     /**
-     * Computes the derived columns: cumulative distance on the sphere ({@link Geo#distanceM}),
-     * elapsed seconds since the first timed point, and per point the grade and bearing towards the
-     * next point with a larger distance (the last points copy the previous value; a path of one point
-     * gets grade 0 and bearing 0). Speed is filled from times, by the same rule, only where it is
-     * missing; a speed column the path did not have is then {@linkplain #isDerived(PropertyKeys)
-     * derived}, as are distance, elapsed time, grade and bearing. Zero-length steps never divide by
-     * zero.
+     * Computes the derived columns: cumulative <b>travel</b> distance on the sphere ({@link
+     * Geo#distanceM}), elapsed seconds since the first timed point, and per point the grade and
+     * bearing towards the next point of its segment with a larger distance (the last points of a
+     * segment copy the previous value of the segment; a segment of one point gets grade 0 and bearing
+     * 0). Speed is filled from times, by the same rule, only where it is missing; a speed column the
+     * path did not have is then {@linkplain #isDerived(PropertyKeys) derived}, as are distance,
+     * elapsed time, grade and bearing. Zero-length steps never divide by zero.
+     *
+     * <p>Travel distance (DESIGN §3 "Reading GPX"): the distance sums inside segments; the straight
+     * line from one segment's last point to the next segment's first point is a <em>gap</em>, not
+     * distance, so {@link PropertyKeys#dist} is unchanged across it (the first point of a segment has
+     * the distance of the last point of the previous one). See {@link #getGapCount()} and {@link
+     * #getGapDistanceM()}.
      */
     public void computeArrays() {
         int n = size;
@@ -566,7 +572,7 @@ public final class GPXPath {
         double[] time = columns[PropertyKeys.time.ordinal()];
         double d = 0;
         for (int i = 0; i < n; i++) {
-            if (i > 0) {
+            if (i > 0 && segments[i] == segments[i - 1]) {
                 d += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
             }
             dist[i] = d;
@@ -586,9 +592,36 @@ public final class GPXPath {
         }
         boolean speedIsNew = time != null && (isDerived(PropertyKeys.speed) || !has(PropertyKeys.speed));
         double[] speed = time == null ? null : ensureColumn(PropertyKeys.speed);
-        fillGrades(n, dist, ele, grade);
+        for (int a = 0; a < n; ) {
+            int b = segmentEnd(a);
+            fillGrades(a, b, dist, ele, grade);
+            fillBearingsAndSpeeds(a, b, lat, lon, dist, time, bearing, speed);
+            a = b;
+        }
+        derived |= bit(PropertyKeys.dist) | bit(PropertyKeys.grade) | bit(PropertyKeys.bearing);
+        if (time != null) {
+            derived |= bit(PropertyKeys.elapsed);
+        }
+        if (speedIsNew) {
+            derived |= bit(PropertyKeys.speed);
+        }
+        modCount++;
+    }
+
+    /** The end (exclusive) of the segment run starting at point {@code a}. */
+    private int segmentEnd(int a) {
+        int b = a + 1;
+        while (b < size && segments[b] == segments[a]) {
+            b++;
+        }
+        return b;
+    }
+
+    /** Bearing and missing speeds of the points a..b-1 (one segment), towards the next farther point. */
+    private static void fillBearingsAndSpeeds(
+            int a, int b, double[] lat, double[] lon, double[] dist, double[] time, double[] bearing, double[] speed) {
         int next = -1;
-        for (int i = n - 2; i >= 0; i--) {
+        for (int i = b - 2; i >= a; i--) {
             if (dist[i + 1] > dist[i]) {
                 next = i + 1;
             }
@@ -606,26 +639,55 @@ public final class GPXPath {
         }
         // points with no further point farther away: copy the last computed values
         int lastComputed = -1;
-        for (int i = 0; i < n; i++) {
-            if (i < n - 1 && dist[n - 1] > dist[i]) {
+        for (int i = a; i < b; i++) {
+            if (i < b - 1 && dist[b - 1] > dist[i]) {
                 lastComputed = i;
             } else if (lastComputed >= 0) {
                 bearing[i] = bearing[lastComputed];
-                if (speed != null && Double.isNaN(speed[i]) && i > 0) {
+                if (speed != null && Double.isNaN(speed[i]) && i > a) {
                     speed[i] = speed[i - 1];
                 }
             } else {
                 bearing[i] = 0.0;
             }
         }
-        derived |= bit(PropertyKeys.dist) | bit(PropertyKeys.grade) | bit(PropertyKeys.bearing);
-        if (time != null) {
-            derived |= bit(PropertyKeys.elapsed);
+    }
+
+    /**
+     * @param i a point index
+     * @return whether point {@code i} starts a segment after the first one: between point {@code i −
+     *     1} and point {@code i} lies a gap, which is not travel distance
+     */
+    public boolean isSegmentStart(int i) {
+        Objects.checkIndex(i, size);
+        return i > 0 && segments[i] != segments[i - 1];
+    }
+
+    /** @return the number of gaps: the segment breaks between consecutive points (0 for one segment) */
+    public int getGapCount() {
+        int n = 0;
+        for (int i = 1; i < size; i++) {
+            if (segments[i] != segments[i - 1]) {
+                n++;
+            }
         }
-        if (speedIsNew) {
-            derived |= bit(PropertyKeys.speed);
+        return n;
+    }
+
+    /**
+     * @return the sum of the gaps' straight-line (great-circle) lengths, metres: what the travel
+     *     distance leaves out; 0 without gaps
+     */
+    public double getGapDistanceM() {
+        double[] lat = columns[PropertyKeys.lat.ordinal()];
+        double[] lon = columns[PropertyKeys.lon.ordinal()];
+        double d = 0;
+        for (int i = 1; i < size; i++) {
+            if (segments[i] != segments[i - 1]) {
+                d += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
+            }
         }
-        modCount++;
+        return d;
     }
 
     /**
@@ -638,18 +700,24 @@ public final class GPXPath {
             computeArrays();
             return;
         }
-        fillGrades(size, dist, columns[PropertyKeys.ele.ordinal()], ensureColumn(PropertyKeys.grade));
+        double[] ele = columns[PropertyKeys.ele.ordinal()];
+        double[] grade = ensureColumn(PropertyKeys.grade);
+        for (int a = 0; a < size; ) {
+            int b = segmentEnd(a);
+            fillGrades(a, b, dist, ele, grade);
+            a = b;
+        }
         modCount++;
     }
 
     /**
-     * The grade rule, the one place it is written: towards the next point with a larger distance;
-     * the points with no farther point copy the last computed grade; a path without any farther point
-     * gets 0 (NaN without elevations).
+     * The grade rule, the one place it is written, on the points a..b-1 (one segment): towards the
+     * next point with a larger distance; the points with no farther point copy the last computed
+     * grade; a segment without any farther point gets 0 (NaN without elevations).
      */
-    private static void fillGrades(int n, double[] dist, double[] ele, double[] grade) {
+    private static void fillGrades(int a, int b, double[] dist, double[] ele, double[] grade) {
         int next = -1;
-        for (int i = n - 2; i >= 0; i--) {
+        for (int i = b - 2; i >= a; i--) {
             if (dist[i + 1] > dist[i]) {
                 next = i + 1;
             }
@@ -658,8 +726,8 @@ public final class GPXPath {
             }
         }
         int lastComputed = -1;
-        for (int i = 0; i < n; i++) {
-            if (i < n - 1 && dist[n - 1] > dist[i]) {
+        for (int i = a; i < b; i++) {
+            if (i < b - 1 && dist[b - 1] > dist[i]) {
                 lastComputed = i;
             } else if (lastComputed >= 0) {
                 grade[i] = grade[lastComputed];
@@ -669,7 +737,10 @@ public final class GPXPath {
         }
     }
 
-    /** @return the total distance in metres (the last point's {@link PropertyKeys#dist}), 0 if empty */
+    /**
+     * @return the total travel distance in metres (the last point's {@link PropertyKeys#dist}: the
+     *     gaps between segments are not counted, see {@link #computeArrays()}), 0 if empty
+     */
     public double getTotalDistanceM() {
         if (size == 0) {
             return 0;
@@ -681,7 +752,9 @@ public final class GPXPath {
             double[] lon = columns[PropertyKeys.lon.ordinal()];
             double d = 0;
             for (int i = 1; i < size; i++) {
-                d += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
+                if (segments[i] == segments[i - 1]) {
+                    d += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
+                }
             }
             return d;
         }

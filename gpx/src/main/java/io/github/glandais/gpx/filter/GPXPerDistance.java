@@ -13,7 +13,7 @@ import java.util.Objects;
  *
  * <p>Rule (DESIGN §3 "Resampling"): walking the points in order, a point is kept only if it is
  * more than {@value #MIN_SPACING_M} m (great-circle) from the previous kept point; the first and the
- * last points are always kept (when the last one is within {@value #MIN_SPACING_M} m of the
+ * last points (of every segment) are always kept (when the last one is within {@value #MIN_SPACING_M} m of the
  * previous kept point, it replaces that point). Then every gap between two kept points longer than
  * {@code stepM} receives {@code ceil(gap / stepM) − 1} evenly spaced points, so the gap is split
  * into equal pieces no longer than {@code stepM} (up to a relative 10⁻⁹ rounding slack, so a gap of
@@ -23,7 +23,9 @@ import java.util.Objects;
  * inserted point is interpolated linearly between the two kept points at the fraction of the gap;
  * latitude and longitude too (the short way round the antimeridian). A property missing (NaN) at
  * either end of a gap is missing in the points inserted there. An inserted point belongs to the
- * segment of the point before it, so a gap across two track segments is filled in the earlier one.
+ * segment of the point before it. Segments are resampled one by one: each keeps its own first and
+ * last point, and nothing is inserted in the gap between two segments (it is not travel distance,
+ * {@link GPXPath#computeArrays()}), so a 226 km jump between two segments costs no point.
  * The derived columns are recomputed ({@link GPXPath#computeArrays()}).
  *
  * <p>The output size is computed before anything is allocated: more than {@link
@@ -151,30 +153,37 @@ public final class GPXPerDistance {
         double[] lat = path.rawColumn(PropertyKeys.lat);
         double[] lon = path.rawColumn(PropertyKeys.lon);
 
-        // pass 1: which original points stay
+        // pass 1: which original points stay, segment by segment (each keeps its first and last)
         int[] kept = new int[n];
         int m = 0;
-        kept[m++] = 0;
-        for (int i = 1; i < n; i++) {
-            int p = kept[m - 1];
-            if (Geo.distanceM(lat[p], lon[p], lat[i], lon[i]) > MIN_SPACING_M) {
+        int start = 0; // index in kept of the current segment's first point
+        for (int i = 0; i < n; i++) {
+            boolean first = i == 0 || path.isSegmentStart(i);
+            boolean last = i == n - 1 || path.isSegmentStart(i + 1);
+            if (first) {
+                start = m;
                 kept[m++] = i;
-            }
-        }
-        if (kept[m - 1] != n - 1) {
-            if (m > 1) {
-                kept[m - 1] = n - 1;
-            } else {
-                kept[m++] = n - 1;
+            } else if (Geo.distanceM(lat[kept[m - 1]], lon[kept[m - 1]], lat[i], lon[i]) > MIN_SPACING_M) {
+                kept[m++] = i;
+            } else if (last) {
+                // the segment's last point replaces the previous kept one (not the segment's first)
+                if (m - 1 > start) {
+                    kept[m - 1] = i;
+                } else {
+                    kept[m++] = i;
+                }
             }
         }
 
-        // pass 2: how many points each gap receives
+        // pass 2: how many points each gap receives (none across a segment break)
         int[] inserts = new int[m - 1];
         double total = m;
         for (int g = 0; g < m - 1; g++) {
             int a = kept[g];
             int b = kept[g + 1];
+            if (path.getSegment(a) != path.getSegment(b)) {
+                continue;
+            }
             double gapM = Geo.distanceM(lat[a], lon[a], lat[b], lon[b]);
             // a relative 1e-9 slack so that a gap of exactly k steps (up to rounding) makes k pieces
             double pieces = Math.ceil(gapM / stepM * (1 - 1e-9));

@@ -18,10 +18,15 @@ import java.util.Objects;
  * second coincides with an input point, which is copied. A grid point belongs to the segment of the
  * input point before it. The derived columns are recomputed ({@link GPXPath#computeArrays()}).
  *
+ * <p>Segments are resampled one by one: the grid covers each segment from its first to its last
+ * time, never the gap between two segments (a pause of a virtual ride, a recording gap), where no
+ * point is created; each segment keeps its first and last point. The duration limit applies to the
+ * time inside segments.
+ *
  * <p>Untimed input points (time NaN) and points whose time goes backwards (earlier than a previous
  * point's) are dropped. A path without any timed point is refused.
  *
- * <p>The output size is computed before anything is allocated: a time span longer than {@link
+ * <p>The output size is computed before anything is allocated: a time inside segments longer than {@link
  * Limits#maxDurationS()} (10 days by default) or more than {@link Limits#maxPoints()} points is
  * refused with a {@link LimitExceededException} naming the path and the size (a timestamp jumping
  * 30 years would ask for 946 million points), and the path is left unchanged.
@@ -57,6 +62,14 @@ public final class GPXPerSecond {
         return limits;
     }
 
+    /** The number of output points of one segment's run from {@code t0} to {@code tN}. */
+    private static double runSize(double t0, double tN) {
+        double first = Math.ceil(t0);
+        double last = Math.floor(tN);
+        double grid = last >= first ? (last - first) + 1 : 0;
+        return grid + (first != t0 ? 1 : 0) + (last != tN && tN != t0 ? 1 : 0);
+    }
+
     /**
      * Resamples {@code path} in place to one point per whole second (see the class comment). An empty
      * path is left unchanged.
@@ -87,15 +100,23 @@ public final class GPXPerSecond {
             throw new IllegalArgumentException("computeOnePointPerSecond: path '" + path.getName() + "' has " + n
                     + " points and none has a time; one point per second needs timed points");
         }
-        double t0 = time[valid[0]];
-        double tN = time[valid[m - 1]];
-        limits.checkDuration("resampling per second", path.getName(), tN - t0);
-        double first = Math.ceil(t0);
-        double last = Math.floor(tN);
-        double grid = last >= first ? (last - first) + 1 : 0;
-        boolean addFirst = first != t0;
-        boolean addLast = last != tN && tN != t0;
-        double total = grid + (addFirst ? 1 : 0) + (addLast ? 1 : 0);
+        // runs: the valid points of one segment each; nothing is created in the gap between two
+        int[] runStart = new int[m];
+        int runs = 0;
+        for (int k = 0; k < m; k++) {
+            if (k == 0 || path.getSegment(valid[k]) != path.getSegment(valid[k - 1])) {
+                runStart[runs++] = k;
+            }
+        }
+        double movingS = 0;
+        double total = 0;
+        for (int r = 0; r < runs; r++) {
+            int ka = runStart[r];
+            int kb = r + 1 < runs ? runStart[r + 1] - 1 : m - 1;
+            movingS += time[valid[kb]] - time[valid[ka]];
+            total += runSize(time[valid[ka]], time[valid[kb]]);
+        }
+        limits.checkDuration("resampling per second", path.getName(), movingS);
         limits.checkPoints("resampling per second", path.getName(), total);
         int size = (int) total;
 
@@ -104,27 +125,36 @@ public final class GPXPerSecond {
         double[] frac = new double[size];
         double[] times = new double[size];
         int o = 0;
-        if (addFirst) {
-            before[o] = 0;
-            times[o++] = t0;
-        }
-        int a = 0; // index into valid
-        for (int s = 0; s < (int) grid; s++) {
-            double t = first + s;
-            while (a < m - 1 && time[valid[a + 1]] <= t) {
-                a++;
+        for (int r = 0; r < runs; r++) {
+            int ka = runStart[r];
+            int kb = r + 1 < runs ? runStart[r + 1] - 1 : m - 1;
+            double t0 = time[valid[ka]];
+            double tN = time[valid[kb]];
+            double first = Math.ceil(t0);
+            double last = Math.floor(tN);
+            double grid = last >= first ? (last - first) + 1 : 0;
+            if (first != t0) {
+                before[o] = ka;
+                times[o++] = t0;
             }
-            before[o] = a;
-            if (a < m - 1) {
-                double ta = time[valid[a]];
-                double tb = time[valid[a + 1]];
-                frac[o] = tb > ta ? (t - ta) / (tb - ta) : 0.0;
+            int a = ka; // index into valid
+            for (int s = 0; s < (int) grid; s++) {
+                double t = first + s;
+                while (a < kb && time[valid[a + 1]] <= t) {
+                    a++;
+                }
+                before[o] = a;
+                if (a < kb) {
+                    double ta = time[valid[a]];
+                    double tb = time[valid[a + 1]];
+                    frac[o] = tb > ta ? (t - ta) / (tb - ta) : 0.0;
+                }
+                times[o++] = t;
             }
-            times[o++] = t;
-        }
-        if (addLast) {
-            before[o] = m - 1;
-            times[o++] = tN;
+            if (last != tN && tN != t0) {
+                before[o] = kb;
+                times[o++] = tN;
+            }
         }
 
         double[][] out = new double[KEYS.length][];

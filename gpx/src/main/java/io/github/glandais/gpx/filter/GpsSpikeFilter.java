@@ -252,6 +252,75 @@ public final class GpsSpikeFilter {
     }
 
     /**
+     * Whether the gap before point {@code i} (a segment start) is short enough to be ridden, as the
+     * virtual ride does (DESIGN §3 "Reading GPX"): its straight line is shorter than {@link
+     * Options#minExcursionM()} (the shortest untimed jump, 500 m by default) and, when both its ends
+     * are timed, covering it needs no more than {@link Options#maxSpeedKmh()} (the time between them
+     * taken as at least {@value #MIN_DT_S} s). A longer or faster gap is a recording gap: the ride
+     * pauses there and goes on from the next segment.
+     *
+     * @param path the path
+     * @param i a point index in [1, size) with {@link GPXPath#isSegmentStart(int)}
+     * @return whether the gap may be ridden as a straight line
+     * @throws IllegalArgumentException when point {@code i} does not start a segment
+     */
+    public boolean isRideableGap(GPXPath path, int i) {
+        if (!path.isSegmentStart(i)) {
+            throw new IllegalArgumentException("point " + i + " of " + path + " does not start a segment");
+        }
+        double d = Geo.distanceM(
+                path.get(PropertyKeys.lat, i - 1),
+                path.get(PropertyKeys.lon, i - 1),
+                path.get(PropertyKeys.lat, i),
+                path.get(PropertyKeys.lon, i));
+        if (!(d < options.minExcursionM())) {
+            return false;
+        }
+        double t0 = path.get(PropertyKeys.time, i - 1);
+        double t1 = path.get(PropertyKeys.time, i);
+        if (Double.isNaN(t0) || Double.isNaN(t1)) {
+            return true;
+        }
+        return d / Math.max(Math.abs(t1 - t0), MIN_DT_S) <= maxSpeedMs;
+    }
+
+    /**
+     * Joins the segments separated by a {@linkplain #isRideableGap rideable gap}: the later segment
+     * takes the earlier one's index (the indexes are renumbered from 0, in order), so the gap becomes
+     * travel distance; the derived columns are recomputed when something was joined.
+     *
+     * @param path the path, modified in place
+     * @return how many gaps were joined
+     */
+    public int joinRideableGaps(GPXPath path) {
+        int n = path.size();
+        boolean[] join = new boolean[n];
+        int joined = 0;
+        for (int i = 1; i < n; i++) {
+            if (path.isSegmentStart(i) && isRideableGap(path, i)) {
+                join[i] = true;
+                joined++;
+            }
+        }
+        if (joined == 0) {
+            return 0;
+        }
+        int seg = 0;
+        int[] segments = new int[n];
+        for (int i = 1; i < n; i++) {
+            if (path.isSegmentStart(i) && !join[i]) {
+                seg++;
+            }
+            segments[i] = seg;
+        }
+        for (int i = 0; i < n; i++) {
+            path.setSegment(i, segments[i]);
+        }
+        path.computeArrays();
+        return joined;
+    }
+
+    /**
      * @param eleM an elevation, metres
      * @return whether it lies in ({@value #MIN_ELEVATION_M}, {@value #MAX_ELEVATION_M}] m ({@code
      *     false} for NaN and infinities)
@@ -472,10 +541,11 @@ public final class GpsSpikeFilter {
         }
 
         double distance(int i, int j) {
-            if (j == i + 1 && dist != null) {
+            // the travel distance is the leg inside a segment only (it does not grow across a gap)
+            if (j == i + 1 && dist != null && !path.isSegmentStart(j)) {
                 return dist[j] - dist[i];
             }
-            if (i == j + 1 && dist != null) {
+            if (i == j + 1 && dist != null && !path.isSegmentStart(i)) {
                 return dist[i] - dist[j];
             }
             return Geo.distanceM(lat[i], lon[i], lat[j], lon[j]);
@@ -695,7 +765,7 @@ public final class GpsSpikeFilter {
 
         /** The length along the path from first to last, metres (an upper bound when points were dropped). */
         double blockLengthM(int first, int last) {
-            if (dist != null) {
+            if (dist != null && path.getSegment(first) == path.getSegment(last)) {
                 return dist[last] - dist[first];
             }
             double sum = 0;

@@ -111,15 +111,31 @@ class GPXPerDistanceTest {
     }
 
     @Test
-    void insertedPointsBelongToTheSegmentBeforeThem() {
-        GPXPath path = SyntheticPaths.alongMeridian(new double[] {0, 20, 40}, d -> 0);
+    void insertedPointsBelongToTheirSegmentAndNoneFillsTheGapBetweenSegments() {
+        GPXPath path = SyntheticPaths.alongMeridian(new double[] {0, 20, 40, 60}, d -> 0);
         path.setSegment(2, 1);
+        path.setSegment(3, 1);
+        path.computeArrays();
         perDistance.computeOnePointPerDistance(path, 10.0);
-        assertEquals(5, path.size());
-        int[] expected = {0, 0, 0, 0, 1};
-        for (int i = 0; i < 5; i++) {
+        // 0, 10, 20 | 40, 50, 60: the 20 m gap from 20 to 40 gets no point
+        assertEquals(6, path.size());
+        int[] expected = {0, 0, 0, 1, 1, 1};
+        for (int i = 0; i < 6; i++) {
             assertEquals(expected[i], path.getSegment(i), "point " + i);
         }
+        assertEquals(40.0, path.getTotalDistanceM(), 1e-3, "travel distance: the gap is not distance");
+    }
+
+    @Test
+    void aLongGapCostsNoPointAndEachSegmentKeepsItsEnds() {
+        GPXPath path = SyntheticPaths.alongMeridian(new double[] {0, 0.2, 226_000, 226_005}, d -> 0);
+        path.setSegment(2, 1);
+        path.setSegment(3, 1);
+        path.computeArrays();
+        perDistance.computeOnePointPerDistance(path, 10.0);
+        // segment 0: 0 and its last point 0.2 m (replacing nothing: the first point stays); segment 1: 2 points
+        assertEquals(4, path.size());
+        assertEquals(1, path.getGapCount());
     }
 
     @Test

@@ -517,7 +517,7 @@ public final class FileOperations {
                     GPXPath ride = RideDocuments.asTrack(path);
                     ride.setActivityType(activityType);
                     points += ride.size();
-                    String name = pathCount == 1 ? "" : "_" + (k + 1);
+                    String name = RideDocuments.outputSuffix(gpx, k);
                     GPX doc = RideDocuments.document(gpx, ride);
                     byte[] fit = fitWriter.toBytes(ride, fitType, fitOptions.withWaypoints(gpx.getWaypoints()));
                     outputs.write(name + ".gpx", out -> gpxWriter.write(doc, out));

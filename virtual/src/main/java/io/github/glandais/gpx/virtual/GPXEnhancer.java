@@ -66,6 +66,15 @@ public final class GPXEnhancer {
     /** Recorded power values no rider produces, cleared with the GPS spikes (before dropouts are bridged). */
     private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
+    /**
+     * The shortest travel distance a ride needs, metres (the resampler's {@link
+     * GPXPerDistance#MIN_SPACING_M}): a path covering no more cannot be ridden.
+     */
+    public static final double MIN_RIDE_M = GPXPerDistance.MIN_SPACING_M;
+
+    /** Decides which segment gaps are ridden when the spikes are kept (the default thresholds). */
+    private static final GpsSpikeFilter DEFAULT_GAPS = new GpsSpikeFilter();
+
     /** Resampling step before the ride, metres: the one of {@link ClimbAnalysis#STEP_M}. */
     public static final double STEP_M = ClimbAnalysis.STEP_M;
 
@@ -358,6 +367,9 @@ public final class GPXEnhancer {
             }
             q.powerSpikes(POWER_SPIKES.drop(gpxPath));
         }
+        // segment gaps: a short one is ridden, at a longer one the ride pauses (VirtualizeService)
+        (spikeFilter == null ? DEFAULT_GAPS : spikeFilter).joinRideableGaps(gpxPath);
+        checkRideable(gpxPath, pathIndex);
         if (course.getCyclistPowerProvider() instanceof PowerProviderFromData fromData) {
             q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());
         }
@@ -387,6 +399,28 @@ public final class GPXEnhancer {
             }
         }
         return report;
+    }
+
+    /**
+     * A path that cannot be ridden says so (DESIGN §3 "Untrusted input"): one point, or a travel
+     * distance of at most {@value #MIN_RIDE_M} m (every point at one position, e.g. a FIT of 99 998
+     * records of a unit standing still), would give a ride of 0 s.
+     */
+    private static void checkRideable(GPXPath path, int pathIndex) {
+        if (path.size() < 2) {
+            throw new IllegalArgumentException(
+                    GpsSpikeFilter.label(pathIndex, path.getName()) + "cannot be ridden: it has a single point");
+        }
+        double distanceM = path.getTotalDistanceM();
+        if (!(distanceM > MIN_RIDE_M)) {
+            throw new IllegalArgumentException(String.format(
+                    Locale.ROOT,
+                    "%scannot be ridden: its %d points cover %.1f m (all at one position%s)",
+                    GpsSpikeFilter.label(pathIndex, path.getName()),
+                    path.size(),
+                    distanceM,
+                    path.getGapCount() > 0 ? " in each segment" : ""));
+        }
     }
 
     private void check(QualityReport.Builder q) {

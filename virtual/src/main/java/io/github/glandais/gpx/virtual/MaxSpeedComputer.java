@@ -12,7 +12,9 @@ import io.github.glandais.gpx.data.PropertyKeys;
  *       the point at the origin: {@code x = Δλ/(2π)·CIRC·cos φ}, {@code y = Δφ/(2π)·CIRC}) has a
  *       radius r; with a 2 m margin, the lean-angle limit is {@code v = √(g·(r + 2)·tan θmax)}, capped
  *       at the cyclist's maximum speed. Collinear points ({@code |G| < 0.001}) get the maximum speed.
- *       The first point gets the maximum speed, the last {@link Constants#FINAL_SPEED_MS} (2 m/s).
+ *       The first point gets the maximum speed, the last {@link Constants#FINAL_SPEED_MS} (2 m/s);
+ *       so does each segment's first and last point (the ride stops at a segment break, {@link
+ *       VirtualizeService}), and a corner is only measured inside a segment.
  *   <li>Backward, braking: with {@code a = −maxBrakeG·g}, whenever the previous point's limit v0
  *       exceeds the next one's vf by more than the braking distance allows ({@code v0·t + a·t²/2 >
  *       d}, {@code t = (vf − v0)/a}), it is lowered to {@code √(vf² − 2·a·d)}.
@@ -51,7 +53,7 @@ public final class MaxSpeedComputer {
         Cyclist cyclist = course.getCyclist();
         double[] speedMax = new double[n];
         firstPass(path, cyclist, speedMax);
-        secondPass(path.rawColumn(PropertyKeys.dist), cyclist, speedMax);
+        secondPass(path, path.rawColumn(PropertyKeys.dist), cyclist, speedMax);
         path.setValues(PropertyKeys.speedMax, speedMax);
     }
 
@@ -63,8 +65,14 @@ public final class MaxSpeedComputer {
         double tanMaxAngle = cyclist.getTanMaxAngle();
         speedMax[0] = maxSpeedMs;
         for (int i = 1; i < n - 1; i++) {
-            double radius = getRadiusM(lat[i - 1], lon[i - 1], lat[i], lon[i], lat[i + 1], lon[i + 1]);
-            speedMax[i] = computeMaxSpeedByIncline(radius, tanMaxAngle, maxSpeedMs);
+            if (path.isSegmentStart(i)) {
+                speedMax[i] = maxSpeedMs;
+            } else if (path.isSegmentStart(i + 1)) {
+                speedMax[i] = Constants.FINAL_SPEED_MS;
+            } else {
+                double radius = getRadiusM(lat[i - 1], lon[i - 1], lat[i], lon[i], lat[i + 1], lon[i + 1]);
+                speedMax[i] = computeMaxSpeedByIncline(radius, tanMaxAngle, maxSpeedMs);
+            }
         }
         speedMax[n - 1] = Constants.FINAL_SPEED_MS;
     }
@@ -86,9 +94,12 @@ public final class MaxSpeedComputer {
         return Math.min(maxSpeedMs, vmax);
     }
 
-    private static void secondPass(double[] dist, Cyclist cyclist, double[] speedMax) {
+    private static void secondPass(GPXPath path, double[] dist, Cyclist cyclist, double[] speedMax) {
         double a = -cyclist.getMaxBrakeMs2();
         for (int i = speedMax.length - 1; i > 0; i--) {
+            if (path.isSegmentStart(i)) {
+                continue; // no braking across a gap: the ride stops before it
+            }
             double d = dist[i] - dist[i - 1];
             speedMax[i - 1] = computeMaxSpeedByBraking(speedMax[i - 1], speedMax[i], d, a);
         }

@@ -15,6 +15,35 @@ public final class RideDocuments {
     private RideDocuments() {}
 
     /**
+     * The suffix of a ride's output names ({@code <name><suffix>.gpx}): the rides are the document's
+     * non-empty paths (empty ones are skipped and not counted), numbered from 1 in order; a document
+     * with a single ride has no suffix.
+     *
+     * @param gpx the document
+     * @param pathIndex the index of a non-empty path in {@link GPX#getPaths()}
+     * @return {@code ""} when the document has one non-empty path, else {@code "_"} and the ride's
+     *     number
+     * @throws IllegalArgumentException when the path at {@code pathIndex} is empty
+     */
+    public static String outputSuffix(GPX gpx, int pathIndex) {
+        List<GPXPath> paths = gpx.getPaths();
+        if (paths.get(pathIndex).isEmpty()) {
+            throw new IllegalArgumentException("path " + (pathIndex + 1) + " is empty: it is not ridden");
+        }
+        int rides = 0;
+        int number = 0;
+        for (int k = 0; k < paths.size(); k++) {
+            if (!paths.get(k).isEmpty()) {
+                rides++;
+                if (k == pathIndex) {
+                    number = rides;
+                }
+            }
+        }
+        return rides == 1 ? "" : "_" + number;
+    }
+
+    /**
      * A ride is a track: a route is copied into a track (same points, segments, values and derived
      * flags); a track is returned as it is.
      *

@@ -57,6 +57,20 @@ import java.util.Objects;
  * column, which is then carried over); the recorded heart rate and cadence, which belong to the
  * recorded timing, are dropped. Points keep their segment.
  *
+ * <p><b>Segment breaks</b> (DESIGN §3 "Reading GPX"): a path's segments are ridden one after the
+ * other, never the straight line (the gap) between them. The distance ridden is the travel distance
+ * (it does not grow across a break, whatever the input's {@link PropertyKeys#dist} column says); the
+ * rider arrives at a segment's last point (braking for it as for the path's end: {@link
+ * MaxSpeedComputer} gives it {@link Constants#FINAL_SPEED_MS}), pauses, and starts the next segment
+ * from its first point at {@link Constants#MINIMAL_SPEED}, with the start's power cap as at the
+ * beginning of the ride. The pause lasts the input's recorded time between those two points when
+ * both are timed, and at least {@link #MIN_PAUSE_S} (an untimed input: {@link #MIN_PAUSE_S}); no
+ * point lies inside it and its power is 0 W (the last point before it has power 0); the output keeps
+ * the segment indexes, so the FIT writer stops its timer over the pause and {@link RideSummary}
+ * counts it in the total time, not the moving time. The duration limit counts the moving time only.
+ * Which gaps are breaks is the caller's choice: {@link GPXEnhancer} first joins the segments
+ * separated by a short gap (see there).
+ *
  * <p>Edge cases: a path of one point (or of points all at the same place) becomes the same points at
  * the start time, speed {@link Constants#MINIMAL_SPEED}, 0 W. Duplicated points are output at the
  * same time. The speed never drops below {@link Constants#MINIMAL_SPEED}, so a rider without power on
@@ -78,6 +92,12 @@ public final class VirtualizeService {
 
     /** Relative speed increment for the slope of the power with speed, m/s per (1 + v). */
     private static final double SLOPE_STEP = 1e-4;
+
+    /**
+     * The shortest pause at a segment break, seconds: the two sides of a gap are never at one
+     * instant.
+     */
+    public static final double MIN_PAUSE_S = Constants.DT;
 
     /** How a limit error names this operation. */
     private static final String OPERATION = "the virtual ride";
@@ -183,10 +203,25 @@ public final class VirtualizeService {
         final double[] speedMax;
         final double[][] location;
         final int[] segments;
+        /** Recorded times (epoch seconds, NaN where missing), for the pauses at segment breaks. */
+        final double[] time;
 
         Input(GPXPath path) {
             n = path.size();
-            dist = Arrays.copyOf(path.rawColumn(PropertyKeys.dist), n);
+            segments = new int[n];
+            for (int i = 0; i < n; i++) {
+                segments[i] = path.getSegment(i);
+            }
+            // travel distance: whatever the column says, nothing is ridden across a segment break
+            double[] d = path.rawColumn(PropertyKeys.dist);
+            dist = new double[n];
+            for (int i = 1; i < n; i++) {
+                dist[i] = dist[i - 1] + (segments[i] == segments[i - 1] ? d[i] - d[i - 1] : 0.0);
+            }
+            for (int i = 0; i < n; i++) {
+                dist[i] += d[0];
+            }
+            time = column(path, PropertyKeys.time);
             grade = column(path, PropertyKeys.grade);
             bearing = column(path, PropertyKeys.bearing);
             speedMax = column(path, PropertyKeys.speedMax);
@@ -195,10 +230,20 @@ public final class VirtualizeService {
                 double[] c = path.rawColumn(LOCATION_KEYS[k]);
                 location[k] = c == null ? null : Arrays.copyOf(c, n);
             }
-            segments = new int[n];
-            for (int i = 0; i < n; i++) {
-                segments[i] = path.getSegment(i);
-            }
+        }
+
+        /** Whether point {@code i} starts a new segment (the ride pauses before it). */
+        boolean isBreak(int i) {
+            return i > 0 && segments[i] != segments[i - 1];
+        }
+
+        /**
+         * The pause before point {@code i} (a segment start): the recorded time between the previous
+         * segment's last point and this point when both are timed, at least {@link #MIN_PAUSE_S}.
+         */
+        double pauseS(int i) {
+            double recorded = time[i] - time[i - 1];
+            return recorded > MIN_PAUSE_S ? recorded : MIN_PAUSE_S;
         }
 
         private static double[] column(GPXPath path, PropertyKeys key) {
@@ -278,9 +323,18 @@ public final class VirtualizeService {
         double x = dist[0];
         double t = 0;
         double v = Constants.MINIMAL_SPEED;
+        double pausedS = 0;
         ride.add(0, 0, x, t, v);
         while (seg + 1 < n && !(dist[seg + 1] > x)) {
             seg++;
+            if (in.isBreak(seg)) {
+                // a segment break: stop, pause, start again from the next segment's first point
+                double pause = in.pauseS(seg);
+                t += pause;
+                pausedS += pause;
+                v = Constants.MINIMAL_SPEED;
+                starting = startCapW < Double.POSITIVE_INFINITY;
+            }
             ride.add(seg, 0, x, t, v);
         }
         long maxSteps = n + (long) Math.ceil(total / Constants.MINIMAL_SPEED) + 16;
@@ -290,8 +344,8 @@ public final class VirtualizeService {
                 // the ride so far plus the input points still ahead
                 throw new LimitExceededException(OPERATION, name, "points", ride.size + (n - 1 - seg), maxPoints);
             }
-            if (t > maxDurationS) {
-                throw new LimitExceededException(OPERATION, name, "seconds", t, maxDurationS);
+            if (t - pausedS > maxDurationS) {
+                throw new LimitExceededException(OPERATION, name, "seconds", t - pausedS, maxDurationS);
             }
             if (++steps > maxSteps) {
                 throw new IllegalStateException("virtual ride did not reach the end after " + steps + " steps");
@@ -351,6 +405,13 @@ public final class VirtualizeService {
                 ride.add(seg, 0, x, t, v);
                 while (seg + 1 < n && !(dist[seg + 1] > x)) {
                     seg++;
+                    if (in.isBreak(seg)) {
+                        double pause = in.pauseS(seg);
+                        t += pause;
+                        pausedS += pause;
+                        v = Constants.MINIMAL_SPEED;
+                        starting = startCapW < Double.POSITIVE_INFINITY;
+                    }
                     ride.add(seg, 0, x, t, v);
                 }
             } else {
@@ -422,13 +483,24 @@ public final class VirtualizeService {
         Point p1 = new Point();
         Point p2 = new Point();
         for (int i = 0; i < m - 1; i++) {
+            if (ride.seg[i + 1] != ride.seg[i] && in.isBreak(ride.seg[i + 1])) {
+                power[i] = 0.0; // the pause at a segment break
+                continue;
+            }
             fill(p1, in, ride.seg[i], ride.coef[i], ride.dist[i], startEpoch, ride.elapsed[i], ride.speed[i]);
             p2.setSpeed(ride.speed[i + 1]);
             p2.set(PropertyKeys.elapsed, ride.elapsed[i + 1]);
             p2.set(PropertyKeys.time, startEpoch + ride.elapsed[i + 1]);
             power[i] = powerComputer.computeCyclistPower(course, equivalentMass, p1, p2);
         }
-        power[m - 1] = m > 1 ? power[m - 2] : 0.0;
+        // the last point repeats the previous value (the last one ridden, not a pause)
+        power[m - 1] = 0.0;
+        for (int i = m - 2; i >= 0; i--) {
+            if (!(ride.seg[i + 1] != ride.seg[i] && in.isBreak(ride.seg[i + 1]))) {
+                power[m - 1] = power[i];
+                break;
+            }
+        }
         return power;
     }
 
