@@ -198,6 +198,16 @@ final class ConvertCommand implements Callable<Integer> {
             } else {
                 SpikeOptions.warnKept(gpx, file, err, "gpx2web convert");
             }
+            if (formatOf(target) == Format.fit) {
+                // a FIT file holds one path: an empty one has nothing to write, said and skipped
+                for (int i = 0; i < gpx.getPaths().size(); i++) {
+                    GPXPath path = gpx.getPaths().get(i);
+                    if (path.isEmpty()) {
+                        err.println("gpx2web convert: " + file + ": " + GpsSpikeFilter.label(i, path.getName())
+                                + "no point, skipped (not written as FIT)");
+                    }
+                }
+            }
             List<Path> written = write(gpx, target);
             out.printf(
                     Locale.ROOT,
@@ -268,19 +278,19 @@ final class ConvertCommand implements Callable<Integer> {
             case json -> outputs.add(target, o -> new PathJsonWriter().write(gpx, o));
             case csv -> outputs.add(target, o -> new PathCsvWriter(csvSeparator).write(gpx, o));
             case fit -> {
-                if (gpx.getPaths().isEmpty()) {
-                    throw new IllegalArgumentException("no track or route to write as FIT");
+                List<GPXPath> paths = nonEmptyPaths(gpx);
+                if (paths.isEmpty()) {
+                    throw new IllegalArgumentException("no track or route with points to write as FIT");
                 }
-                // before any work: one file per path, at most --max-paths
+                // before any work: one file per non-empty path, at most --max-paths
                 OutputLimits.defaults()
                         .withMaxPathsPerDocument(maxPaths)
-                        .checkPaths(
-                                "FIT conversion", gpx.getName(), gpx.getPaths().size());
+                        .checkPaths("FIT conversion", gpx.getName(), paths.size());
                 FitFileWriter writer = new FitFileWriter();
                 FitWriteOptions options = fitOptions.options(null).withWaypoints(gpx.getWaypoints());
                 List<Path> files = writtenBy(gpx, target);
-                for (int i = 0; i < gpx.getPaths().size(); i++) {
-                    GPXPath path = gpx.getPaths().get(i);
+                for (int i = 0; i < paths.size(); i++) {
+                    GPXPath path = paths.get(i);
                     byte[] bytes = writer.toBytes(path, fitTypeFor(path), options);
                     outputs.add(files.get(i), o -> o.write(bytes));
                 }
@@ -289,13 +299,21 @@ final class ConvertCommand implements Callable<Integer> {
         }
     }
 
-    /** The files written for a document: OUT, and for FIT OUT-2.fit, OUT-3.fit… per further path. */
+    /** The paths a FIT conversion writes: the non-empty ones, in order (an empty one is skipped). */
+    private static List<GPXPath> nonEmptyPaths(GPX gpx) {
+        return gpx.getPaths().stream().filter(p -> !p.isEmpty()).toList();
+    }
+
+    /**
+     * The files written for a document: OUT, and for FIT OUT-2.fit, OUT-3.fit… per further non-empty
+     * path (empty paths are skipped and not counted).
+     */
     private static List<Path> writtenBy(GPX gpx, Path target) {
         if (formatOf(target) != Format.fit) {
             return List.of(target);
         }
         List<Path> files = new ArrayList<>();
-        for (int i = 0; i < gpx.getPaths().size(); i++) {
+        for (int i = 0; i < nonEmptyPaths(gpx).size(); i++) {
             files.add(i == 0 ? target : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit"));
         }
         return files;

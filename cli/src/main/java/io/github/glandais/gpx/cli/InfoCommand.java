@@ -2,6 +2,7 @@ package io.github.glandais.gpx.cli;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
+import io.github.glandais.gpx.analysis.PathGaps;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
@@ -113,6 +114,17 @@ final class InfoCommand implements Callable<Integer> {
         p.put("points", path.size());
         p.put("segments", path.getSegmentCount());
         p.put("distanceM", round1(path.getTotalDistanceM()));
+        PathGaps gaps = PathGaps.of(path);
+        if (gaps.count() > 0) {
+            // the straight lines between segments: not distance (travel distance sums inside segments)
+            Map<String, Object> g = new LinkedHashMap<>();
+            g.put("count", gaps.count());
+            g.put("longestM", round1(gaps.longestM()));
+            g.put("longestAtPoint", gaps.longestIndex());
+            g.put("totalM", round1(gaps.totalM()));
+            g.put("totalS", round1(gaps.totalS()));
+            p.put("gaps", g);
+        }
         Elevations.describe(path, p);
         Instant start = path.getStartTime().orElse(null);
         Instant end = path.getEndTime().orElse(null);
@@ -200,6 +212,18 @@ final class InfoCommand implements Callable<Integer> {
                     continue;
                 }
                 Object v = e.getValue();
+                if (e.getKey().equals("gaps") && v instanceof Map<?, ?> g) {
+                    out.printf(
+                            Locale.ROOT,
+                            "    %-20s %s (longest %.1f m before point %s, total %.1f m, %s s; not in distanceM)%n",
+                            "gaps:",
+                            g.get("count"),
+                            ((Number) g.get("longestM")).doubleValue(),
+                            g.get("longestAtPoint"),
+                            ((Number) g.get("totalM")).doubleValue(),
+                            g.get("totalS"));
+                    continue;
+                }
                 if (v instanceof Map) {
                     List<String> present = new ArrayList<>();
                     ((Map<String, Object>) v).forEach((k, b) -> {

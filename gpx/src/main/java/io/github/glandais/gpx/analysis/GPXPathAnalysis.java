@@ -6,8 +6,8 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import java.util.Arrays;
 
 /**
- * Geometric questions about a whole path: does it cross itself, and which wind would blow most
- * against its rider.
+ * Geometric questions about a whole path: does it cross itself, which wind would blow most
+ * against its rider, and where are the gaps between its segments.
  *
  * <p>Stateless and thread-safe; the path is never modified (its derived columns are computed if
  * absent).
@@ -16,12 +16,23 @@ import java.util.Arrays;
  * GPXPathAnalysis analysis = new GPXPathAnalysis();
  * boolean loops = analysis.isCrossing(path);
  * Headwind h = analysis.getHeadwind(path);   // h.directionDeg(): where that wind comes from
+ * PathGaps gaps = analysis.getGaps(path);     // gaps.count(), gaps.longestM(), gaps.totalM()
  * }</pre>
  */
 public final class GPXPathAnalysis {
 
     /** A stateless analysis. */
     public GPXPathAnalysis() {}
+
+    /**
+     * The gaps between the path's segments, which its travel distance leaves out.
+     *
+     * @param path the path (unchanged)
+     * @return how many, the longest and the total length, see {@link PathGaps}
+     */
+    public PathGaps getGaps(GPXPath path) {
+        return PathGaps.of(path);
+    }
 
     /**
      * Whether the path crosses itself: two of its segments that are not consecutive share at least

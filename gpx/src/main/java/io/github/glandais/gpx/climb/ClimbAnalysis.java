@@ -113,9 +113,12 @@ public final class ClimbAnalysis {
         // segments), and it is released before the detection, which needs only the profile
         GPXPath copy = prepare(positionsAndElevations(path), new GPXPerDistance(), elevationStep);
         ElevationProfile profile = ElevationProfile.of(copy);
+        // no climb across a gap between segments: each segment's profile on its own
+        List<ElevationProfile> segments =
+                copy.getGapCount() == 0 ? List.of(profile) : ElevationProfile.ofSegments(copy);
         double totalDistanceM = copy.getTotalDistanceM();
         copy = null;
-        List<Climb> climbs = ClimbDetector.getClimbs(profile, parameters);
+        List<Climb> climbs = ClimbDetector.getClimbs(segments, parameters);
         return new Result(profile, climbs, totalDistanceM);
     }
 

@@ -97,7 +97,27 @@ public final class ClimbDetector {
      *     #MAX_ABS_ELEVATION_M}
      */
     public List<Climb> getClimbs(GPXPath path, ClimbParameters parameters) {
-        return getClimbs(ElevationProfile.of(path), parameters);
+        return getClimbs(ElevationProfile.ofSegments(path), parameters);
+    }
+
+    /**
+     * Climbs of a path's segments ({@link ElevationProfile#ofSegments(GPXPath)}): each segment's
+     * profile on its own (its required gain from its own total gain), so that no climb spans the gap
+     * between two segments; the climbs of all segments, sorted by start.
+     *
+     * @param segments the profiles of consecutive segments, in order
+     * @param parameters the rules
+     * @return the climbs, sorted by start
+     */
+    public static List<Climb> getClimbs(List<ElevationProfile> segments, ClimbParameters parameters) {
+        if (segments.size() == 1) {
+            return getClimbs(segments.get(0), parameters);
+        }
+        List<Climb> climbs = new ArrayList<>();
+        for (ElevationProfile segment : segments) {
+            climbs.addAll(getClimbs(segment, parameters));
+        }
+        return List.copyOf(climbs);
     }
 
     /**

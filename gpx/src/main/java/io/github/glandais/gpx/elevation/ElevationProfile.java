@@ -4,6 +4,9 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PathSeries;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.util.Checks;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 
 /**
  * An immutable elevation profile: distances along the way and elevations, built once from a path
@@ -41,6 +44,39 @@ public final class ElevationProfile {
      */
     public static ElevationProfile of(GPXPath path) {
         return of(PathSeries.of(path, PropertyKeys.dist, PropertyKeys.ele));
+    }
+
+    /**
+     * The profiles of a path's segments, in order: {@link #of(GPXPath)} cut at every segment break,
+     * so that nothing computed on a profile (smoothing, gains, climbs) bridges the gap between two
+     * segments (DESIGN §3 "Reading GPX"). The distances are the path's travel distances; {@link
+     * #sourceIndex(int)} gives the path's point indexes. A segment without elevation gives no profile.
+     *
+     * @param path the path (unchanged)
+     * @return one profile per segment with elevations; one profile (equal to {@link #of(GPXPath)})
+     *     for a path of one segment; empty when no point has an elevation
+     */
+    public static List<ElevationProfile> ofSegments(GPXPath path) {
+        ElevationProfile all = of(path);
+        int m = all.size();
+        if (m == 0) {
+            return List.of();
+        }
+        if (path.getGapCount() == 0) {
+            return List.of(all);
+        }
+        List<ElevationProfile> parts = new ArrayList<>();
+        int a = 0;
+        for (int k = 1; k <= m; k++) {
+            if (k == m || path.getSegment(all.pathIndex[k]) != path.getSegment(all.pathIndex[k - 1])) {
+                parts.add(new ElevationProfile(
+                        Arrays.copyOfRange(all.distM, a, k),
+                        Arrays.copyOfRange(all.eleM, a, k),
+                        Arrays.copyOfRange(all.pathIndex, a, k)));
+                a = k;
+            }
+        }
+        return List.copyOf(parts);
     }
 
     /**

@@ -4,6 +4,7 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PathSeries;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.util.Checks;
+import java.util.Arrays;
 
 /**
  * Triangular-kernel smoothing of a path's properties, and its total elevation gain.
@@ -172,7 +173,23 @@ public final class SmoothService {
         PathSeries series = PathSeries.of(path, position, key);
         int m = series.size();
         double[] out = new double[m];
-        TriangularKernel.smooth(series.positions(), series.values(), m, halfWidth, edge, out);
+        double[] pos = series.positions();
+        double[] val = series.values();
+        if (path.getGapCount() == 0) {
+            TriangularKernel.smooth(pos, val, m, halfWidth, edge, out);
+        } else {
+            // segment by segment: the kernel never reaches across a gap (each segment has its ends)
+            int a = 0;
+            for (int k = 1; k <= m; k++) {
+                if (k == m || path.getSegment(series.index(k)) != path.getSegment(series.index(k - 1))) {
+                    double[] part = new double[k - a];
+                    TriangularKernel.smooth(
+                            Arrays.copyOfRange(pos, a, k), Arrays.copyOfRange(val, a, k), k - a, halfWidth, edge, part);
+                    System.arraycopy(part, 0, out, a, k - a);
+                    a = k;
+                }
+            }
+        }
         double[] values = path.values(key);
         for (int k = 0; k < m; k++) {
             values[series.index(k)] = out[k];
@@ -279,7 +296,16 @@ public final class SmoothService {
      */
     public ElevationGain getElevationGain(GPXPath path, GainPreset preset, SmoothingEdge edge) {
         checkEdge(edge);
-        return ElevationProfile.of(path).gain(preset, edge);
+        // segment by segment: the step from one segment's last elevation to the next one's first is
+        // not climbed (it lies across a gap)
+        double up = 0;
+        double down = 0;
+        for (ElevationProfile segment : ElevationProfile.ofSegments(path)) {
+            ElevationGain g = segment.gain(preset, edge);
+            up += g.ascentM();
+            down += g.descentM();
+        }
+        return new ElevationGain(up, down);
     }
 
     /**

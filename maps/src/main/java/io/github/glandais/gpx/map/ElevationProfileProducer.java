@@ -35,8 +35,10 @@ import java.util.Locale;
  * copied (the document is not changed) and prepared by {@link ClimbAnalysis} (resampled every
  * {@value ClimbAnalysis#STEP_M} m, its elevation smoothed over {@value
  * ClimbAnalysis#SMOOTH_HALF_WIDTH_M} m, its climbs detected by {@link ClimbDetector}); the paths
- * are drawn end to end with a dashed line between them. The ascent in the title is the sum of the
- * positive deltas of that smoothed profile. Stateless and thread-safe.
+ * are drawn end to end with a dashed line between them, and so are a path's segments (the gap
+ * between two segments is no distance: the profile steps there, under a dashed line, and no climb
+ * spans it). The ascent in the title is the sum of the positive deltas of that smoothed profile
+ * (never the step at a gap). Stateless and thread-safe.
  */
 public final class ElevationProfileProducer {
 
@@ -140,6 +142,15 @@ public final class ElevationProfileProducer {
             for (Climb c : analysis.climbs()) {
                 climbs.add(c.shiftDist(offset));
             }
+            if (original.getGapCount() > 0) {
+                // a gap between two segments: marked like a joint (the line does not bridge it)
+                double[] travel = original.derivedValues(PropertyKeys.dist);
+                for (int i = 1; i < original.size(); i++) {
+                    if (original.isSegmentStart(i)) {
+                        joints.add(offset + travel[i]);
+                    }
+                }
+            }
             for (int i = 0; i < d.length; i++) {
                 d[i] += offset;
             }
@@ -207,7 +218,8 @@ public final class ElevationProfileProducer {
         for (int i = 0; i < n; i++) {
             eMin = Math.min(eMin, e[i]);
             eMax = Math.max(eMax, e[i]);
-            if (i > 0 && e[i] > e[i - 1]) {
+            // a step at zero distance (the gap between two segments or paths) is not climbed
+            if (i > 0 && e[i] > e[i - 1] && d[i] > d[i - 1]) {
                 ascent += e[i] - e[i - 1];
             }
         }
