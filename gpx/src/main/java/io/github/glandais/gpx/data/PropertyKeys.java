@@ -23,13 +23,19 @@ public enum PropertyKeys {
     ele,
     /** Time, seconds since 1970-01-01T00:00:00Z (fractional seconds kept). */
     time,
-    /** Cumulative distance from the first point, metres (computed). */
+    /**
+     * Cumulative travel distance from the first point, metres (computed): summed inside segments,
+     * unchanged across the gap between two segments ({@link GPXPath#computeArrays()}).
+     */
     dist,
     /** Seconds since the first timed point of the path (computed). */
     elapsed,
-    /** Grade to the next point with a larger distance, ratio rise/run (computed). */
+    /** Grade to the next point of the segment with a larger distance, ratio rise/run (computed). */
     grade,
-    /** Bearing to the next point with a larger distance, radians clockwise from north (computed). */
+    /**
+     * Bearing to the next point of the segment with a larger distance, radians clockwise from north
+     * (computed).
+     */
     bearing,
     /** Speed, m/s: read from the file, computed from times, or simulated. */
     speed,

@@ -3,6 +3,7 @@ package io.github.glandais.gpx.io.fit;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.GPXWaypoint;
+import io.github.glandais.gpx.data.Geo;
 import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
@@ -40,7 +41,12 @@ import java.util.Objects;
  *       monitoring, workout) gives no path. The path's activity type is the session's (or course's)
  *       sport in lower case, e.g. {@code "cycling"}; its name is the course name for courses.
  *   <li><b>Segments.</b> A timer start that follows a timer stop starts a new segment (as
- *       GPSBabel does), so pauses survive a FIT → GPX conversion as {@code <trkseg>}s.
+ *       GPSBabel does), so pauses survive a FIT → GPX conversion as {@code <trkseg>}s, and the move
+ *       across the pause is a gap, not travel distance ({@link GPXPath#computeArrays()}) — unless the
+ *       records' own {@code distance} grew across it by at least half the straight line between the
+ *       two records (which lie at least {@value #MIN_COUNTED_MOVE_M} m apart): the device (or a
+ *       writer emulating auto-pause over a long sampling interval) counted that move, so it stays in
+ *       the segment.
  *   <li><b>Records without position</b>: see {@link PositionlessRecords}; skipped and counted by
  *       default ({@link FitReadResult}).
  *   <li><b>HR-only messages.</b> {@code hr} messages (heart rate stored by the strap and sent after
@@ -541,6 +547,8 @@ public final class FitFileReader {
         int heldLat = firstFix < 0 ? 0 : r.latSc[firstFix];
         int heldLon = firstFix < 0 ? 0 : r.lonSc[firstFix];
         int segmentBase = -1;
+        int joined = 0; // timer breaks across which the records' own distance grew: travel, not a gap
+        int previous = -1;
         for (int i = from; i < to; i++) {
             boolean has = r.hasPosition(i);
             if (!has) {
@@ -558,7 +566,11 @@ public final class FitFileReader {
             if (segmentBase < 0) {
                 segmentBase = r.segment[i];
             }
-            path.setSegment(k, r.segment[i] - segmentBase);
+            if (previous >= 0 && r.segment[i] != r.segment[previous] && deviceCountedTheMove(r, previous, i)) {
+                joined += r.segment[i] - r.segment[previous];
+            }
+            previous = i;
+            path.setSegment(k, r.segment[i] - segmentBase - joined);
             path.set(PropertyKeys.time, k, f.unixSeconds(r.fitTime[i]));
             path.set(PropertyKeys.ele, k, r.eleM[i]);
             path.set(PropertyKeys.speed, k, r.speedMs[i]);
@@ -574,6 +586,27 @@ public final class FitFileReader {
         path.computeArrays();
         return path;
     }
+
+    /**
+     * Whether a timer stop/start between records {@code a} and {@code b} was travelled: both carry a
+     * distance and a position, they lie at least {@value #MIN_COUNTED_MOVE_M} m apart, and the
+     * recorded distance grew by at least half the straight line between them (the device, or the
+     * writer that emulated an auto-pause, counted the move). Otherwise the break is a recording gap.
+     */
+    private static boolean deviceCountedTheMove(FitRecords r, int a, int b) {
+        if (!r.hasPosition(a) || !r.hasPosition(b) || Double.isNaN(r.distM[a]) || Double.isNaN(r.distM[b])) {
+            return false;
+        }
+        double line = Geo.distanceM(
+                FitUnits.semicirclesToDeg(r.latSc[a]),
+                FitUnits.semicirclesToDeg(r.lonSc[a]),
+                FitUnits.semicirclesToDeg(r.latSc[b]),
+                FitUnits.semicirclesToDeg(r.lonSc[b]));
+        return line >= MIN_COUNTED_MOVE_M && r.distM[b] - r.distM[a] >= 0.5 * line;
+    }
+
+    /** The shortest move across a timer break that can count as travelled, metres. */
+    static final double MIN_COUNTED_MOVE_M = 1.0;
 
     @Override
     public String toString() {

@@ -486,9 +486,10 @@ public final class FitFileWriter {
                 }
             }
             if (!complete) {
+                // the travel distance: nothing across a segment break (a gap, not distance)
                 double acc = 0;
                 for (int i = 0; i < d.length; i++) {
-                    if (i > 0) {
+                    if (i > 0 && !path.isSegmentStart(i)) {
                         acc += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
                     }
                     d[i] = acc;

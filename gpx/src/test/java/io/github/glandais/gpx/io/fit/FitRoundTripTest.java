@@ -238,11 +238,20 @@ class FitRoundTripTest {
                 near(errors, i, PropertyKeys.speed, in, out, 0.0005 + 1e-9);
             }
             // segments travel as timer stop/start events, which need a time on both sides; an
-            // activity also pauses over a gap longer than the pause threshold (a new segment read back)
+            // activity also pauses over a gap longer than the pause threshold, a new segment read back
+            // unless the records' distance counted the move across it (FitFileReader: travel, not a gap)
             if (i > 0 && timed(in, i - 1) && timed(in, i) && !timedAtCourseSpeed) {
                 double gap = expectedTimes.get(PropertyKeys.time, i) - expectedTimes.get(PropertyKeys.time, i - 1);
+                double moveM = io.github.glandais.gpx.data.Geo.distanceM(
+                        out.get(PropertyKeys.lat, i - 1),
+                        out.get(PropertyKeys.lon, i - 1),
+                        out.get(PropertyKeys.lat, i),
+                        out.get(PropertyKeys.lon, i));
+                boolean counted = moveM >= FitFileReader.MIN_COUNTED_MOVE_M;
                 boolean inBreak = in.getSegment(i) != in.getSegment(i - 1)
-                        || (type == FitFileType.ACTIVITY && gap > FitWriteOptions.DEFAULT_PAUSE_THRESHOLD_S);
+                        || (type == FitFileType.ACTIVITY
+                                && gap > FitWriteOptions.DEFAULT_PAUSE_THRESHOLD_S
+                                && !counted);
                 boolean outBreak = out.getSegment(i) != out.getSegment(i - 1);
                 if (inBreak != outBreak) {
                     errors.add("point " + i + ": segment break " + inBreak + " -> " + outBreak);
@@ -250,8 +259,14 @@ class FitRoundTripTest {
             }
         }
         assertEquals(List.of(), errors, type + " round trip of " + in.getName());
-        // each step moves by at most two half-semicircle roundings (2 × 6.6 mm)
-        assertEquals(in.getTotalDistanceM(), out.getTotalDistanceM(), 0.014 * in.size());
+        // each step moves by at most two half-semicircle roundings (2 × 6.6 mm); the travel distance
+        // of the input with the segments read back (a pause over which nothing moved is a gap)
+        GPXPath expectedTravel = in.copy();
+        for (int i = 0; i < in.size(); i++) {
+            expectedTravel.setSegment(i, out.getSegment(i));
+        }
+        expectedTravel.computeArrays();
+        assertEquals(expectedTravel.getTotalDistanceM(), out.getTotalDistanceM(), 0.014 * in.size());
         if (in.getActivityType() != null) {
             assertEquals(FitFileWriter.sport(in.getActivityType()), FitFileWriter.sport(out.getActivityType()));
         }

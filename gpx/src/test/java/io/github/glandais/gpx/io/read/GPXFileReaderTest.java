@@ -96,8 +96,11 @@ class GPXFileReaderTest {
         assertEquals(250, p.get(PropertyKeys.power, 0));
         assertTrue(Double.isNaN(p.get(PropertyKeys.heartRate, 1)));
         assertTrue(Double.isNaN(p.get(PropertyKeys.ele, 2)), "missing ele stays missing");
-        // computeArrays was called
-        assertEquals(222.4, p.get(PropertyKeys.dist, 2), 0.5);
+        // computeArrays was called: travel distance, unchanged across the gap between the segments
+        assertEquals(111.2, p.get(PropertyKeys.dist, 1), 0.5);
+        assertEquals(111.2, p.get(PropertyKeys.dist, 2), 0.5);
+        assertEquals(1, p.getGapCount());
+        assertEquals(111.2, p.getGapDistanceM(), 0.5);
         assertEquals(60, p.get(PropertyKeys.elapsed, 2));
         assertEquals(11.1, p.get(PropertyKeys.speed, 0), 0.1);
     }
