@@ -1,0 +1,207 @@
+package io.github.glandais.gpx.hr;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Map;
+import java.util.function.Function;
+
+/**
+ * Measures heart-rate models free-running after minute 20 of rides with heart rate and power: the
+ * population model, the population model plus its mean error over minutes 5–20 ({@link
+ * PersonalHRCalibrator#populationOffsetBpm}), the personal model calibrated on minutes 0–20 of the same
+ * ride, and the personal model calibrated on a whole earlier ride of the same rider. Every simulation
+ * starts from the ride's first recorded heart rate and is smoothed as the command line's; errors are
+ * mean absolute errors over the 5 s samples after {@value #SCORED_FROM_S} s of recorded time (see {@link
+ * PersonalHRCalibrator} for the samples). Stateless and thread-safe.
+ */
+public final class PersonalHREvaluation {
+
+    /**
+     * Errors are scored on the samples after this much recorded time from the first heart rate (the
+     * end of the default calibration window), s.
+     */
+    public static final double SCORED_FROM_S = 1200;
+
+    /** A stateless evaluation. */
+    public PersonalHREvaluation() {}
+
+    /**
+     * The errors on one ride, mean absolute errors after minute 20, bpm (NaN when not measured).
+     *
+     * @param ride the ride's label
+     * @param durationS its elapsed duration, s
+     * @param samples the number of scored samples
+     * @param populationMaeBpm the population model
+     * @param offsetMaeBpm the population model plus the minutes 5–20 offset
+     * @param offsetBpm that offset, bpm
+     * @param personalMaeBpm the personal model calibrated on minutes 0–20 of this ride
+     * @param personal that model, {@code null} when the calibration was refused
+     * @param previousRide the label of the earlier ride of the same rider, {@code null} when none
+     * @param previousMaeBpm the personal model calibrated on that whole earlier ride
+     * @param note why a figure is missing, {@code null} when none is
+     */
+    public record RideErrors(
+            String ride,
+            double durationS,
+            int samples,
+            double populationMaeBpm,
+            double offsetMaeBpm,
+            double offsetBpm,
+            double personalMaeBpm,
+            PersonalHRModel personal,
+            String previousRide,
+            double previousMaeBpm,
+            String note) {}
+
+    /**
+     * The per-ride figures and their summaries.
+     *
+     * @param rides per ride, in input order (rides too short to score are left out)
+     * @param skipped one line per ride left out, with the reason
+     */
+    public record Report(List<RideErrors> rides, List<String> skipped) {
+        /** Copies the lists. */
+        public Report {
+            rides = List.copyOf(rides);
+            skipped = List.copyOf(skipped);
+        }
+
+        /**
+         * @param figure which figure of a ride
+         * @return the mean over the rides where it is measured, NaN when none
+         */
+        public double mean(Function<RideErrors, Double> figure) {
+            double s = 0;
+            int n = 0;
+            for (RideErrors r : rides) {
+                double v = figure.apply(r);
+                if (!Double.isNaN(v)) {
+                    s += v;
+                    n++;
+                }
+            }
+            return n == 0 ? Double.NaN : s / n;
+        }
+
+        /**
+         * @param figure which figure of a ride
+         * @return the median over the rides where it is measured, NaN when none
+         */
+        public double median(Function<RideErrors, Double> figure) {
+            double[] v = rides.stream()
+                    .mapToDouble(figure::apply)
+                    .filter(d -> !Double.isNaN(d))
+                    .sorted()
+                    .toArray();
+            if (v.length == 0) {
+                return Double.NaN;
+            }
+            return v.length % 2 == 1 ? v[v.length / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
+        }
+    }
+
+    /**
+     * @param rides rides with heart rate and power
+     * @param populationFor the population model to use for a ride (e.g. one that was not trained on it)
+     * @param previousOf for a ride's label, the earlier ride of the same rider among {@code rides}
+     *     (by label), when there is one
+     * @return the figures
+     */
+    public Report evaluate(
+            List<HRModelTrainer.Ride> rides,
+            Function<HRModelTrainer.Ride, HRModel> populationFor,
+            Map<String, String> previousOf) {
+        List<RideErrors> out = new ArrayList<>();
+        List<String> skipped = new ArrayList<>();
+        PersonalHRCalibrator calibrator = new PersonalHRCalibrator();
+        for (HRModelTrainer.Ride ride : rides) {
+            RideSeries rec = RideSeries.of(ride.path().copy(), ride.label());
+            int[] scored = scoredSamples(rec);
+            if (scored.length == 0) {
+                skipped.add(String.format(
+                        java.util.Locale.ROOT,
+                        "%s: %.1f min, nothing to score after minute 20",
+                        ride.label(),
+                        rec.lastS / 60));
+                continue;
+            }
+            HRModel population = populationFor.apply(ride);
+            GPXPath pop = ride.path().copy();
+            new HRSimulator(population).simulateHeartRate(pop);
+            double popMae = mae(pop, rec, scored, 0);
+            double offset = PersonalHRCalibrator.populationOffsetBpm(population, ride.path());
+            double offMae = Double.isNaN(offset) ? Double.NaN : mae(pop, rec, scored, offset);
+            List<String> notes = new ArrayList<>();
+            PersonalHRModel personal = null;
+            double personalMae = Double.NaN;
+            try {
+                personal = calibrator.calibrate(ride.path(), ride.label(), PersonalHRCalibrator.DEFAULT_WINDOW_S);
+                personalMae = personalMae(personal, ride, rec, scored);
+            } catch (IllegalArgumentException e) {
+                notes.add(e.getMessage());
+            }
+            String prevLabel = previousOf.get(ride.label());
+            double prevMae = Double.NaN;
+            if (prevLabel != null) {
+                HRModelTrainer.Ride prev = rides.stream()
+                        .filter(r -> r.label().equals(prevLabel))
+                        .findFirst()
+                        .orElse(null);
+                if (prev == null) {
+                    notes.add("earlier ride " + prevLabel + " not found");
+                } else {
+                    try {
+                        PersonalHRModel whole =
+                                calibrator.calibrate(prev.path(), prev.label(), Double.POSITIVE_INFINITY);
+                        prevMae = personalMae(whole, ride, rec, scored);
+                    } catch (IllegalArgumentException e) {
+                        notes.add(e.getMessage());
+                    }
+                }
+            }
+            out.add(new RideErrors(
+                    ride.label(),
+                    rec.lastS,
+                    scored.length,
+                    popMae,
+                    offMae,
+                    offset,
+                    personalMae,
+                    personal,
+                    prevLabel,
+                    prevMae,
+                    notes.isEmpty() ? null : String.join("; ", notes)));
+        }
+        return new Report(out, skipped);
+    }
+
+    private static double personalMae(PersonalHRModel model, HRModelTrainer.Ride ride, RideSeries rec, int[] scored) {
+        GPXPath sim = ride.path().copy();
+        model.simulateHeartRate(sim);
+        return mae(sim, rec, scored, 0);
+    }
+
+    private static int[] scoredSamples(RideSeries rec) {
+        double from = rec.elapsedAtRecorded(SCORED_FROM_S);
+        int[] idx = new int[rec.sampleS.length];
+        int n = 0;
+        for (int i = 0; i < rec.sampleS.length; i++) {
+            if (rec.sampleS[i] > from) {
+                idx[n++] = i;
+            }
+        }
+        return Arrays.copyOf(idx, n);
+    }
+
+    private static double mae(GPXPath simulated, RideSeries rec, int[] scored, double offset) {
+        double s = 0;
+        for (int i : scored) {
+            double t = rec.sampleS[i];
+            s += Math.abs(simulated.getAverage(t, t, PropertyKeys.heartRate) + offset - rec.sampleHr[i]);
+        }
+        return s / scored.length;
+    }
+}

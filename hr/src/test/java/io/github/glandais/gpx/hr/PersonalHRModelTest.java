@@ -1,0 +1,180 @@
+package io.github.glandais.gpx.hr;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.PropertyKeys;
+import java.io.ByteArrayInputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class PersonalHRModelTest {
+
+    /** A 1 Hz ride of {@code n} s whose heart rate is the model's own simulation from 95 bpm, plus noise. */
+    static GPXPath rideOf(PersonalHRModel truth, int n, long seed, double noiseBpm) {
+        GPXPath ride = SyntheticRides.randomPowerRide(n, seed);
+        double[] power = ride.values(PropertyKeys.power);
+        double[] grid = new double[n];
+        for (int k = 1; k < n; k++) {
+            grid[k] = power[k - 1] / 2 + power[k] / 2;
+        }
+        double[] hr = truth.simulateGrid(grid, 95, 0, n);
+        Random r = new Random(seed + 1);
+        for (int i = 0; i < n; i++) {
+            hr[i] = Math.round(hr[i] + noiseBpm * r.nextGaussian());
+        }
+        hr[0] = 95;
+        ride.setValues(PropertyKeys.heartRate, hr);
+        return ride;
+    }
+
+    @Test
+    void calibrationRecoversTheParametersOfASyntheticRide() {
+        PersonalHRModel truth = new PersonalHRModel(72, 0.33, 28, 55, 0.35, null);
+        GPXPath ride = rideOf(truth, 3600, 7, 0);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "synthetic", Double.POSITIVE_INFINITY);
+        assertEquals(72, fit.restBpm(), 1.5);
+        assertEquals(0.33, fit.bpmPerW(), 0.01);
+        assertEquals(28, fit.tauUpS(), 3);
+        assertEquals(55, fit.tauDownS(), 6);
+        assertEquals(0.35, fit.slowWeight(), 0.04);
+        assertFalse(fit.calibration().slopeFixed());
+        assertTrue(fit.calibration().error().maeBpm() < 1, fit.calibration().toString());
+        assertTrue(
+                fit.calibration().warnings().isEmpty(),
+                fit.calibration().warnings().toString());
+    }
+
+    @Test
+    void twentyMinutesWithNoiseAndSpikesStillPredictTheRest() {
+        PersonalHRModel truth = new PersonalHRModel(88, 0.22, 40, 90, 0.5, null);
+        GPXPath ride = rideOf(truth, 5400, 11, 2);
+        double[] power = ride.values(PropertyKeys.power);
+        power[100] = 60_000; // a power spike is missing data, not effort
+        power[400] = 3000;
+        ride.setValues(PropertyKeys.power, power);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "synthetic", 1200);
+        assertEquals(0.22, fit.bpmPerW(), 0.03);
+        assertEquals(1200, fit.calibration().windowS(), 1e-9);
+        assertEquals(239, fit.calibration().samples()); // 241 minus the two spikes
+        // free-running on the hour after the window, from the first heart rate
+        GPXPath sim = ride.copy();
+        fit.simulateHeartRate(sim);
+        GPXPath exact = ride.copy();
+        truth.simulateHeartRate(exact, 95);
+        double s = 0;
+        int n = 0;
+        for (int t = 1205; t < 5400; t += 5) {
+            s += Math.abs(
+                    sim.getAverage(t, t, PropertyKeys.heartRate) - exact.getAverage(t, t, PropertyKeys.heartRate));
+            n++;
+        }
+        assertTrue(s / n < 2.0, "mean error " + s / n);
+    }
+
+    @Test
+    void aFlatPowerLeavesTheSlopeUndeterminedSoItIsFixed() {
+        GPXPath ride = SyntheticRides.ride(1800, 1, i -> 180);
+        double[] hr = new double[1800];
+        Random r = new Random(3);
+        for (int i = 0; i < hr.length; i++) {
+            hr[i] = 130 + 3 * r.nextGaussian();
+        }
+        ride.setValues(PropertyKeys.heartRate, hr);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "flat", 1200);
+        assertTrue(fit.calibration().slopeFixed());
+        assertEquals(PersonalHRCalibrator.POPULATION_BPM_PER_W, fit.bpmPerW(), 1e-9);
+        assertTrue(fit.calibration().warnings().stream().anyMatch(w -> w.startsWith("slope poorly determined")));
+        // the level is still fitted: about 130 bpm at 180 W
+        assertEquals(130, fit.steadyStateBpm(180), 4);
+    }
+
+    @Test
+    void shortWindowsAndThinDataAreRefusedWithOneLine() {
+        PersonalHRModel truth = new PersonalHRModel(72, 0.33, 28, 55, 0.35, null);
+        PersonalHRCalibrator c = new PersonalHRCalibrator();
+        GPXPath shortRide = rideOf(truth, 1000, 1, 0);
+        IllegalArgumentException e1 =
+                assertThrows(IllegalArgumentException.class, () -> c.calibrate(shortRide, "short.fit", 1200));
+        assertEquals(
+                "short.fit: 16.7 min of recording from the first heart rate, a heart-rate calibration needs at least 20 min",
+                e1.getMessage());
+        GPXPath ride = rideOf(truth, 3000, 1, 0);
+        IllegalArgumentException e2 =
+                assertThrows(IllegalArgumentException.class, () -> c.calibrate(ride, "r.fit", 600));
+        assertTrue(e2.getMessage().contains("window of 10.0 min is too short"), e2.getMessage());
+        double[] hr = ride.values(PropertyKeys.heartRate);
+        for (int i = 0; i < hr.length; i++) {
+            if (i % 20 >= 8) {
+                hr[i] = 0; // a strap losing contact 12 s in every 20
+            }
+        }
+        ride.setValues(PropertyKeys.heartRate, hr);
+        IllegalArgumentException e3 =
+                assertThrows(IllegalArgumentException.class, () -> c.calibrate(ride, "r.fit", 1200));
+        assertTrue(
+                e3.getMessage()
+                        .matches("r\\.fit: only [0-9.]+ min with both heart rate and power in the 20 min"
+                                + " calibration window \\(at least 15 min\\)"),
+                e3.getMessage());
+    }
+
+    @Test
+    void warnsOnLongRidesAndOnBounds() {
+        PersonalHRModel truth = new PersonalHRModel(45, 0.33, 8, 55, 0, null);
+        GPXPath ride = rideOf(truth, 4 * 3600 + 600, 5, 0);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "long", 1200);
+        assertTrue(
+                fit.calibration().warnings().stream().anyMatch(w -> w.startsWith("the ride lasts 4.2 h")),
+                fit.calibration().warnings().toString());
+        assertTrue(
+                fit.calibration().warnings().stream().anyMatch(w -> w.startsWith("tauUpS ended on its bound")),
+                fit.calibration().warnings().toString());
+    }
+
+    @Test
+    void jsonRoundTripAndValidation(@TempDir Path dir) throws Exception {
+        PersonalHRModel truth = new PersonalHRModel(72, 0.33, 28, 55, 0.35, null);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(rideOf(truth, 1500, 2, 1), "a.fit", 1200);
+        Path f = dir.resolve("m.json");
+        fit.write(f);
+        String json = Files.readString(f);
+        assertTrue(json.startsWith("{\n  \"format\" : \"gpx2web-personal-hr-model\",\n  \"version\" : 1,"), json);
+        PersonalHRModel back = PersonalHRModel.read(f);
+        assertEquals(fit, back);
+        assertNotNull(back.calibration().error());
+        String bad = json.replace("\"tauUpS\" : " + fit.tauUpS(), "\"tauUpS\" : 400");
+        HRModelFormatException e = assertThrows(
+                HRModelFormatException.class,
+                () -> PersonalHRModel.read(new ByteArrayInputStream(bad.getBytes(StandardCharsets.UTF_8)), "bad.json"));
+        assertTrue(
+                e.getMessage().startsWith("bad.json: not a valid personal heart-rate model at line"), e.getMessage());
+        assertTrue(e.getMessage().contains("tauUpS"), e.getMessage());
+        String other = json.replace("gpx2web-personal-hr-model", "gpx2web-hr-model");
+        HRModelFormatException e2 = assertThrows(
+                HRModelFormatException.class,
+                () -> PersonalHRModel.read(new ByteArrayInputStream(other.getBytes(StandardCharsets.UTF_8)), "o.json"));
+        assertTrue(e2.getMessage().contains("\"format\" must be"), e2.getMessage());
+    }
+
+    @Test
+    void simulationStartsAtRestWithoutRecordedHeartRateAndRisesWithPower() {
+        PersonalHRModel m = new PersonalHRModel(70, 0.3, 30, 60, 0.3, null);
+        GPXPath ride = SyntheticRides.ride(3600, 1, i -> i < 600 ? 0 : 250);
+        m.simulateHeartRate(ride);
+        assertEquals(70, ride.get(PropertyKeys.heartRate, 0), 1e-6);
+        assertEquals(70, ride.get(PropertyKeys.heartRate, 500), 1e-6);
+        // after 50 min at 250 W: fast part settled, slow part 1 - e^-5 of the way
+        double expected = 70 + 0.3 * 250 * (0.7 + 0.3 * (1 - Math.exp(-3000.0 / 600)));
+        assertEquals(expected, ride.get(PropertyKeys.heartRate, 3590), 0.2);
+        assertEquals(145, m.steadyStateBpm(250), 1e-9);
+    }
+}
