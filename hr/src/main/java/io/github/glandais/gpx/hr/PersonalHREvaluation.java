@@ -178,6 +178,102 @@ public final class PersonalHREvaluation {
         return new Report(out, skipped);
     }
 
+    /**
+     * The population model as it would be on a ride it never saw: the shipped model for rides outside
+     * its training set, and for a ride of its training set the same variant refitted (OLS, Smile) on
+     * the other training rides found among {@code rides} (leave-one-ride-out).
+     *
+     * @param shipped the shipped model, with its {@link HRModel#training()}
+     * @param rides the rides at hand (those of the training set are matched by file and track)
+     * @return the model to use per ride
+     * @throws IllegalStateException when a refit needs Smile's natives and they are missing
+     */
+    public static Function<HRModelTrainer.Ride, HRModel> populationLeaveOneOut(
+            HRModel shipped, List<HRModelTrainer.Ride> rides) {
+        List<HRModelTrainer.Ride> training = new ArrayList<>();
+        for (HRModelTrainer.Ride r : rides) {
+            if (inTraining(shipped, r)) {
+                training.add(r);
+            }
+        }
+        HRModelTrainer.Variant variant = HRModelTrainer.Variant.byName(shipped.name());
+        return ride -> {
+            if (!inTraining(shipped, ride) || training.size() < 2) {
+                return shipped;
+            }
+            List<HRModelTrainer.Ride> others = new ArrayList<>(training);
+            others.removeIf(r -> r.label().equals(ride.label()));
+            return new HRModelTrainer().fit(others, variant);
+        };
+    }
+
+    private static boolean inTraining(HRModel model, HRModelTrainer.Ride ride) {
+        if (model.training() == null) {
+            return false;
+        }
+        for (TrainingSet.Ride t : model.training().rides()) {
+            if (t.file().equals(ride.file()) && java.util.Objects.equals(t.track(), ride.track())) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * @param report the figures
+     * @return a Markdown table: one row per ride, then the mean and the median of each column
+     */
+    public static String table(Report report) {
+        StringBuilder sb = new StringBuilder();
+        sb.append(
+                "| ride | h | population | + offset 5–20 | personal 0–20 | previous ride | personal model (a, b, τ↑, τ↓, w) |\n");
+        sb.append("|---|---|---|---|---|---|---|\n");
+        for (RideErrors r : report.rides()) {
+            PersonalHRModel m = r.personal();
+            sb.append(String.format(
+                    java.util.Locale.ROOT,
+                    "| %s | %.1f | %s | %s | %s | %s | %s |\n",
+                    r.ride(),
+                    r.durationS() / 3600,
+                    fmt(r.populationMaeBpm()),
+                    fmt(r.offsetMaeBpm()),
+                    fmt(r.personalMaeBpm()),
+                    Double.isNaN(r.previousMaeBpm())
+                            ? ""
+                            : fmt(r.previousMaeBpm()) + " (from " + r.previousRide() + ")",
+                    m == null
+                            ? (r.note() == null ? "" : r.note())
+                            : String.format(
+                                    java.util.Locale.ROOT,
+                                    "%.0f, %.3f, %.0f, %.0f, %.2f%s",
+                                    m.restBpm(),
+                                    m.bpmPerW(),
+                                    m.tauUpS(),
+                                    m.tauDownS(),
+                                    m.slowWeight(),
+                                    m.calibration().slopeFixed() ? " (slope fixed)" : "")));
+        }
+        sb.append(String.format(
+                java.util.Locale.ROOT,
+                "| **mean** | | %s | %s | %s | %s | |\n",
+                fmt(report.mean(RideErrors::populationMaeBpm)),
+                fmt(report.mean(RideErrors::offsetMaeBpm)),
+                fmt(report.mean(RideErrors::personalMaeBpm)),
+                fmt(report.mean(RideErrors::previousMaeBpm))));
+        sb.append(String.format(
+                java.util.Locale.ROOT,
+                "| **median** | | %s | %s | %s | %s | |\n",
+                fmt(report.median(RideErrors::populationMaeBpm)),
+                fmt(report.median(RideErrors::offsetMaeBpm)),
+                fmt(report.median(RideErrors::personalMaeBpm)),
+                fmt(report.median(RideErrors::previousMaeBpm))));
+        return sb.toString();
+    }
+
+    private static String fmt(double v) {
+        return Double.isNaN(v) ? "–" : String.format(java.util.Locale.ROOT, "%.1f", v);
+    }
+
     private static double personalMae(PersonalHRModel model, HRModelTrainer.Ride ride, RideSeries rec, int[] scored) {
         GPXPath sim = ride.path().copy();
         model.simulateHeartRate(sim);

@@ -1,44 +1,56 @@
 package io.github.glandais.gpx.hr;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
 import io.github.glandais.gpx.testsupport.TestData;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 
+/**
+ * The personal model on the corpus rides with heart rate and power (docs/hr.md, "Personal model"):
+ * asserts the targets the corpus reaches, and the exceptions it does not, so that a regression and an
+ * unexplained change both fail.
+ */
 class PersonalHRCorpusTest {
 
+    /** Same Edge 1000 (serial 3888124157): the 2016 ride is the earlier one of the same rider. */
+    static final Map<String, String> PREVIOUS =
+            Map.of("gc_Garmin1000_withFirstbeat.fit", "gc_Weather_XDATA_2016-02-06.fit");
+
     @Test
-    void corpus() throws Exception {
+    void personalModelOnTheCorpus() throws Exception {
         Path corpus = TestData.corpus();
-        RideFiles.Found found =
-                new RideFiles().find(List.of(corpus.resolve("fit/hr_power"), corpus.resolve("gpx/cycling")), s -> {});
-        List<HRModelTrainer.Ride> rides = new ArrayList<>(found.rides());
-        HRModel def = HRModel.defaultModel();
+        List<HRModelTrainer.Ride> rides = new RideFiles()
+                .find(List.of(corpus.resolve("fit/hr_power"), corpus.resolve("gpx/cycling")), s -> {})
+                .rides();
+        HRModel shipped = HRModel.defaultModel();
         PersonalHREvaluation.Report rep = new PersonalHREvaluation()
-                .evaluate(
-                        rides, r -> def, Map.of("gc_Garmin1000_withFirstbeat.fit", "gc_Weather_XDATA_2016-02-06.fit"));
+                .evaluate(rides, PersonalHREvaluation.populationLeaveOneOut(shipped, rides), PREVIOUS);
+        String table = PersonalHREvaluation.table(rep);
+        System.out.print(table);
+        assertEquals(7, rep.rides().size(), table);
+        double median = rep.median(PersonalHREvaluation.RideErrors::personalMaeBpm);
+        assertTrue(median <= 5.0, "median " + median + "\n" + table);
         for (PersonalHREvaluation.RideErrors r : rep.rides()) {
-            System.out.printf(
-                    Locale.ROOT,
-                    "%-60s %5.2fh pop %5.1f off %5.1f pers %5.1f prev %5.1f %s%n",
-                    r.ride(),
-                    r.durationS() / 3600,
-                    r.populationMaeBpm(),
-                    r.offsetMaeBpm(),
-                    r.personalMaeBpm(),
-                    r.previousMaeBpm(),
-                    r.personal() == null ? r.note() : r.personal().toString());
+            assertTrue(
+                    r.personalMaeBpm() <= r.offsetMaeBpm() + 1.5,
+                    r.ride() + ": personal worse than population + offset by more than 1.5 bpm\n" + table);
+            boolean urban = r.ride().startsWith("gc_UrbanBiker");
+            if (r.durationS() <= 3 * 3600 && !urban) {
+                assertTrue(r.personalMaeBpm() <= 8.0, r.ride() + "\n" + table);
+            }
         }
-        System.out.println(rep.skipped());
-        System.out.printf(
-                Locale.ROOT,
-                "mean pop %.2f off %.2f pers %.2f median pers %.2f%n",
-                rep.mean(PersonalHREvaluation.RideErrors::populationMaeBpm),
-                rep.mean(PersonalHREvaluation.RideErrors::offsetMaeBpm),
-                rep.mean(PersonalHREvaluation.RideErrors::personalMaeBpm),
-                rep.median(PersonalHREvaluation.RideErrors::personalMaeBpm));
+        PersonalHREvaluation.RideErrors g = rep.rides().stream()
+                .filter(r -> r.ride().equals("gc_Garmin1000_withFirstbeat.fit"))
+                .findFirst()
+                .orElseThrow();
+        assertTrue(g.previousMaeBpm() <= 5.0, "from the earlier ride: " + g.previousMaeBpm() + "\n" + table);
+        // not reached, documented: the mean, because of the Urban Biker ride (a strap reading 95-110 bpm
+        // at 250 W for its first 20 minutes, 150 after) and the 10 h BWR (cardiac drift)
+        double mean = rep.mean(PersonalHREvaluation.RideErrors::personalMaeBpm);
+        assertTrue(mean > 6.0 && mean < 10.0, "mean " + mean + ": update docs/hr.md\n" + table);
     }
 }
