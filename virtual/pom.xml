@@ -20,6 +20,7 @@
     <dependency><groupId>io.github.glandais.gpx2web</groupId><artifactId>gpx</artifactId></dependency>
     <dependency><groupId>io.github.glandais.gpx2web</groupId><artifactId>gpx</artifactId><type>test-jar</type><scope>test</scope></dependency>
     <dependency><groupId>io.github.glandais.gpx2web</groupId><artifactId>hr</artifactId></dependency>
+    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-nop</artifactId><scope>test</scope></dependency>
     <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope></dependency>

@@ -5,6 +5,7 @@
 module io.github.glandais.gpx2web.virtual {
     requires transitive io.github.glandais.gpx2web.gpx;
     requires transitive io.github.glandais.gpx2web.hr;
+    requires transitive com.fasterxml.jackson.databind;
     requires org.slf4j;
 
     exports io.github.glandais.gpx.virtual;
@@ -15,4 +16,9 @@ module io.github.glandais.gpx2web.virtual {
     exports io.github.glandais.gpx.virtual.power.cyclist;
     exports io.github.glandais.gpx.virtual.power.grav;
     exports io.github.glandais.gpx.virtual.power.rolling;
+    exports io.github.glandais.gpx.virtual.rider;
+
+    // Jackson binds the rider profile file (RiderProfile.ProfileFile) by reflection
+    opens io.github.glandais.gpx.virtual.rider to
+            com.fasterxml.jackson.databind;
 }

@@ -3,7 +3,9 @@ package io.github.glandais.gpx.cli;
 import io.github.glandais.gpx.virtual.Bike;
 import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.Cyclist;
+import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParseResult;
 
 /**
  * The options describing the virtual rider and bike ({@code --power}, {@code --mass}, {@code --cd},
@@ -85,5 +87,46 @@ final class RiderOptions {
      */
     Bike bike() {
         return new Bike(crr, Constants.DEFAULT_INERTIA_FRONT, Constants.DEFAULT_INERTIA_REAR, wheelRadiusM, efficiency);
+    }
+
+    /**
+     * A rider profile with these options on top: without {@code --rider} ({@code base} the
+     * defaults) every value; with one, only the options given on the command line (explicit options
+     * override the profile). Each value's source says which option set it.
+     *
+     * @param base the profile read from {@code --rider}, or {@link RiderProfile#defaults()}
+     * @param parsed the command line
+     * @param fromFile whether {@code base} came from a file
+     * @return the profile the ride uses
+     * @throws IllegalArgumentException when a value is out of the profile's range
+     */
+    RiderProfile applyTo(RiderProfile base, ParseResult parsed, boolean fromFile) {
+        RiderProfile p = base;
+        if (given(parsed, "--mass", fromFile)) {
+            p = p.withMassKg(massKg, source(parsed, "--mass"));
+        }
+        if (given(parsed, "--cd", fromFile) || given(parsed, "--area", fromFile)) {
+            double cdA = fromFile && !parsed.hasMatchedOption("--cd")
+                    ? p.cdAM2() / Constants.DEFAULT_FRONTAL_AREA * areaM2
+                    : fromFile && !parsed.hasMatchedOption("--area")
+                            ? cd * Constants.DEFAULT_FRONTAL_AREA
+                            : cd * areaM2;
+            p = p.withCdAM2(cdA, source(parsed, parsed.hasMatchedOption("--cd") ? "--cd" : "--area"));
+        }
+        if (given(parsed, "--crr", fromFile)) {
+            p = p.withCrr(crr, source(parsed, "--crr"));
+        }
+        if (given(parsed, "--efficiency", fromFile)) {
+            p = p.withEfficiency(efficiency, source(parsed, "--efficiency"));
+        }
+        return p;
+    }
+
+    private static boolean given(ParseResult parsed, String option, boolean fromFile) {
+        return !fromFile || parsed.hasMatchedOption(option);
+    }
+
+    private static String source(ParseResult parsed, String option) {
+        return parsed.hasMatchedOption(option) ? "option " + option : RiderProfile.DEFAULT_SOURCE;
     }
 }

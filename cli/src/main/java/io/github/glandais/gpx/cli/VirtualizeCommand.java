@@ -19,7 +19,6 @@ import io.github.glandais.gpx.io.fit.FitWriteOptions;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.util.AtomicFiles;
 import io.github.glandais.gpx.virtual.Bike;
-import io.github.glandais.gpx.virtual.Course;
 import io.github.glandais.gpx.virtual.CourseFactory;
 import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.ElevationStep;
@@ -31,10 +30,11 @@ import io.github.glandais.gpx.virtual.QualityReport;
 import io.github.glandais.gpx.virtual.RideDocuments;
 import io.github.glandais.gpx.virtual.RideSummary;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
-import io.github.glandais.gpx.virtual.power.aero.AeroProviderConstant;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
+import io.github.glandais.gpx.virtual.rider.AirDensityRule;
+import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -145,6 +145,21 @@ final class VirtualizeCommand implements Callable<Integer> {
             description = "ride with the file's recorded power instead of the constant power")
     private boolean powerFromData;
 
+    @Option(
+            names = "--rider",
+            paramLabel = "FILE",
+            description = "rider profile (JSON, from `calibrate`): mass, CdA, Crr, efficiency, air density,"
+                    + " resistance factor; --mass/--cd/--area/--crr/--efficiency given explicitly override it")
+    private Path riderFile;
+
+    @Option(
+            names = "--air-density",
+            paramLabel = "KG_M3",
+            description = "fixed air density, kg/m³ (default: from each point's temperature and elevation,"
+                    + " 1.225 where the file has no temperature)")
+    @OptionRange(min = AirDensityRule.MIN_KG_M3, max = AirDensityRule.MAX_KG_M3, unit = "kg/m³")
+    private Double airDensityKgM3;
+
     @Option(names = "--no-hr", description = "do not simulate heart rate")
     private boolean noHr;
 
@@ -231,16 +246,29 @@ final class VirtualizeCommand implements Callable<Integer> {
 
     /** Everything built from the options, once. */
     private record Settings(
-            GPXEnhancer enhancer, CourseFactory courseFactory, Instant start, FitWriteOptions fitOptions) {}
+            GPXEnhancer enhancer,
+            CourseFactory courseFactory,
+            Instant start,
+            FitWriteOptions fitOptions,
+            RiderProfile profile) {}
+
+    /** The rider profile: {@code --rider} or the defaults, the explicit options on top. */
+    private RiderProfile profile() throws IOException {
+        RiderProfile base = riderFile == null ? RiderProfile.defaults() : RiderProfile.read(riderFile);
+        RiderProfile p = rider.applyTo(base, spec.commandLine().getParseResult(), riderFile != null);
+        if (airDensityKgM3 != null) {
+            p = p.withAirDensity(AirDensityRule.fixed(airDensityKgM3), "option --air-density");
+        }
+        return p;
+    }
 
     private Settings settings() throws IOException {
         Cyclist cyclist = rider.cyclist();
         Bike bike = rider.bike();
+        RiderProfile profile = profile();
         PowerProvider power = powerFromData ? new PowerProviderFromData() : new PowerProviderConstant();
         WindProvider windProvider = wind.wind();
-        AeroProviderConstant aero = new AeroProviderConstant();
-        CourseFactory factory =
-                (path, startTime) -> new Course(path, startTime, cyclist, bike, power, windProvider, aero);
+        CourseFactory factory = CourseFactory.of(profile, cyclist, bike, power, windProvider);
         if (activityType == null || activityType.isBlank()) {
             throw new IllegalArgumentException("--activity-type must not be blank");
         }
@@ -248,6 +276,10 @@ final class VirtualizeCommand implements Callable<Integer> {
                 .options(startOffset(start))
                 // elevations from the terrain model (or the file's, smoothed over 150 m)
                 .withGainPreset(noElevationFix ? GainPreset.GPS : GainPreset.DEM);
+        if (fitOptions.ftpW == null && !Double.isNaN(profile.thresholdPowerW())) {
+            // the profile's threshold power when --ftp is not given
+            fit = fit.withThresholdPowerW(profile.thresholdPowerW());
+        }
         GPXEnhancer enhancer = new GPXEnhancer(elevationStep(), heartRateModel())
                 .withKeepSpikes(spikes.keepSpikes)
                 .withStrictQuality(strict)
@@ -262,7 +294,7 @@ final class VirtualizeCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("--" + e.getMessage(), e);
         }
-        return new Settings(enhancer, factory, startTime, fit);
+        return new Settings(enhancer, factory, startTime, fit, profile);
     }
 
     private ElevationStep elevationStep() {
