@@ -8,7 +8,7 @@
  */
 module io.github.glandais.gpx2web.hr {
     requires transitive io.github.glandais.gpx2web.gpx;
-    requires com.fasterxml.jackson.databind;
+    requires transitive com.fasterxml.jackson.databind;
     requires smile.core;
     requires smile.data;
 

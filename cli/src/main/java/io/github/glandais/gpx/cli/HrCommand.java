@@ -5,13 +5,14 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Spec;
 
-/** {@code hr train|evaluate|simulate}: the heart-rate model. */
+/** {@code hr train|evaluate|simulate|calibrate}: the heart-rate model. */
 @Command(
         name = "hr",
         mixinStandardHelpOptions = true,
         description = "Heart-rate model: train it on rides with heart rate and power, measure it, or simulate a"
-                + " heart rate from a ride's power.",
-        subcommands = {HrTrainCommand.class, HrEvaluateCommand.class, HrSimulateCommand.class})
+                + " heart rate from a ride's power, or calibrate a rider's own model.",
+        subcommands = {HrTrainCommand.class, HrEvaluateCommand.class, HrSimulateCommand.class, HrCalibrateCommand.class
+        })
 final class HrCommand implements Runnable {
 
     @Spec
@@ -19,6 +20,7 @@ final class HrCommand implements Runnable {
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "missing subcommand: train, evaluate or simulate");
+        throw new CommandLine.ParameterException(
+                spec.commandLine(), "missing subcommand: train, evaluate, simulate or calibrate");
     }
 }

@@ -13,6 +13,7 @@ import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.hr.HRSimulator;
+import io.github.glandais.gpx.hr.PersonalHRModel;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
@@ -34,6 +35,7 @@ import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import io.github.glandais.gpx.virtual.rider.AirDensityRule;
+import io.github.glandais.gpx.virtual.rider.RiderHeartRate;
 import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -52,6 +54,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -280,7 +283,7 @@ final class VirtualizeCommand implements Callable<Integer> {
             // the profile's threshold power when --ftp is not given
             fit = fit.withThresholdPowerW(profile.thresholdPowerW());
         }
-        GPXEnhancer enhancer = new GPXEnhancer(elevationStep(), heartRateModel())
+        GPXEnhancer enhancer = new GPXEnhancer(elevationStep(), heartRateModel(profile))
                 .withKeepSpikes(spikes.keepSpikes)
                 .withStrictQuality(strict)
                 .withPathStart(pathStart.rule)
@@ -305,22 +308,32 @@ final class VirtualizeCommand implements Callable<Integer> {
         return new GPXElevationFixer(config, tileBudget.apply(ElevationFixOptions.defaults()))::fixElevation;
     }
 
-    private HeartRateModel heartRateModel() throws IOException {
+    /**
+     * The rider's personal heart-rate model when the profile has one (and no --hr-model is given),
+     * else the population model (--hr-model or the shipped one) plus the profile's heart-rate offset.
+     */
+    private HeartRateModel heartRateModel(RiderProfile profile) throws IOException {
         if (noHr) {
             return HeartRateModel.none();
         }
-        HRSimulator simulator;
+        if (hrModel == null && riderFile != null) {
+            Optional<PersonalHRModel> personal = RiderHeartRate.personalModel(profile, riderFile.toString());
+            if (personal.isPresent()) {
+                return personal.get()::simulateHeartRate;
+            }
+        }
+        HRModel population;
         if (hrModel != null) {
-            simulator = new HRSimulator(HRModel.read(hrModel));
+            population = HRModel.read(hrModel);
         } else {
             try {
-                simulator = HRSimulator.withDefaultModel();
+                population = HRModel.defaultModel();
             } catch (IllegalStateException e) {
                 throw new IllegalStateException(
                         "no heart-rate model (" + e.getMessage() + "); use --no-hr or --hr-model", e);
             }
         }
-        return simulator::simulateHeartRate;
+        return HRSimulator.withOffset(population, profile.hrOffsetBpm())::simulateHeartRate;
     }
 
     /**

@@ -45,6 +45,7 @@ public final class HRSimulator {
 
     private final SmoothService smoothService = new SmoothService();
     private volatile HRModel model;
+    private double outputOffsetBpm;
 
     /** A simulator without a model: call {@link #train(List)} before simulating. */
     public HRSimulator() {
@@ -54,6 +55,39 @@ public final class HRSimulator {
     /** @param model the model to simulate with */
     public HRSimulator(HRModel model) {
         this.model = Objects.requireNonNull(model, "model");
+    }
+
+    /**
+     * The fallback of a rider without a personal model: a population model shifted by the rider's
+     * offset. For a model without heart-rate features (the shipped one) the offset is added to its
+     * intercept, so the simulation still starts at the starting heart rate and reaches the shifted
+     * level through the start transient; for a model with heart-rate lags it is added to the
+     * simulated heart rate (clamped to [60, 220] bpm).
+     *
+     * @param model the population model
+     * @param offsetBpm added to its heart rate, bpm (finite)
+     * @return the simulator
+     * @throws IllegalArgumentException if the offset is not finite
+     */
+    public static HRSimulator withOffset(HRModel model, double offsetBpm) {
+        Checks.finite("heart-rate offset", offsetBpm);
+        if (offsetBpm == 0) {
+            return new HRSimulator(model);
+        }
+        if (!model.usesHeartRate()) {
+            return new HRSimulator(new HRModel(
+                    model.name(),
+                    model.description(),
+                    model.features(),
+                    model.coefficients(),
+                    model.intercept() + offsetBpm,
+                    model.startTransientS(),
+                    model.training(),
+                    model.metrics()));
+        }
+        HRSimulator s = new HRSimulator(model);
+        s.outputOffsetBpm = offsetBpm;
+        return s;
     }
 
     /**
@@ -136,6 +170,11 @@ public final class HRSimulator {
             throw new IllegalStateException("HRSimulator has no model: train it or use HRSimulator.withDefaultModel()");
         }
         double[] hr = simulate(m, gpxPath, startHrBpm);
+        if (outputOffsetBpm != 0) {
+            for (int i = 0; i < hr.length; i++) {
+                hr[i] = Field.clampHr(hr[i] + outputOffsetBpm);
+            }
+        }
         gpxPath.setValues(PropertyKeys.heartRate, hr);
         smoothService.smoothHr(gpxPath);
     }

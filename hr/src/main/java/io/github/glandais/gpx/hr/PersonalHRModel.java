@@ -1,6 +1,7 @@
 package io.github.glandais.gpx.hr;
 
 import com.fasterxml.jackson.annotation.JsonInclude;
+import com.fasterxml.jackson.annotation.JsonProperty;
 import com.fasterxml.jackson.annotation.JsonPropertyOrder;
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.core.JsonLocation;
@@ -53,13 +54,13 @@ import java.util.Objects;
 @JsonPropertyOrder({"format", "version", "restBpm", "bpmPerW", "tauUpS", "tauDownS", "slowWeight", "calibration"})
 @JsonInclude(JsonInclude.Include.NON_NULL)
 public record PersonalHRModel(
-        String format,
-        int version,
-        double restBpm,
-        double bpmPerW,
-        double tauUpS,
-        double tauDownS,
-        double slowWeight,
+        @JsonProperty(required = true) String format,
+        @JsonProperty(required = true) int version,
+        @JsonProperty(required = true) double restBpm,
+        @JsonProperty(required = true) double bpmPerW,
+        @JsonProperty(required = true) double tauUpS,
+        @JsonProperty(required = true) double tauDownS,
+        @JsonProperty(required = true) double slowWeight,
         Calibration calibration) {
 
     /** The {@code format} value of the model's JSON. */
@@ -96,7 +97,6 @@ public record PersonalHRModel(
             .enable(SerializationFeature.INDENT_OUTPUT)
             .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-            .enable(DeserializationFeature.FAIL_ON_MISSING_CREATOR_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
             .configure(JsonGenerator.Feature.AUTO_CLOSE_TARGET, false)
             .configure(JsonParser.Feature.AUTO_CLOSE_SOURCE, false);
@@ -376,6 +376,34 @@ public record PersonalHRModel(
     public void write(OutputStream out) throws IOException {
         MAPPER.writeValue(out, this);
         out.write('\n');
+    }
+
+    /**
+     * @return the model as a JSON tree (what a rider profile stores)
+     */
+    public com.fasterxml.jackson.databind.JsonNode toJsonNode() {
+        return MAPPER.valueToTree(this);
+    }
+
+    /**
+     * @param node a JSON tree as {@link #toJsonNode()} makes (e.g. a rider profile's heart-rate model)
+     * @param sourceName how to name the source in error messages
+     * @return the model
+     * @throws HRModelFormatException if it is not a valid personal model
+     */
+    public static PersonalHRModel fromJsonNode(com.fasterxml.jackson.databind.JsonNode node, String sourceName)
+            throws HRModelFormatException {
+        try {
+            PersonalHRModel m = MAPPER.treeToValue(node, PersonalHRModel.class);
+            if (m == null) {
+                throw new HRModelFormatException(sourceName, "empty personal heart-rate model", null);
+            }
+            return m;
+        } catch (JsonProcessingException e) {
+            Throwable cause = e.getCause() instanceof IllegalArgumentException ? e.getCause() : e;
+            String why = cause == e ? e.getOriginalMessage() : cause.getMessage();
+            throw new HRModelFormatException(sourceName, "not a valid personal heart-rate model: " + why, e);
+        }
     }
 
     /** @return the model as pretty-printed JSON */

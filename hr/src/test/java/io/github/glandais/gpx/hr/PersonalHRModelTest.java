@@ -163,6 +163,15 @@ class PersonalHRModelTest {
                 HRModelFormatException.class,
                 () -> PersonalHRModel.read(new ByteArrayInputStream(other.getBytes(StandardCharsets.UTF_8)), "o.json"));
         assertTrue(e2.getMessage().contains("\"format\" must be"), e2.getMessage());
+        String missing = json.replaceFirst("\"slowWeight\" : [0-9.eE-]+,", "");
+        HRModelFormatException e3 = assertThrows(
+                HRModelFormatException.class,
+                () -> PersonalHRModel.read(
+                        new ByteArrayInputStream(missing.getBytes(StandardCharsets.UTF_8)), "m.json"));
+        assertTrue(e3.getMessage().contains("slowWeight"), e3.getMessage());
+        // a hand-made model without calibration
+        PersonalHRModel hand = new PersonalHRModel(60, 0.3, 20, 40, 0.1, null);
+        assertEquals(hand, PersonalHRModel.fromJsonNode(hand.toJsonNode(), "node"));
     }
 
     @Test
