@@ -186,4 +186,60 @@ class PersonalHRModelTest {
         assertEquals(expected, ride.get(PropertyKeys.heartRate, 3590), 0.2);
         assertEquals(145, m.steadyStateBpm(250), 1e-9);
     }
+
+    @Test
+    void aPauseDoesNotCountInTheWindowAndIsRestAtZeroWatts() {
+        // 10 min riding, a 15 min pause (no record), then 40 min riding
+        PersonalHRModel truth = new PersonalHRModel(70, 0.3, 25, 50, 0.2, null);
+        GPXPath full = rideOf(truth, 3900, 9, 0);
+        boolean[] keep = new boolean[full.size()];
+        for (int i = 0; i < keep.length; i++) {
+            keep[i] = i < 600 || i >= 1500;
+        }
+        GPXPath ride = full.copy();
+        double[] power = ride.values(PropertyKeys.power);
+        for (int i = 600; i < 1500; i++) {
+            power[i] = 0; // what the model assumes inside a gap
+        }
+        ride.setValues(PropertyKeys.power, power);
+        double[] grid = new double[3900];
+        for (int k = 1; k < 3900; k++) {
+            grid[k] = power[k - 1] / 2 + power[k] / 2;
+        }
+        double[] hr = truth.simulateGrid(grid, 95, 0, 3900);
+        ride.setValues(PropertyKeys.heartRate, hr);
+        ride.retain(keep);
+        ride.computeArrays();
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "paused", 1200);
+        // 600 s before the pause, 600 s after it: the window ends at elapsed 2100
+        assertEquals(2100, fit.calibration().windowEndS(), 1.5);
+        assertEquals(0.3, fit.bpmPerW(), 0.02);
+        assertEquals(70, fit.restBpm(), 3);
+        // the heart rate fell during the pause as the model says
+        GPXPath sim = ride.copy();
+        fit.simulateHeartRate(sim);
+        int after = 600; // first point after the pause
+        assertEquals(hr[1500], sim.get(PropertyKeys.heartRate, after), 3);
+    }
+
+    @Test
+    void thePopulationOffsetShiftsTheShippedModelAfterItsStart() {
+        GPXPath ride = SyntheticRides.randomPowerRide(1800, 4);
+        double[] hr = new double[1800];
+        java.util.Arrays.fill(hr, 120);
+        ride.setValues(PropertyKeys.heartRate, hr);
+        GPXPath plain = ride.copy();
+        HRSimulator.withDefaultModel().simulateHeartRate(plain);
+        GPXPath shifted = ride.copy();
+        HRSimulator.withOffset(HRModel.defaultModel(), -7.5).simulateHeartRate(shifted);
+        // the same start, then 7.5 bpm lower once the 60 s start transient has gone
+        assertEquals(plain.get(PropertyKeys.heartRate, 0), shifted.get(PropertyKeys.heartRate, 0), 0.5);
+        for (int i = 600; i < 1800; i += 100) {
+            assertEquals(plain.get(PropertyKeys.heartRate, i) - 7.5, shifted.get(PropertyKeys.heartRate, i), 1e-3);
+        }
+        double offset = PersonalHRCalibrator.populationOffsetBpm(HRModel.defaultModel(), plain);
+        assertEquals(0, offset, 0.01); // its own simulation (from its smoothed first value): no offset
+        assertTrue(Double.isNaN(PersonalHRCalibrator.populationOffsetBpm(
+                HRModel.defaultModel(), SyntheticRides.randomPowerRide(200, 1))));
+    }
 }
