@@ -26,7 +26,10 @@ import org.openjdk.jmh.annotations.Warmup;
  * FIT on the BWR ride (the recorded 1.5 MB, 32 k-record file of the corpus), from and to memory.
  * {@code readOurs}: {@link FitFileReader} into a {@code GPX}; {@code decodeGarminSdk}: the Garmin SDK
  * decoder alone with a listener that only counts messages — the floor of any reader built on the SDK,
- * ours included. {@code writeActivity}/{@code writeCourse}: {@link FitFileWriter} of the path read.
+ * ours included ({@code Decode} as it comes, component expansion on: what an SDK user gets). {@code
+ * decodeGarminSdkNoExpansion}: the same with the SDK's {@code enableSkipExpandComponents(true)}, the
+ * decoder our reader runs (it turns the expansion on only for the messages that need it): the floor
+ * of our reader. {@code writeActivity}/{@code writeCourse}: {@link FitFileWriter} of the path read.
  * {@code fitToFitEdit}: FIT → FIT as the CLI does it now (read keeping the {@link
  * io.github.glandais.gpx.io.fit.FitDocument}, encode its messages back with the SDK);
  * {@code fitToFitRebuild}: the former way (read with the held positions, rebuild an activity from the
@@ -96,6 +99,16 @@ public class FitBenchmark {
         b.bytes += fit.length;
         int[] count = new int[1];
         new Decode().read(new ByteArrayInputStream(fit), m -> count[0]++);
+        return count[0];
+    }
+
+    @Benchmark
+    public int decodeGarminSdkNoExpansion(Counters.Bytes b) {
+        b.bytes += fit.length;
+        int[] count = new int[1];
+        Decode decode = new Decode();
+        decode.enableSkipExpandComponents(true);
+        decode.read(new ByteArrayInputStream(fit), m -> count[0]++);
         return count[0];
     }
 

@@ -137,12 +137,24 @@ final class FitContainer {
         return null;
     }
 
-    /** The FIT CRC-16 of {@code data[from, to)}. */
+    /**
+     * The FIT CRC-16 of {@code data[from, to)}: the SDK's {@code CRC.get16} (CRC-16/ARC: reflected
+     * polynomial 0xA001, initial value 0), a byte per table lookup instead of its two nibbles.
+     */
     static int crc(byte[] data, int from, int to) {
         int crc = 0;
         for (int i = from; i < to; i++) {
-            crc = CRC.get16(crc, data[i]);
+            crc = (crc >>> 8) ^ CRC_TABLE[(crc ^ data[i]) & 0xFF];
         }
         return crc;
+    }
+
+    /** The CRC of each byte value, from the SDK's own {@code CRC.get16}. */
+    private static final int[] CRC_TABLE = new int[256];
+
+    static {
+        for (int b = 0; b < 256; b++) {
+            CRC_TABLE[b] = CRC.get16(0, (byte) b);
+        }
     }
 }

@@ -54,7 +54,7 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     /** The SDK's own error position, "Error at byte: N" (from the start of the decoded stream). */
     private static final Pattern SDK_BYTE = Pattern.compile("(?:Error )?at byte: (\\d+)\\.?");
 
-    private final FitRecords records = new FitRecords();
+    private final FitRecords records;
     private final List<Session> sessions = new ArrayList<>();
     private final List<CoursePoint> coursePoints = new ArrayList<>();
     private final List<GPXWaypoint> locations = new ArrayList<>();
@@ -89,8 +89,52 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     /** The current definition of each local message number (only when messages are kept). */
     private final MesgDefinition[] localDefinitions = new MesgDefinition[16];
 
-    private FitDecodedFile(FitDocument.Builder document) {
+    /** The SDK's decoder of this part ({@link #decoder()}). */
+    private final Decode decoder = decoder();
+
+    /** Whether the decoder expands components (from the first definition that needs it on). */
+    private boolean expanding;
+
+    private FitDecodedFile(FitDocument.Builder document, FitRecords records) {
         this.document = document;
+        this.records = records;
+    }
+
+    /**
+     * The SDK's decoder as the reader and the document use it: without the expansion of components
+     * ({@code enhanced_speed} from {@code speed}, {@code enhanced_altitude} from {@code altitude}, …),
+     * a third of the SDK's decoding time, whose results the reader does not need (it reads {@code
+     * enhanced_*} when the file has them, the base field otherwise, as the same numbers) and the
+     * document removes. A part whose values need it turns it on at the definition that does ({@link
+     * #needsExpansion}), for the rest of the part.
+     *
+     * @return a new decoder
+     */
+    static Decode decoder() {
+        Decode d = new Decode();
+        d.enableSkipExpandComponents(true);
+        return d;
+    }
+
+    /**
+     * @param def a message definition just read
+     * @return whether the messages it defines need the SDK's expansion of components: {@code hr}
+     *     (its {@code event_timestamp_12} holds the beat times the HR merge reads) and records
+     *     with {@code compressed_speed_distance} (speed, and the accumulated distance)
+     */
+    static boolean needsExpansion(MesgDefinition def) {
+        int num = def.getNum();
+        if (num == MesgNum.HR) {
+            return true;
+        }
+        if (num == MesgNum.RECORD) {
+            for (FieldDefinition f : def.getFields()) {
+                if (f.getNum() == RecordMesg.CompressedSpeedDistanceFieldNum) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     /**
@@ -122,7 +166,10 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             ReadLimits limits,
             FitDocument.Builder document)
             throws FitFormatException {
-        FitDecodedFile file = new FitDecodedFile(document);
+        long remaining = Math.max(0L, (long) limits.maxPointsPerDocument() - recordBase);
+        FitRecords records = new FitRecords(FitRecords.capacityFor(part.end() - part.offset(), remaining), (int)
+                Math.min(remaining, Integer.MAX_VALUE - 16));
+        FitDecodedFile file = new FitDecodedFile(document, records);
         if (document != null) {
             document.startPart(part.offset(), part.end() - part.offset());
         }
@@ -132,13 +179,10 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
         file.messageBase = messageBase;
         file.recordBase = recordBase;
         file.input = in;
-        Decode decode = new Decode();
+        Decode decode = file.decoder;
+        decode.addListener((MesgDefinitionListener) file);
         try {
-            if (document != null) {
-                decode.read(in, file, file);
-            } else {
-                decode.read(in, file);
-            }
+            decode.read(in, file);
         } catch (RuntimeException e) {
             for (Throwable t = e; t != null; t = t.getCause()) {
                 if (t instanceof LimitExceededException l) {
@@ -209,6 +253,7 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
     static void redecode(byte[] data, int offset, int length, int expected, Consumer<Mesg> sink) {
         MesgDefinition[] local = new MesgDefinition[16];
         int[] n = new int[1];
+        Decode decode = decoder();
         MesgListener listener = m -> {
             if (n[0]++ < expected) {
                 int l = m.getLocalNum();
@@ -221,9 +266,13 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             if (l >= 0 && l < local.length) {
                 local[l] = def;
             }
+            if (decode.isSkipExpandComponentsEnabled() && needsExpansion(def)) {
+                decode.enableSkipExpandComponents(false);
+            }
         };
         try {
-            new Decode().read(new ByteArrayInputStream(data, offset, length), listener, definitions);
+            decode.addListener(definitions);
+            decode.read(new ByteArrayInputStream(data, offset, length), listener);
         } catch (RuntimeException e) {
             if (n[0] < expected) {
                 throw new IllegalStateException(
@@ -274,9 +323,15 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
 
     @Override
     public void onMesgDefinition(MesgDefinition def) {
-        int local = def.getLocalNum();
-        if (local >= 0 && local < localDefinitions.length) {
-            localDefinitions[local] = def;
+        if (document != null) {
+            int local = def.getLocalNum();
+            if (local >= 0 && local < localDefinitions.length) {
+                localDefinitions[local] = def;
+            }
+        }
+        if (!expanding && needsExpansion(def)) {
+            expanding = true;
+            decoder.enableSkipExpandComponents(false);
         }
     }
 
@@ -365,9 +420,13 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             // after the view took its values: the record is given back the fields of the file in
             // place (nothing else keeps it); any other message is copied first (the hr plugin keeps
             // its messages, expanded, until the merge)
-            Mesg kept = mesg.getNum() == MesgNum.RECORD ? mesg : new Mesg(mesg);
-            int local = mesg.getLocalNum();
-            unexpand(kept, local >= 0 && local < localDefinitions.length ? localDefinitions[local] : null);
+            int num = mesg.getNum();
+            Mesg kept = num == MesgNum.FILE_ID || num == MesgNum.HR ? new Mesg(mesg) : mesg;
+            if (expanding) {
+                // without the expansion, the decoder gave the file's fields and nothing more
+                int local = mesg.getLocalNum();
+                unexpand(kept, local >= 0 && local < localDefinitions.length ? localDefinitions[local] : null);
+            }
             document.add(kept);
         }
     }
@@ -378,41 +437,103 @@ final class FitDecodedFile implements MesgListener, MesgDefinitionListener {
             throw refused("records in one FIT input", n + 1, limits.maxPointsPerDocument(), "maxPointsPerDocument");
         }
         int i = records.add();
-        Long ts = m.getFieldLongValue(RecordMesg.TimestampFieldNum);
-        if (ts != null) {
-            records.fitTime[i] = ts;
+        // one pass over the fields the decoder read, their raw values scaled as the FIT profile
+        // (and the SDK's getFieldDoubleValue) does: value / scale - offset; the decoder keeps no
+        // invalid value, so a field is there only when it has one
+        long time = FitRecords.NO_TIME;
+        int lat = FitRecords.NO_POSITION;
+        int lon = FitRecords.NO_POSITION;
+        boolean hasLat = false;
+        boolean hasLon = false;
+        double altitude = Double.NaN;
+        double enhancedAltitude = Double.NaN;
+        double speed = Double.NaN;
+        double enhancedSpeed = Double.NaN;
+        long seen = 0;
+        for (Field f : m.getFields()) {
+            int num = f.getNum();
+            long bit = readBit(num);
+            // the first field of a number only, as the SDK's accessors by field number read it
+            if (bit == 0 || (seen & bit) != 0) {
+                continue;
+            }
+            seen |= bit;
+            if (f.getNumValues() == 0 || !(f.getRawValue(0) instanceof Number v)) {
+                continue;
+            }
+            switch (num) {
+                case RecordMesg.TimestampFieldNum -> time = v.longValue();
+                case RecordMesg.PositionLatFieldNum -> {
+                    lat = v.intValue();
+                    hasLat = true;
+                }
+                case RecordMesg.PositionLongFieldNum -> {
+                    lon = v.intValue();
+                    hasLon = true;
+                }
+                case RecordMesg.AltitudeFieldNum -> altitude = v.doubleValue() / ALTITUDE_SCALE - ALTITUDE_OFFSET_M;
+                case RecordMesg.EnhancedAltitudeFieldNum ->
+                    enhancedAltitude = v.doubleValue() / ALTITUDE_SCALE - ALTITUDE_OFFSET_M;
+                case RecordMesg.SpeedFieldNum -> speed = v.doubleValue() / SPEED_SCALE;
+                case RecordMesg.EnhancedSpeedFieldNum -> enhancedSpeed = v.doubleValue() / SPEED_SCALE;
+                case RecordMesg.DistanceFieldNum -> records.distM[i] = v.doubleValue() / DISTANCE_SCALE;
+                case RecordMesg.HeartRateFieldNum -> records.hrBpm[i] = v.doubleValue();
+                case RecordMesg.CadenceFieldNum -> records.cadenceRpm[i] = v.doubleValue();
+                case RecordMesg.PowerFieldNum -> records.powerW[i] = v.doubleValue();
+                case RecordMesg.TemperatureFieldNum -> records.temperatureC[i] = v.doubleValue();
+                default -> {
+                    // not read
+                }
+            }
         }
-        Integer lat = m.getFieldIntegerValue(RecordMesg.PositionLatFieldNum);
-        Integer lon = m.getFieldIntegerValue(RecordMesg.PositionLongFieldNum);
-        if (lat != null && lon != null) {
+        records.fitTime[i] = time;
+        if (hasLat && hasLon) {
             records.latSc[i] = lat;
             records.lonSc[i] = lon;
         }
-        records.eleM[i] = first(
-                m.getFieldDoubleValue(RecordMesg.EnhancedAltitudeFieldNum),
-                m.getFieldDoubleValue(RecordMesg.AltitudeFieldNum));
-        records.speedMs[i] = first(
-                m.getFieldDoubleValue(RecordMesg.EnhancedSpeedFieldNum),
-                m.getFieldDoubleValue(RecordMesg.SpeedFieldNum));
-        records.distM[i] = first(m.getFieldDoubleValue(RecordMesg.DistanceFieldNum), null);
-        records.hrBpm[i] = first(m.getFieldDoubleValue(RecordMesg.HeartRateFieldNum), null);
-        records.cadenceRpm[i] = first(m.getFieldDoubleValue(RecordMesg.CadenceFieldNum), null);
-        records.powerW[i] = first(m.getFieldDoubleValue(RecordMesg.PowerFieldNum), null);
-        records.temperatureC[i] = first(m.getFieldDoubleValue(RecordMesg.TemperatureFieldNum), null);
+        records.eleM[i] = Double.isNaN(enhancedAltitude) ? altitude : enhancedAltitude;
+        records.speedMs[i] = Double.isNaN(enhancedSpeed) ? speed : enhancedSpeed;
+        records.segment[i] = segmentOfNextRecord(i);
+    }
+
+    /** @return a bit of its own for each record field {@link #onRecord} reads, 0 for the others */
+    private static long readBit(int fieldNum) {
+        return switch (fieldNum) {
+            case RecordMesg.TimestampFieldNum -> 1L << 32;
+            case RecordMesg.EnhancedSpeedFieldNum -> 1L << 33;
+            case RecordMesg.EnhancedAltitudeFieldNum -> 1L << 34;
+            default -> fieldNum >= 0 && fieldNum <= RecordMesg.TemperatureFieldNum ? 1L << fieldNum : 0L;
+        };
+    }
+
+    /** FIT profile scale of {@code altitude} and {@code enhanced_altitude} (metres × 5). */
+    private static final double ALTITUDE_SCALE = 5;
+
+    /** FIT profile offset of {@code altitude} and {@code enhanced_altitude}, metres. */
+    private static final double ALTITUDE_OFFSET_M = 500;
+
+    /** FIT profile scale of {@code speed} and {@code enhanced_speed} (m/s × 1000). */
+    private static final double SPEED_SCALE = 1000;
+
+    /** FIT profile scale of {@code distance} (m × 100). */
+    private static final double DISTANCE_SCALE = 100;
+
+    /**
+     * The segment of the record being added: the one place where records get their segment index.
+     * A timer start that follows a timer stop ({@link #onEvent}) starts a new segment at the next
+     * record (not before the first one).
+     *
+     * @param i the index of the record
+     * @return its segment index
+     */
+    private int segmentOfNextRecord(int i) {
         if (newSegmentPending) {
             newSegmentPending = false;
             if (i > 0) {
                 segment++;
             }
         }
-        records.segment[i] = segment;
-    }
-
-    private static double first(Double a, Double b) {
-        if (a != null && !a.isNaN()) {
-            return a;
-        }
-        return b == null ? Double.NaN : b;
+        return segment;
     }
 
     private void onEvent(EventMesg e) {

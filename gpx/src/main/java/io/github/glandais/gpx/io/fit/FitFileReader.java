@@ -417,7 +417,7 @@ public final class FitFileReader {
                         ? sessions.get(Math.min(sessionOf[from], sessions.size() - 1))
                                 .sport()
                         : f.courseSport();
-                List<Integer> kept = new ArrayList<>();
+                int[] kept = new int[i - from];
                 GPXPath path = toPath(f, from, i, sport, counts, kept);
                 if (path != null && path.size() > limits.maxPointsPerPath()) {
                     throw LimitExceededException.ofRead(
@@ -446,9 +446,9 @@ public final class FitFileReader {
                     }
                     out.add(path);
                     if (document != null) {
-                        int[] messages = new int[kept.size()];
+                        int[] messages = new int[path.size()];
                         for (int k = 0; k < messages.length; k++) {
-                            messages[k] = f.recordMessage(kept.get(k));
+                            messages[k] = f.recordMessage(kept[k]);
                         }
                         document.addPath(messages);
                     }
@@ -456,7 +456,7 @@ public final class FitFileReader {
                             ? null
                             : sessions.get(Math.min(sessionOf[from], sessions.size() - 1))
                                     .totals();
-                    sources.add(source(f, from, i, totals, kept));
+                    sources.add(source(f, from, i, totals, kept, path.size()));
                 }
                 from = i;
             }
@@ -468,13 +468,14 @@ public final class FitFileReader {
      * (the last one before it moved to its first time, so that the timer state is known there), the
      * file's device_info messages, the activity's local offset and the session's totals.
      */
-    private static FitSource source(FitDecodedFile f, int from, int to, FitSessionTotals totals, List<Integer> kept) {
+    private static FitSource source(
+            FitDecodedFile f, int from, int to, FitSessionTotals totals, int[] kept, int keptCount) {
         FitRecords r = f.records();
-        double[] distances = new double[kept.size()];
-        double[] speeds = new double[kept.size()];
-        for (int k = 0; k < distances.length; k++) {
-            distances[k] = r.distM[kept.get(k)];
-            speeds[k] = r.speedMs[kept.get(k)];
+        double[] distances = new double[keptCount];
+        double[] speeds = new double[keptCount];
+        for (int k = 0; k < keptCount; k++) {
+            distances[k] = r.distM[kept[k]];
+            speeds[k] = r.speedMs[kept[k]];
         }
         long t0 = Long.MAX_VALUE;
         long t1 = Long.MIN_VALUE;
@@ -527,7 +528,17 @@ public final class FitFileReader {
                 speeds);
     }
 
-    private GPXPath toPath(FitDecodedFile f, int from, int to, String sport, int[] counts, List<Integer> kept) {
+    /**
+     * The path of records [from, to): the records kept (with a position, or held ones) are counted
+     * first, then each column is written once, at its final size, and handed over to the path
+     * ({@link GPXPath#replaceAll}); a column without any value is left out, as {@link GPXPath#set}
+     * would.
+     *
+     * @param kept receives the index of the record of each point ({@code to - from} slots; the
+     *     path's size are used)
+     * @return the path, {@code null} when no record is kept
+     */
+    private GPXPath toPath(FitDecodedFile f, int from, int to, String sport, int[] counts, int[] kept) {
         FitRecords r = f.records();
         int firstFix = -1;
         for (int i = from; i < to; i++) {
@@ -536,43 +547,70 @@ public final class FitFileReader {
                 break;
             }
         }
-        GPXPath path = new GPXPath(f.courseName(), PathType.TRACK);
-        path.setActivityType(sport);
-        int heldLat = firstFix < 0 ? 0 : r.latSc[firstFix];
-        int heldLon = firstFix < 0 ? 0 : r.lonSc[firstFix];
-        int segmentBase = -1;
+        int m = 0;
         for (int i = from; i < to; i++) {
-            boolean has = r.hasPosition(i);
-            if (!has) {
+            if (!r.hasPosition(i)) {
                 counts[0]++;
                 if (positionless == PositionlessRecords.SKIP || firstFix < 0) {
                     counts[1]++;
                     continue;
                 }
-            } else {
+                // held: the last position before it, the first one before the first fix
+            }
+            kept[m++] = i;
+        }
+        if (m == 0) {
+            return null;
+        }
+        double[] lat = new double[m];
+        double[] lon = new double[m];
+        int[] segments = new int[m];
+        int heldLat = r.latSc[firstFix];
+        int heldLon = r.lonSc[firstFix];
+        int segmentBase = r.segment[kept[0]];
+        for (int k = 0; k < m; k++) {
+            int i = kept[k];
+            if (r.hasPosition(i)) {
                 heldLat = r.latSc[i];
                 heldLon = r.lonSc[i];
             }
-            int k = path.addPoint(FitUnits.semicirclesToDeg(heldLat), FitUnits.semicirclesToDeg(heldLon));
-            kept.add(i);
-            if (segmentBase < 0) {
-                segmentBase = r.segment[i];
-            }
-            path.setSegment(k, r.segment[i] - segmentBase);
-            path.set(PropertyKeys.time, k, f.unixSeconds(r.fitTime[i]));
-            path.set(PropertyKeys.ele, k, r.eleM[i]);
-            path.set(PropertyKeys.speed, k, r.speedMs[i]);
-            path.set(PropertyKeys.heartRate, k, r.hrBpm[i]);
-            path.set(PropertyKeys.cadence, k, r.cadenceRpm[i]);
-            path.set(PropertyKeys.power, k, r.powerW[i]);
-            path.set(PropertyKeys.temperature, k, r.temperatureC[i]);
+            lat[k] = FitUnits.semicirclesToDeg(heldLat);
+            lon[k] = FitUnits.semicirclesToDeg(heldLon);
+            segments[k] = r.segment[i] - segmentBase;
         }
-        if (path.isEmpty()) {
-            return null;
+        double[][] columns = new double[PropertyKeys.COUNT][];
+        columns[PropertyKeys.lat.ordinal()] = lat;
+        columns[PropertyKeys.lon.ordinal()] = lon;
+        double[] time = new double[m];
+        boolean timed = false;
+        for (int k = 0; k < m; k++) {
+            time[k] = f.unixSeconds(r.fitTime[kept[k]]);
+            timed |= !Double.isNaN(time[k]);
         }
-        path.trimToSize();
+        columns[PropertyKeys.time.ordinal()] = timed ? time : null;
+        columns[PropertyKeys.ele.ordinal()] = column(r.eleM, kept, m);
+        columns[PropertyKeys.speed.ordinal()] = column(r.speedMs, kept, m);
+        columns[PropertyKeys.heartRate.ordinal()] = column(r.hrBpm, kept, m);
+        columns[PropertyKeys.cadence.ordinal()] = column(r.cadenceRpm, kept, m);
+        columns[PropertyKeys.power.ordinal()] = column(r.powerW, kept, m);
+        columns[PropertyKeys.temperature.ordinal()] = column(r.temperatureC, kept, m);
+        GPXPath path = new GPXPath(f.courseName(), PathType.TRACK);
+        path.setActivityType(sport);
+        path.replaceAll(m, columns, segments);
         path.computeArrays();
         return path;
+    }
+
+    /** @return the values of {@code source} at the {@code m} first indexes of {@code kept}, {@code null} when all are NaN */
+    private static double[] column(double[] source, int[] kept, int m) {
+        double[] c = new double[m];
+        boolean any = false;
+        for (int k = 0; k < m; k++) {
+            double v = source[kept[k]];
+            c[k] = v;
+            any |= !Double.isNaN(v);
+        }
+        return any ? c : null;
     }
 
     @Override

@@ -16,29 +16,81 @@ final class FitRecords {
     /** Marker of a record without position (FIT's own invalid sint32). */
     static final int NO_POSITION = 0x7FFFFFFF;
 
+    /** The smallest capacity of the columns. */
+    static final int MIN_CAPACITY = 64;
+
     private int size;
     /** Raw FIT timestamps: seconds since 1989-12-31T00:00:00Z, or system time when below 0x10000000. */
-    long[] fitTime = new long[256];
+    long[] fitTime;
     /** Latitude, semicircles. */
-    int[] latSc = new int[256];
+    int[] latSc;
     /** Longitude, semicircles. */
-    int[] lonSc = new int[256];
+    int[] lonSc;
     /** Altitude, metres (enhanced_altitude preferred). */
-    double[] eleM = new double[256];
+    double[] eleM;
     /** Speed, m/s (enhanced_speed preferred). */
-    double[] speedMs = new double[256];
+    double[] speedMs;
     /** Distance from the file, metres (kept for checks; the model recomputes it). */
-    double[] distM = new double[256];
+    double[] distM;
     /** Heart rate, bpm (after the HR merge). */
-    double[] hrBpm = new double[256];
+    double[] hrBpm;
     /** Cadence, rpm. */
-    double[] cadenceRpm = new double[256];
+    double[] cadenceRpm;
     /** Power, W. */
-    double[] powerW = new double[256];
+    double[] powerW;
     /** Temperature, °C. */
-    double[] temperatureC = new double[256];
-    /** Segment index: incremented at each timer start that follows a timer stop. */
-    int[] segment = new int[256];
+    double[] temperatureC;
+    /**
+     * Segment index, set by {@link FitDecodedFile} (its {@code segmentOfNextRecord}, the one place
+     * that assigns it): incremented at each timer start that follows a timer stop.
+     */
+    int[] segment;
+
+    /** The most records a part reserves before it has read them (about 20 MB of columns). */
+    static final int MAX_INITIAL_CAPACITY = 1 << 18;
+
+    /** The most records the columns ever hold: what the read limits allow. */
+    private final int maxRecords;
+
+    /**
+     * @param capacity the records expected (the columns grow by half beyond it); at least {@link
+     *     #MIN_CAPACITY}, at most {@link #MAX_INITIAL_CAPACITY} and {@code maxRecords} are allocated
+     * @param maxRecords the most records the columns will hold (the caller refuses more before
+     *     {@link #add()}): they never grow past it
+     */
+    FitRecords(int capacity, int maxRecords) {
+        this.maxRecords = Math.max(1, maxRecords);
+        int n = Math.min(this.maxRecords, Math.max(MIN_CAPACITY, Math.min(MAX_INITIAL_CAPACITY, capacity)));
+        fitTime = new long[n];
+        latSc = new int[n];
+        lonSc = new int[n];
+        eleM = new double[n];
+        speedMs = new double[n];
+        distM = new double[n];
+        hrBpm = new double[n];
+        cadenceRpm = new double[n];
+        powerW = new double[n];
+        temperatureC = new double[n];
+        segment = new int[n];
+    }
+
+    /**
+     * The capacity to start with for a part of {@code partBytes} bytes: one record per {@link
+     * #BYTES_PER_RECORD} bytes (a little above what the devices of the corpus write per record, so
+     * that an ordinary ride needs no growth and a file of other messages reserves little), never
+     * more than {@code remaining} (what the read limits still allow).
+     *
+     * @param partBytes the size of the part
+     * @param remaining the records the limits still allow
+     * @return the capacity
+     */
+    static int capacityFor(long partBytes, long remaining) {
+        long estimate = partBytes / BYTES_PER_RECORD + 1;
+        return (int) Math.max(1, Math.min(Math.min(estimate, remaining), MAX_INITIAL_CAPACITY));
+    }
+
+    /** Bytes per record of the initial estimate (the BWR ride: 48 bytes of file per record). */
+    static final int BYTES_PER_RECORD = 40;
 
     /** @return the number of records */
     int size() {
@@ -48,7 +100,10 @@ final class FitRecords {
     /** Appends an empty record and returns its index. */
     int add() {
         if (size == fitTime.length) {
-            int n = size + (size >> 1);
+            if (size >= maxRecords) {
+                throw new IllegalStateException("more than " + maxRecords + " records: the caller checks the limit");
+            }
+            int n = (int) Math.min(maxRecords, size + (long) (size >> 1) + 1);
             fitTime = Arrays.copyOf(fitTime, n);
             latSc = Arrays.copyOf(latSc, n);
             lonSc = Arrays.copyOf(lonSc, n);
