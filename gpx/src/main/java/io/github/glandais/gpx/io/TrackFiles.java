@@ -5,8 +5,11 @@ import io.github.glandais.gpx.data.LimitExceededException;
 import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.read.GPXFileReader;
+import io.github.glandais.gpx.io.read.TcxFileReader;
+import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -18,28 +21,41 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * Reads a track file whatever its format (GPX or FIT, recognised by content, not by name) and lists
- * the track files of folders.
+ * Reads a track file whatever its format (GPX, TCX or FIT, recognised by content, not by name) and
+ * lists the track files of folders.
  *
  * <p>Content decides: {@link #detect} reads at most {@value #SNIFF_BYTES} bytes. A FIT file carries
- * {@code .FIT} at bytes 8–11 of its header; anything else is read as XML (the GPX reader names the
- * root element when it is not {@code <gpx>}). A 0-byte file is an {@link EmptyTrackFileException}
- * ("empty file") whatever its name. A name whose extension says the other format ({@code ride.gpx}
- * holding FIT bytes) is only a warning ({@link #extensionWarning}), logged by {@link #read}.
+ * {@code .FIT} at bytes 8–11 of its header. Anything else is XML: after a byte-order mark (UTF-8 or
+ * UTF-16), the XML declaration, comments, processing instructions and whitespace, a root element
+ * whose local name is {@code TrainingCenterDatabase} (any prefix) is {@link Format#TCX}; any other
+ * root, a DOCTYPE, or a prolog longer than the sniffed prefix is {@link Format#GPX} (the GPX reader
+ * then names the root element, or refuses the DOCTYPE). A 0-byte file is an {@link
+ * EmptyTrackFileException} ("empty file") whatever its name. A name whose extension ({@code .gpx},
+ * {@code .tcx}, {@code .fit}) says another format is only a warning ({@link #extensionWarning}):
+ * in {@link TrackReadResult#warnings()} first, logged by {@link #read}.
  */
 public final class TrackFiles {
 
     private static final Logger LOG = LoggerFactory.getLogger(TrackFiles.class);
 
     /** How many bytes {@link #detect} reads at most to decide the format. */
-    public static final int SNIFF_BYTES = 12;
+    public static final int SNIFF_BYTES = 64 * 1024;
+
+    private static final String TCX_ROOT = "TrainingCenterDatabase";
 
     /** A track file format recognised by content. */
     public enum Format {
-        /** GPX 1.0/1.1 (any XML that is not FIT; the GPX reader checks the root). */
+        /** GPX 1.0/1.1 (any XML whose root is not a Training Center Database; the GPX reader checks it). */
         GPX,
+        /** Garmin Training Center Database v2 (root {@code <TrainingCenterDatabase>}); read, not written. */
+        TCX,
         /** Garmin FIT ({@code .FIT} signature at bytes 8–11). */
-        FIT
+        FIT;
+
+        /** @return the usual file extension, lower case, without the dot */
+        public String extension() {
+            return name().toLowerCase(Locale.ROOT);
+        }
     }
 
     private TrackFiles() {}
@@ -48,45 +64,123 @@ public final class TrackFiles {
      * Decides a file's format from its first {@value #SNIFF_BYTES} bytes (never more), not its name.
      *
      * @param file the file
-     * @return {@link Format#FIT} when the header carries the FIT signature, {@link Format#GPX}
-     *     otherwise
+     * @return {@link Format#FIT} when the header carries the FIT signature, {@link Format#TCX} when the
+     *     XML root is {@code <TrainingCenterDatabase>}, {@link Format#GPX} otherwise
      * @throws EmptyTrackFileException when the file has no byte
      * @throws IOException when it cannot be read
      */
     public static Format detect(Path file) throws IOException {
-        byte[] header = new byte[SNIFF_BYTES];
-        int n;
+        byte[] head;
         try (InputStream in = Files.newInputStream(file)) {
-            n = in.readNBytes(header, 0, header.length);
+            head = in.readNBytes(SNIFF_BYTES);
         }
-        if (n == 0) {
+        if (head.length == 0) {
             throw new EmptyTrackFileException(file.toString());
         }
-        boolean fit = n == 12 && header[8] == '.' && header[9] == 'F' && header[10] == 'I' && header[11] == 'T';
-        return fit ? Format.FIT : Format.GPX;
+        return detect(head, head.length);
+    }
+
+    /**
+     * Decides a format from the first bytes of a document (the rule of {@link #detect(Path)}).
+     *
+     * @param head the document's first bytes (only the first {@value #SNIFF_BYTES} are looked at)
+     * @param length how many of them are valid, {@code >= 1}
+     * @return the format
+     * @throws IllegalArgumentException when {@code length} is not in [1, head.length]
+     */
+    public static Format detect(byte[] head, int length) {
+        if (length < 1 || length > head.length) {
+            throw new IllegalArgumentException("length must be in [1, " + head.length + "], got " + length);
+        }
+        int n = Math.min(length, SNIFF_BYTES);
+        if (n >= 12 && head[8] == '.' && head[9] == 'F' && head[10] == 'I' && head[11] == 'T') {
+            return Format.FIT;
+        }
+        String root = xmlRootName(head, n);
+        return root != null && TCX_ROOT.equals(localName(root)) ? Format.TCX : Format.GPX;
+    }
+
+    /**
+     * @return the qualified name of the root element of an XML prefix, or {@code null} when it is not
+     *     found in it (a DOCTYPE, something not XML, a prolog longer than the prefix)
+     */
+    private static String xmlRootName(byte[] b, int n) {
+        String text;
+        if (n >= 2 && (b[0] & 0xFF) == 0xFE && (b[1] & 0xFF) == 0xFF) {
+            text = new String(b, 2, (n - 2) & ~1, StandardCharsets.UTF_16BE);
+        } else if (n >= 2 && (b[0] & 0xFF) == 0xFF && (b[1] & 0xFF) == 0xFE) {
+            text = new String(b, 2, (n - 2) & ~1, StandardCharsets.UTF_16LE);
+        } else {
+            int off = n >= 3 && (b[0] & 0xFF) == 0xEF && (b[1] & 0xFF) == 0xBB && (b[2] & 0xFF) == 0xBF ? 3 : 0;
+            // markup and element names of interest are ASCII in every ASCII-compatible encoding
+            text = new String(b, off, n - off, StandardCharsets.ISO_8859_1);
+        }
+        int i = 0;
+        int len = text.length();
+        while (i < len) {
+            char c = text.charAt(i);
+            if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+                i++;
+            } else if (text.startsWith("<?", i)) {
+                int end = text.indexOf("?>", i + 2);
+                if (end < 0) {
+                    return null;
+                }
+                i = end + 2;
+            } else if (text.startsWith("<!--", i)) {
+                int end = text.indexOf("-->", i + 4);
+                if (end < 0) {
+                    return null;
+                }
+                i = end + 3;
+            } else if (c == '<') {
+                int s = i + 1;
+                int e = s;
+                while (e < len && isNameChar(text.charAt(e))) {
+                    e++;
+                }
+                return e > s && e < len ? text.substring(s, e) : null;
+            } else {
+                return null;
+            }
+        }
+        return null;
+    }
+
+    private static boolean isNameChar(char c) {
+        return Character.isLetterOrDigit(c) || c == ':' || c == '_' || c == '-' || c == '.';
+    }
+
+    private static String localName(String qname) {
+        int colon = qname.indexOf(':');
+        return colon < 0 ? qname : qname.substring(colon + 1);
     }
 
     /**
      * @param file a file
      * @param format its format by content ({@link #detect})
-     * @return a warning when the file's extension names the other format ({@code .gpx} holding FIT,
-     *     {@code .fit} holding XML), {@code null} when the name agrees or says nothing
+     * @return a warning when the file's extension ({@code .gpx}, {@code .tcx}, {@code .fit}) names
+     *     another format ({@code .gpx} holding FIT, {@code .fit} holding XML, {@code .gpx} holding
+     *     TCX…), {@code null} when the name agrees or says nothing
      */
     public static String extensionWarning(Path file, Format format) {
         String name =
                 file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
-        if (format == Format.FIT && name.endsWith(".gpx")) {
-            return "named .gpx but its content is FIT: read as FIT";
-        }
-        if (format == Format.GPX && name.endsWith(".fit")) {
-            return "named .fit but its content is not FIT (no .FIT header signature): read as GPX";
+        for (Format named : Format.values()) {
+            if (named != format && name.endsWith("." + named.extension())) {
+                String what = format == Format.FIT
+                        ? "FIT"
+                        : format + " (XML root " + (format == Format.TCX ? "<TrainingCenterDatabase>" : "not TCX")
+                                + (named == Format.FIT ? ", no .FIT header signature" : "") + ")";
+                return "named ." + named.extension() + " but its content is " + what + ": read as " + format;
+            }
         }
         return null;
     }
 
     /**
-     * Reads a GPX or FIT file; FIT is recognised by the {@code .FIT} signature of its header, not by
-     * the name (a misleading extension is logged as a warning).
+     * Reads a GPX, TCX or FIT file; the format comes from the content, not the name (a misleading
+     * extension is logged as a warning).
      *
      * @param file the file
      * @return the document
@@ -98,10 +192,10 @@ public final class TrackFiles {
     }
 
     /**
-     * Reads a GPX (strict) or FIT file within limits.
+     * Reads a GPX or TCX (strict) or FIT file within limits.
      *
      * @param file the file
-     * @param limits the bounds of the document, GPX or FIT ({@link ReadLimits})
+     * @param limits the bounds of the document, GPX, TCX or FIT ({@link ReadLimits})
      * @return the document
      * @throws LimitExceededException when the document passes one of the limits (the message names
      *     the file, the limit and where)
@@ -112,8 +206,8 @@ public final class TrackFiles {
     }
 
     /**
-     * Reads a GPX (with the given reader) or FIT file; a FIT file is read with the GPX reader's
-     * {@linkplain GPXFileReader#getReadLimits() limits}.
+     * Reads a GPX (with the given reader), TCX ({@linkplain TcxFileReader#like like} the given reader)
+     * or FIT file (with the reader's {@linkplain GPXFileReader#getReadLimits() limits}).
      *
      * @param file the file
      * @param gpxReader the reader used when the file is GPX (strict or lenient)
@@ -123,18 +217,76 @@ public final class TrackFiles {
      * @throws IOException when the file cannot be read or is malformed
      */
     public static GPX read(Path file, GPXFileReader gpxReader) throws IOException {
+        TrackReadResult r = readDetailed(file, gpxReader);
+        if (r.extensionWarning() != null) {
+            LOG.warn("{}: {}", file, r.extensionWarning());
+        }
+        return r.gpx();
+    }
+
+    /**
+     * Reads a GPX, TCX or FIT file chosen by content, with what the reader reported.
+     *
+     * @param file the file
+     * @param gpxReader the reader used when the file is GPX; a TCX file is read {@linkplain
+     *     TcxFileReader#like like it} (same mode and limits), a FIT file with its limits
+     * @return the document, its format and the warnings (a wrong extension first)
+     * @throws EmptyTrackFileException when the file has no byte
+     * @throws LimitExceededException when the document passes one of the reader's limits
+     * @throws IOException when the file cannot be read or is malformed
+     */
+    public static TrackReadResult readDetailed(Path file, GPXFileReader gpxReader) throws IOException {
         if (!Files.isRegularFile(file)) {
             throw new NoSuchFileException(file.toString(), null, "not a readable file");
         }
         Format format = detect(file);
         String warning = extensionWarning(file, format);
-        if (warning != null) {
-            LOG.warn("{}: {}", file, warning);
+        return switch (format) {
+            case FIT ->
+                TrackReadResult.of(
+                        warning,
+                        new FitFileReader()
+                                .withReadLimits(gpxReader.getReadLimits())
+                                .readDetailed(file));
+            case TCX ->
+                TrackReadResult.of(
+                        Format.TCX, warning, TcxFileReader.like(gpxReader).readDetailed(file));
+            case GPX -> TrackReadResult.of(Format.GPX, warning, gpxReader.readDetailed(file));
+        };
+    }
+
+    /**
+     * Reads a GPX or TCX document held in memory, chosen by its XML root ({@link #detect(byte[],
+     * int)}); a FIT one too.
+     *
+     * @param bytes the document
+     * @param sourceName the name used in messages, may be {@code null}
+     * @param gpxReader the reader used when the document is GPX (TCX is read like it, FIT with its
+     *     limits)
+     * @return the document and what the reader reported (no extension warning: there is no name)
+     * @throws EmptyTrackFileException when there is no byte
+     * @throws LimitExceededException when the document passes one of the reader's limits
+     * @throws IOException when the document is malformed
+     */
+    public static TrackReadResult readDetailed(byte[] bytes, String sourceName, GPXFileReader gpxReader)
+            throws IOException {
+        if (bytes.length == 0) {
+            throw new EmptyTrackFileException(sourceName);
         }
-        if (format == Format.FIT) {
-            return new FitFileReader().withReadLimits(gpxReader.getReadLimits()).read(file);
-        }
-        return gpxReader.read(file);
+        Format format = detect(bytes, bytes.length);
+        InputStream in = new ByteArrayInputStream(bytes);
+        return switch (format) {
+            case FIT ->
+                TrackReadResult.of(
+                        null,
+                        new FitFileReader()
+                                .withReadLimits(gpxReader.getReadLimits())
+                                .readDetailed(in, sourceName));
+            case TCX ->
+                TrackReadResult.of(
+                        Format.TCX, null, TcxFileReader.like(gpxReader).readDetailed(in, sourceName));
+            case GPX -> TrackReadResult.of(Format.GPX, null, gpxReader.readDetailed(in, sourceName));
+        };
     }
 
     /**
@@ -149,16 +301,16 @@ public final class TrackFiles {
 
     /**
      * @param file a file name
-     * @return whether its extension is {@code .gpx} or {@code .fit} (case-insensitive)
+     * @return whether its extension is {@code .gpx}, {@code .tcx} or {@code .fit} (case-insensitive)
      */
     public static boolean isTrackFileName(Path file) {
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
-        return name.endsWith(".gpx") || name.endsWith(".fit");
+        return name.endsWith(".gpx") || name.endsWith(".tcx") || name.endsWith(".fit");
     }
 
     /**
-     * Expands inputs: files are kept as given, folders are walked recursively for {@code .gpx} and
-     * {@code .fit} files (sorted by path).
+     * Expands inputs: files are kept as given, folders are walked recursively for {@code .gpx},
+     * {@code .tcx} and {@code .fit} files (sorted by path).
      *
      * @param inputs files and folders
      * @return the files, in order

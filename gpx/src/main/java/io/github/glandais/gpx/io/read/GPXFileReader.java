@@ -340,16 +340,34 @@ public final class GPXFileReader {
     }
 
     private GpxParser parse(InputStream in, String source, boolean namespaceAware) throws IOException {
+        return new GpxParser(open(in, source, namespaceAware, limits), source, lenient, namespaceAware, limits);
+    }
+
+    /**
+     * The one way both XML readers (GPX and {@link TcxFileReader TCX}) open a document: the encoding
+     * detected from the bytes, UTF-8 validated, every construct bounded by {@link MarkupGuard}, a
+     * DOCTYPE refused, through {@link #factory}.
+     *
+     * @param in the document's bytes
+     * @param source the name used in error messages, may be {@code null}
+     * @param namespaceAware whether the parser processes namespaces
+     * @param limits the bounds of the document
+     * @return a parser positioned before the root element
+     * @throws GPXParseException when the prolog is malformed or holds a DOCTYPE
+     * @throws LimitExceededException when the prolog passes one of the limits
+     * @throws IOException when the stream fails
+     */
+    static XMLStreamReader open(InputStream in, String source, boolean namespaceAware, ReadLimits limits)
+            throws IOException {
         XMLInputFactory factory = factory(namespaceAware, limits);
         InputStream marked = in.markSupported() ? in : new BufferedInputStream(in, BUFFER_SIZE);
         try {
             // the parser never decodes a byte it could complain about on stderr (see Utf8Input)
             Charset charset = Utf8Input.detect(marked);
-            XMLStreamReader r = charset.equals(StandardCharsets.UTF_8)
+            return charset.equals(StandardCharsets.UTF_8)
                     ? factory.createXMLStreamReader(Utf8Input.validating(marked, limits))
                     : factory.createXMLStreamReader(
                             MarkupGuard.guard(new InputStreamReader(marked, Utf8Input.strictDecoder(charset)), limits));
-            return new GpxParser(r, source, lenient, namespaceAware, limits);
         } catch (MarkupGuard.DoctypeRefused e) {
             throw new GPXParseException(source, e.line, e.column, MarkupGuard.MESSAGE, e);
         } catch (MarkupGuard.LimitRefused e) {
@@ -364,7 +382,19 @@ public final class GPXFileReader {
 
     private static GPXReadResult finish(GpxParser parser, boolean truncated) {
         List<String> warnings = new ArrayList<>(parser.warnings);
-        List<GPXPath> paths = parser.gpx.getPaths();
+        qualityWarnings(parser.gpx.getPaths(), warnings);
+        return new GPXReadResult(parser.gpx, parser.skippedPoints, truncated, warnings);
+    }
+
+    /**
+     * What both XML readers do with the paths they read: elevations out of physical bounds cleared,
+     * arrays computed, GPS and power spikes reported (at most {@link GPXReadResult#MAX_WARNINGS}
+     * warnings in all).
+     *
+     * @param paths the paths read, trimmed and computed in place
+     * @param warnings where the findings are added
+     */
+    static void qualityWarnings(List<GPXPath> paths, List<String> warnings) {
         for (int k = 0; k < paths.size(); k++) {
             GPXPath path = paths.get(k);
             path.trimToSize();
@@ -381,10 +411,13 @@ public final class GPXFileReader {
                 }
             }
         }
-        return new GPXReadResult(parser.gpx, parser.skippedPoints, truncated, warnings);
     }
 
-    private static XMLInputFactory factory(boolean namespaceAware, ReadLimits limits) {
+    /**
+     * The StAX factory of both XML readers (GPX and TCX): DTDs and external entities refused,
+     * element depth bounded, the parser's reports sent to SLF4J.
+     */
+    static XMLInputFactory factory(boolean namespaceAware, ReadLimits limits) {
         XMLInputFactory f = XMLInputFactory.newDefaultFactory();
         f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, namespaceAware);
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
@@ -405,7 +438,7 @@ public final class GPXFileReader {
         return f;
     }
 
-    private static IOException toParseException(XMLStreamException e, String source) {
+    static IOException toParseException(XMLStreamException e, String source) {
         return toParseException(e, source, -1, -1);
     }
 
