@@ -38,7 +38,7 @@ import picocli.CommandLine.Spec;
 @Command(
         name = "climbs",
         mixinStandardHelpOptions = true,
-        description = "Detects the climbs of every track and route of GPX or FIT files (resampled at 10 m,"
+        description = "Detects the climbs of every track and route of GPX, TCX or FIT files (resampled at 10 m,"
                 + " elevation smoothed over 150 m) and prints them with their parts, category and FIETS index."
                 + " Folders are read recursively, with a progress bar on stderr.")
 final class ClimbsCommand implements Callable<Integer> {
@@ -46,7 +46,10 @@ final class ClimbsCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT files, or folders (read recursively)")
+    @Parameters(
+            arity = "1..*",
+            paramLabel = "FILE",
+            description = "GPX, TCX or FIT files, or folders (read recursively)")
     private List<Path> inputs;
 
     @Mixin

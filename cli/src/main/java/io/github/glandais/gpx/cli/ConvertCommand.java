@@ -38,7 +38,7 @@ import picocli.CommandLine.Spec;
         name = "convert",
         mixinStandardHelpOptions = true,
         description = {
-            "Converts a GPX or FIT file. The output format follows OUT's extension: .gpx, .fit, .json or .csv.",
+            "Converts a GPX, TCX or FIT file. The output format follows OUT's extension: .gpx, .fit, .json or .csv.",
             "A FIT file holds one path: a GPX document with several paths gives OUT, OUT-2.fit, OUT-3.fit, ..."
                     + " (at most --max-paths files; the outputs of a file are written together or not at all).",
             "FIT -> FIT is an edit: OUT holds the source's messages (every lap and session, multisport"
@@ -66,7 +66,7 @@ final class ConvertCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX, TCX or FIT file, or a folder")
     private Path input;
 
     @Parameters(index = "1", paramLabel = "OUT", description = "the file (or folder) to write")
@@ -155,6 +155,10 @@ final class ConvertCommand implements Callable<Integer> {
                 boolean edit = formatOf(target) == Format.fit && fitType != FitType.course;
                 FitReadResult r =
                         (edit ? new FitFileReader().keepingDocument() : new FitFileReader()).readDetailed(file);
+                String named = TrackFiles.extensionWarning(file, TrackFiles.Format.FIT);
+                if (named != null) {
+                    err.println("gpx2web convert: " + file + ": " + named);
+                }
                 for (String w : r.warnings()) {
                     if (w.contains(" read as missing ")) {
                         err.println("gpx2web convert: " + file + ": " + w);

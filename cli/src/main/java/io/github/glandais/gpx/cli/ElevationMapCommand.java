@@ -19,7 +19,7 @@ import picocli.CommandLine.Spec;
         name = "elevation-map",
         mixinStandardHelpOptions = true,
         description = {
-            "Draws the tracks of a GPX or FIT file over their terrain (elevation tint and hillshading from"
+            "Draws the tracks of a GPX, TCX or FIT file over their terrain (elevation tint and hillshading from"
                     + " Mapterhorn tiles), each coloured by its relative elevation, and writes a PNG.",
             "Elevation data (c) Mapterhorn and its upstream sources, mostly CC BY 4.0: credit them when you publish."
         })

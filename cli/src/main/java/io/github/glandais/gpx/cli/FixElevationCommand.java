@@ -38,7 +38,7 @@ import picocli.CommandLine.Spec;
         name = "fix-elevation",
         mixinStandardHelpOptions = true,
         description = {
-            "Replaces the elevation of every point (and waypoint) of a GPX or FIT file by the terrain elevation"
+            "Replaces the elevation of every point (and waypoint) of a GPX, TCX or FIT file by the terrain elevation"
                     + " from Mapterhorn tiles (zoom 12, bilinear), smooths it over 150 m, and writes a GPX file.",
             "A FIT input may be written as .fit: an edit of its messages (record altitudes, the ascent, descent"
                     + " and altitude range of its laps and sessions), everything else kept.",

@@ -9,7 +9,7 @@ import picocli.CommandLine.Parameters;
  */
 final class GpxInOut {
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX, TCX or FIT file, or a folder")
     Path input;
 
     @Parameters(index = "1", paramLabel = "OUT", description = "the GPX file to write, or the output folder")

@@ -37,7 +37,7 @@ final class HrEvaluateCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT rides, or folders")
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX, TCX or FIT rides, or folders")
     private List<Path> inputs;
 
     @Mixin

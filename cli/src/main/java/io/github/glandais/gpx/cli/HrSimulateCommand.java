@@ -30,7 +30,7 @@ final class HrSimulateCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "GPX or FIT ride with time and power, or a folder")
+    @Parameters(index = "0", paramLabel = "IN", description = "GPX, TCX or FIT ride with time and power, or a folder")
     private Path input;
 
     @Parameters(

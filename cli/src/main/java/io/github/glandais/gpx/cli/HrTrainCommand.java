@@ -26,7 +26,7 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true,
         description = {
             "Fits a heart-rate model by OLS on the rides with time, heart rate and power found in the files and"
-                    + " folders (GPX or FIT, folders recursively), measures it by leave-one-ride-out"
+                    + " folders (GPX, TCX or FIT, folders recursively), measures it by leave-one-ride-out"
                     + " cross-validation and writes it as JSON.",
             "The shipped model was made with: hr train ../shared/testdata/fit/hr_power ../shared/testdata/gpx/cycling"
                     + " -o hr/src/main/resources/io/github/glandais/gpx/hr/hr-model.json"
@@ -36,7 +36,7 @@ final class HrTrainCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT rides, or folders")
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX, TCX or FIT rides, or folders")
     private List<Path> inputs;
 
     @Option(

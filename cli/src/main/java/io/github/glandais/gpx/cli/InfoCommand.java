@@ -8,10 +8,9 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.io.TrackFiles;
-import io.github.glandais.gpx.io.fit.FitFileReader;
-import io.github.glandais.gpx.io.fit.FitReadResult;
+import io.github.glandais.gpx.io.TrackReadResult;
+import io.github.glandais.gpx.io.fit.FitFileIdType;
 import io.github.glandais.gpx.io.read.GPXFileReader;
-import io.github.glandais.gpx.io.read.GPXReadResult;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -26,10 +25,11 @@ import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code info FILE… [--json]}: what a GPX or FIT file holds. */
+/** {@code info FILE… [--json]}: what a GPX, TCX or FIT file holds. */
 @Command(
         name = "info",
         mixinStandardHelpOptions = true,
@@ -42,11 +42,17 @@ final class InfoCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX or FIT files, or folders")
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "GPX, TCX or FIT files, or folders")
     private List<Path> inputs;
 
     @Mixin
     private JsonOption output;
+
+    @Option(
+            names = "--lenient",
+            description = "GPX and TCX: skip unreadable points (counted, each said with its line and column) and"
+                    + " keep what precedes malformed XML, instead of failing")
+    private boolean lenient;
 
     @Override
     public Integer call() throws IOException {
@@ -55,28 +61,23 @@ final class InfoCommand implements Callable<Integer> {
         List<Map<String, Object>> files = new ArrayList<>();
         // folders recursively, a progress bar on stderr for several files, errors per file
         int code = CliFiles.forEach(inputs, err, "gpx2web info", file -> {
-            // content decides the format; a name saying the other one is a warning
-            TrackFiles.Format format = TrackFiles.detect(file);
-            List<String> warnings = new ArrayList<>();
-            String nameWarning = TrackFiles.extensionWarning(file, format);
-            if (nameWarning != null) {
-                warnings.add(nameWarning);
+            // content decides the format (FIT header, XML root); a name saying another one is a warning
+            TrackReadResult r = TrackFiles.readDetailed(file, lenient ? GPXFileReader.lenient() : new GPXFileReader());
+            TrackFiles.Format format = r.format();
+            if (r.extensionWarning() != null) {
+                err.println("gpx2web info: " + file + ": " + r.extensionWarning());
             }
+            Map<String, Object> f = describe(file, format, r.gpx());
             if (format == TrackFiles.Format.FIT) {
                 // FIT records without a position cannot become points (indoor rides): say how many
-                FitReadResult r = new FitFileReader().readDetailed(file);
-                Map<String, Object> f = describe(file, format, r.gpx());
-                f.put("fitRecords", r.recordCount());
-                f.put("skippedRecords", r.skippedRecords());
-                warnings.addAll(r.warnings());
-                f.put("warnings", warnings);
-                files.add(f);
-                return r.gpx().getPointCount();
+                f.put("fitFileType", FitFileIdType.of(file));
+                f.put("fitRecords", r.fitResult().recordCount());
+                f.put("skippedRecords", r.fitResult().skippedRecords());
+            } else {
+                f.put("skippedPoints", r.skippedPoints());
+                f.put("truncated", r.truncated());
             }
-            GPXReadResult r = new GPXFileReader().readDetailed(file);
-            Map<String, Object> f = describe(file, format, r.gpx());
-            warnings.addAll(r.warnings());
-            f.put("warnings", warnings);
+            f.put("warnings", r.warnings());
             files.add(f);
             return r.gpx().getPointCount();
         });
@@ -169,7 +170,11 @@ final class InfoCommand implements Callable<Integer> {
     @SuppressWarnings("unchecked")
     private static void printText(PrintWriter out, Map<String, Object> f) {
         out.printf(Locale.ROOT, "%s%n", f.get("file"));
-        out.printf(Locale.ROOT, "  format: %s%n", f.get("format"));
+        out.printf(
+                Locale.ROOT,
+                "  format: %s%s%n",
+                f.get("format"),
+                f.get("fitFileType") == null ? "" : " (" + f.get("fitFileType") + " file)");
         if (f.get("name") != null) {
             out.printf(Locale.ROOT, "  name: %s%n", f.get("name"));
         }
@@ -180,6 +185,12 @@ final class InfoCommand implements Callable<Integer> {
                     "  skipped: %d of %s FIT records have no position (an indoor ride?) and are not points%n",
                     skipped,
                     f.get("fitRecords"));
+        }
+        if (f.get("skippedPoints") instanceof Integer skipped && skipped > 0) {
+            out.printf(Locale.ROOT, "  skipped: %d unreadable points (lenient read)%n", skipped);
+        }
+        if (Boolean.TRUE.equals(f.get("truncated"))) {
+            out.printf(Locale.ROOT, "  truncated: reading stopped at malformed XML%n");
         }
         if (f.get("warnings") instanceof List<?> warnings) {
             for (Object w : warnings) {

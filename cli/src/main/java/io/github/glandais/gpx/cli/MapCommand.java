@@ -25,7 +25,7 @@ import picocli.CommandLine.Spec;
         name = "map",
         mixinStandardHelpOptions = true,
         description = {
-            "Draws the tracks, routes and waypoints of a GPX or FIT file over web map tiles and writes a PNG.",
+            "Draws the tracks, routes and waypoints of a GPX, TCX or FIT file over web map tiles and writes a PNG.",
             "Tiles are cached on disk. Respect the tile server's usage policy: identify yourself with"
                     + " --user-agent, keep the cache, and keep the attribution on the picture."
         })

@@ -9,7 +9,7 @@ import picocli.CommandLine.Parameters;
  */
 final class PngInOut {
 
-    @Parameters(index = "0", paramLabel = "IN", description = "a GPX or FIT file, or a folder")
+    @Parameters(index = "0", paramLabel = "IN", description = "a GPX, TCX or FIT file, or a folder")
     Path input;
 
     @Parameters(

@@ -16,7 +16,7 @@ import picocli.CommandLine.Spec;
 @Command(
         name = "profile",
         mixinStandardHelpOptions = true,
-        description = "Draws the elevation profile of a GPX or FIT file (its paths end to end, resampled at 10 m,"
+        description = "Draws the elevation profile of a GPX, TCX or FIT file (its paths end to end, resampled at 10 m,"
                 + " smoothed over 150 m) with its climbs shaded by grade, and writes a PNG.")
 final class ProfileCommand implements Callable<Integer> {
 

@@ -7,10 +7,9 @@ import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.io.TrackFiles;
-import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.TrackReadResult;
 import io.github.glandais.gpx.io.fit.FitReadResult;
 import io.github.glandais.gpx.io.read.GPXFileReader;
-import io.github.glandais.gpx.io.read.GPXReadResult;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -41,7 +40,7 @@ final class SpikeOptions {
     /**
      * Reads a file and drops its spikes unless kept.
      *
-     * @param file a GPX or FIT file
+     * @param file a GPX, TCX or FIT file
      * @param err where the warnings go
      * @param command the start of warning lines, e.g. {@code "gpx2web climbs"}
      * @return the document
@@ -56,8 +55,10 @@ final class SpikeOptions {
     }
 
     /**
-     * Reads a GPX (strict) or FIT file like {@link TrackFiles#read(Path)}, printing the readers'
-     * warnings about elevations read as missing (the spike findings are printed by {@link #drop}).
+     * Reads a GPX or TCX (strict) or FIT file like {@link TrackFiles#read(Path)}, the format chosen by
+     * content, printing on stderr the readers' warnings that something was not read as such: a file
+     * name saying another format, elevations read as missing, TCX trackpoints without a position
+     * (the spike findings are printed by {@link #drop}).
      *
      * @param file the file
      * @param err where the warnings go
@@ -69,24 +70,18 @@ final class SpikeOptions {
         if (!Files.isRegularFile(file)) {
             return TrackFiles.read(file); // its "not a readable file" error
         }
-        GPX gpx;
-        List<String> warnings;
-        if (TrackFiles.isFit(file)) {
-            FitReadResult r = new FitFileReader().readDetailed(file);
-            gpx = r.gpx();
-            warnings = r.warnings();
-            if (gpx.getPointCount() == 0 && r.recordCount() > 0) {
-                // an indoor ride: nothing this command can place, never an empty output
-                throw new IllegalArgumentException(FitEditNotes.positionless(r.recordCount())
-                        .replace("GPX needs", command.replace("gpx2web ", "") + " needs"));
-            }
-        } else {
-            GPXReadResult r = new GPXFileReader().readDetailed(file);
-            gpx = r.gpx();
-            warnings = r.warnings();
+        TrackReadResult r = TrackFiles.readDetailed(file, new GPXFileReader());
+        GPX gpx = r.gpx();
+        FitReadResult fit = r.fitResult();
+        if (fit != null && gpx.getPointCount() == 0 && fit.recordCount() > 0) {
+            // an indoor ride: nothing this command can place, never an empty output
+            throw new IllegalArgumentException(FitEditNotes.positionless(fit.recordCount())
+                    .replace("GPX needs", command.replace("gpx2web ", "") + " needs"));
         }
-        for (String w : warnings) {
-            if (w.contains(" read as missing ")) {
+        for (String w : r.warnings()) {
+            if (w.equals(r.extensionWarning())
+                    || w.contains(" read as missing ")
+                    || w.contains(" without a position (heart rate, cadence or power only)")) {
                 err.println(command + ": " + file + ": " + w);
             }
         }

@@ -69,7 +69,7 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true,
         sortOptions = false,
         description = {
-            "Rides every track and route of GPX or FIT files with a virtual cyclist (10 m resampling, elevation"
+            "Rides every track and route of GPX, TCX or FIT files with a virtual cyclist (10 m resampling, elevation"
                     + " fix, cornering and braking limits, power-balance simulation, heart rate, one point per"
                     + " second) and writes, per path, DIR/<name>.gpx and DIR/<name>.fit (a FIT activity).",
             "<name> is the input file's name without extension, with _1, _2… appended when the file has several"
@@ -85,7 +85,7 @@ final class VirtualizeCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "IN", description = "GPX or FIT files, or folders (read recursively)")
+    @Parameters(arity = "1..*", paramLabel = "IN", description = "GPX, TCX or FIT files, or folders (read recursively)")
     private List<Path> inputs;
 
     @Option(

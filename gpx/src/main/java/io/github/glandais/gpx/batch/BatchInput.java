@@ -38,7 +38,7 @@ public record BatchInput(Path file, String outputBase) {
 
     /**
      * @param file a file name
-     * @return whether its extension is {@code .gpx} or {@code .fit} (case-insensitive)
+     * @return whether its extension is {@code .gpx}, {@code .tcx} or {@code .fit} (case-insensitive)
      */
     public static boolean isTrackFileName(Path file) {
         Path name = file.getFileName();
@@ -46,7 +46,7 @@ public record BatchInput(Path file, String outputBase) {
             return false;
         }
         String s = name.toString().toLowerCase(Locale.ROOT);
-        return s.endsWith(".gpx") || s.endsWith(".fit");
+        return s.endsWith(".gpx") || s.endsWith(".tcx") || s.endsWith(".fit");
     }
 
     /**

@@ -6,7 +6,6 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.PositionlessRecords;
-import io.github.glandais.gpx.io.read.GPXFileReader;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -77,7 +76,7 @@ public final class RideFiles {
 
     /**
      * @param inputs files and folders
-     * @return the {@code .gpx} and {@code .fit} files: the files given, then each folder's files
+     * @return the {@code .gpx}, {@code .tcx} and {@code .fit} files: the files given, then each folder's files
      *     recursively in path order
      * @throws NoSuchFileException if an input does not exist
      * @throws IOException if a folder cannot be listed
@@ -102,7 +101,7 @@ public final class RideFiles {
     }
 
     /**
-     * Reads a GPX or FIT file, recognised by content ({@link TrackFiles#detect}), not by name.
+     * Reads a GPX, TCX or FIT file, recognised by content ({@link TrackFiles#detect}), not by name.
      *
      * @param file the file
      * @return its tracks
@@ -114,7 +113,7 @@ public final class RideFiles {
                     .withPositionlessRecords(PositionlessRecords.HOLD_LAST_POSITION)
                     .read(file);
         }
-        return new GPXFileReader().read(file);
+        return TrackFiles.read(file); // GPX or TCX, by the XML root
     }
 
     /**
@@ -140,6 +139,6 @@ public final class RideFiles {
 
     private static boolean isTrackFile(Path p) {
         String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
-        return n.endsWith(".gpx") || n.endsWith(".fit");
+        return n.endsWith(".gpx") || n.endsWith(".tcx") || n.endsWith(".fit");
     }
 }

@@ -4,9 +4,8 @@ import io.github.glandais.gpx.batch.BatchOperation;
 import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.ReadLimits;
-import io.github.glandais.gpx.io.fit.FitFileReader;
+import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.read.GPXFileReader;
-import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.nio.file.Files;
 
@@ -95,8 +94,8 @@ public interface FileOperation {
     }
 
     /**
-     * Reads GPX or FIT bytes, strictly, within limits ({@link JobOptions#readLimits()} for the
-     * job's), FIT recognised by the {@code .FIT} signature of its header.
+     * Reads GPX, TCX or FIT bytes, strictly, within limits ({@link JobOptions#readLimits()} for the
+     * job's), the format recognised by content ({@link TrackFiles#detect(byte[], int)}).
      *
      * @param source the name used in error messages
      * @param bytes the content
@@ -107,9 +106,8 @@ public interface FileOperation {
      *     (naming the source, the limit and where)
      */
     static GPX readTrack(String source, byte[] bytes, ReadLimits limits) throws IOException {
-        if (isFit(bytes)) {
-            return new FitFileReader().withReadLimits(limits).read(new ByteArrayInputStream(bytes), source);
-        }
-        return new GPXFileReader().withReadLimits(limits).read(new ByteArrayInputStream(bytes), source);
+        // content decides: FIT header, else the XML root (<gpx> or <TrainingCenterDatabase>)
+        return TrackFiles.readDetailed(bytes, source, new GPXFileReader().withReadLimits(limits))
+                .gpx();
     }
 }

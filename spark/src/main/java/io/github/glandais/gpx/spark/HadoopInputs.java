@@ -118,11 +118,11 @@ public final class HadoopInputs {
 
     /**
      * @param name a file name
-     * @return whether it ends with {@code .gpx} or {@code .fit}, ignoring case
+     * @return whether it ends with {@code .gpx}, {@code .tcx} or {@code .fit}, ignoring case
      */
     static boolean isTrackFileName(String name) {
         String s = name.toLowerCase(Locale.ROOT);
-        return s.endsWith(".gpx") || s.endsWith(".fit");
+        return s.endsWith(".gpx") || s.endsWith(".tcx") || s.endsWith(".fit");
     }
 
     /**

@@ -189,7 +189,8 @@ public final class TcxFileReader {
             if (n > 0 && warnings.size() < GPXReadResult.MAX_WARNINGS) {
                 warnings.add(GpsSpikeFilter.label(k, paths.get(k).getName()) + n
                         + (n == 1 ? " trackpoint" : " trackpoints")
-                        + " without a position (heart rate, cadence or power only) not read as points");
+                        + " without a position (heart rate, cadence or power only) not read as "
+                        + (n == 1 ? "a point" : "points"));
             }
         }
         GPXFileReader.qualityWarnings(paths, warnings);
