@@ -164,6 +164,60 @@ class InfoCommandTest {
         assertTrue(text.out().contains("2014-01-16T18:48:44.340Z"), text.out());
     }
 
+    static final Path TCX = Path.of("../gpx/src/test/resources/tcx/multi-activity-course.tcx");
+
+    @Test
+    void aTcxFileSaysTcxWithItsReaderWarnings(@TempDir Path dir) throws IOException {
+        CliRun json = CliRun.of("info", "--json", TCX.toString());
+        assertEquals(0, json.exitCode(), json.err());
+        JsonNode file = new ObjectMapper().readTree(json.out());
+        assertEquals("TCX", file.get("format").asText());
+        assertEquals(3, file.get("paths").size());
+        assertEquals(4, file.get("paths").get(0).get("points").asInt());
+        assertEquals(2, file.get("paths").get(0).get("segments").asInt());
+        assertEquals("My course", file.get("paths").get(2).get("name").asText());
+        assertEquals(1, file.get("waypoints").asInt());
+        assertTrue(file.get("warnings").get(0).asText().contains("1 trackpoint without a position"), json.out());
+        assertEquals("", json.err());
+
+        // a wrong extension: read by content, said in the result and once on stderr
+        Path named = Files.copy(TCX, dir.resolve("ride.gpx"));
+        CliRun text = CliRun.of("info", named.toString());
+        assertEquals(0, text.exitCode(), text.err());
+        assertTrue(text.out().contains("  format: TCX"), text.out());
+        assertTrue(text.out().contains("warning: named .gpx but its content is TCX"), text.out());
+        assertEquals(1, text.err().lines().filter(l -> l.contains("named .gpx")).count(), text.err());
+    }
+
+    @Test
+    void lenientInfoCountsWhatItSkipped(@TempDir Path dir) throws IOException {
+        Path bad = Files.writeString(
+                dir.resolve("bad.gpx"),
+                "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"95\" lon=\"1\"/><trkpt lat=\"45\" lon=\"1\"/>"
+                        + "</trkseg></trk></gpx>",
+                StandardCharsets.UTF_8);
+        assertEquals(1, CliRun.of("info", bad.toString()).exitCode());
+        CliRun run = CliRun.of("info", "--lenient", "--json", bad.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        JsonNode file = new ObjectMapper().readTree(run.out());
+        assertEquals(1, file.get("skippedPoints").asInt());
+        assertTrue(file.get("warnings").get(0).asText().contains("line 1"), run.out());
+        CliRun text = CliRun.of("info", "--lenient", bad.toString());
+        assertTrue(text.out().contains("skipped: 1 unreadable points"), text.out());
+    }
+
+    @Test
+    void aFitFileSaysItsFileIdType() throws IOException {
+        Path fit = TestData.file("expected/gpsbabel-fitwrite/fitwrite-track.fit");
+        CliRun json = CliRun.of("info", "--json", fit.toString());
+        assertEquals(0, json.exitCode(), json.err());
+        JsonNode file = new ObjectMapper().readTree(json.out());
+        assertEquals("FIT", file.get("format").asText());
+        assertEquals("course", file.get("fitFileType").asText());
+        CliRun text = CliRun.of("info", fit.toString());
+        assertTrue(text.out().contains("  format: FIT (course file)"), text.out());
+    }
+
     @Test
     void formatTimeRoundsBinaryNoiseToTheMillisecond() {
         assertEquals(

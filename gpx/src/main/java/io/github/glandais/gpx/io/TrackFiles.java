@@ -167,13 +167,20 @@ public final class TrackFiles {
         String name =
                 file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
         for (Format named : Format.values()) {
-            if (named != format && name.endsWith("." + named.extension())) {
-                String what = format == Format.FIT
-                        ? "FIT"
-                        : format + " (XML root " + (format == Format.TCX ? "<TrainingCenterDatabase>" : "not TCX")
-                                + (named == Format.FIT ? ", no .FIT header signature" : "") + ")";
-                return "named ." + named.extension() + " but its content is " + what + ": read as " + format;
+            if (named == format || !name.endsWith("." + named.extension())) {
+                continue;
             }
+            String what;
+            if (named == Format.FIT) {
+                what = "not FIT (no .FIT header signature)";
+            } else if (format == Format.FIT) {
+                what = "FIT";
+            } else if (format == Format.TCX) {
+                what = "TCX (XML root <TrainingCenterDatabase>)";
+            } else {
+                what = "GPX (XML root not <TrainingCenterDatabase>)";
+            }
+            return "named ." + named.extension() + " but its content is " + what + ": read as " + format;
         }
         return null;
     }

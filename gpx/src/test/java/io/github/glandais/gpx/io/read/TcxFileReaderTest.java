@@ -329,7 +329,9 @@ class TcxFileReaderTest {
                 "<gpx version=\"1.1\"><trk><trkseg><trkpt lat=\"1\" lon=\"2\"/></trkseg></trk></gpx>");
         TrackReadResult g = TrackFiles.readDetailed(gpxNamedTcx, new GPXFileReader());
         assertEquals(TrackFiles.Format.GPX, g.format());
-        assertEquals("named .tcx but its content is GPX (XML root not TCX): read as GPX", g.extensionWarning());
+        assertEquals(
+                "named .tcx but its content is GPX (XML root not <TrainingCenterDatabase>): read as GPX",
+                g.extensionWarning());
         // past the sniffed prefix the reader that says so is the GPX one: a clear error, not a guess
         Path longProlog =
                 Files.writeString(dir.resolve("long.tcx"), "<!--" + "x".repeat(TrackFiles.SNIFF_BYTES) + "-->" + tcx);
