@@ -42,6 +42,23 @@ public final class FuzzCorpus {
 
     /**
      * @param maxBytes the most bytes of a seed (larger files are cut)
+     * @return TCX seeds: the corpus's {@code .tcx} files and our own fixtures ({@code
+     *     src/test/resources/tcx}: activities, laps, a course with course points, positionless)
+     */
+    public static List<byte[]> tcx(int maxBytes) {
+        List<byte[]> seeds = new ArrayList<>(corpus("tcx", ".tcx", maxBytes));
+        for (String name : new String[] {"multi-activity-course.tcx", "multi-lap.tcx", "positionless.tcx"}) {
+            try (java.io.InputStream in = FuzzCorpus.class.getResourceAsStream("/tcx/" + name)) {
+                seeds.add(in.readAllBytes());
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        }
+        return seeds;
+    }
+
+    /**
+     * @param maxBytes the most bytes of a seed (larger files are cut)
      * @return FIT seeds
      */
     public static List<byte[]> fit(int maxBytes) {

@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 
 /**
  * Coverage-guided fuzzing with Jazzer (see docs/fuzzing.md), on the targets and allowed outcomes
- * of {@link ReadersFuzzTest}: the GPX and FIT readers, strict then lenient, then the analyses
+ * of {@link ReadersFuzzTest}: the GPX, TCX and FIT readers, strict then lenient, then the analyses
  * (resampling every 10 m, smoothing, climbs, Douglas-Peucker, one point per second). A crash is what
  * {@link FuzzHarness#runOne} says it is.
  *
@@ -29,12 +29,16 @@ class JazzerFuzzTest {
     static final FuzzHarness.Target FIT =
             new FuzzHarness.Target("jazzer-fit", true, ReadersFuzzTest::fitPipeline, ReadersFuzzTest.ALLOWED);
 
+    static final FuzzHarness.Target TCX =
+            new FuzzHarness.Target("jazzer-tcx", false, ReadersFuzzTest::tcxPipeline, ReadersFuzzTest.ALLOWED);
+
     private static final int SEED_BYTES = 4096;
 
     @BeforeAll
     static void seedTheGeneratedCorpus() throws IOException {
         FuzzCorpus.seedJazzer(JazzerFuzzTest.class, "gpxReadersThenAnalytics", () -> FuzzCorpus.gpx(SEED_BYTES));
         FuzzCorpus.seedJazzer(JazzerFuzzTest.class, "fitReadersThenAnalytics", () -> FuzzCorpus.fit(SEED_BYTES));
+        FuzzCorpus.seedJazzer(JazzerFuzzTest.class, "tcxReadersThenAnalytics", () -> FuzzCorpus.tcx(SEED_BYTES));
     }
 
     @FuzzTest(maxDuration = "20s")
@@ -45,6 +49,11 @@ class JazzerFuzzTest {
     @FuzzTest(maxDuration = "20s")
     void fitReadersThenAnalytics(byte[] input) {
         FuzzHarness.runOne(FIT, input);
+    }
+
+    @FuzzTest(maxDuration = "20s")
+    void tcxReadersThenAnalytics(byte[] input) {
+        FuzzHarness.runOne(TCX, input);
     }
 
     @Test

@@ -13,10 +13,12 @@ import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.filter.GPXPerSecond;
+import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.FitFormatException;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import io.github.glandais.gpx.io.read.GPXParseException;
+import io.github.glandais.gpx.io.read.TcxFileReader;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.time.Duration;
@@ -27,7 +29,7 @@ import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * Fuzzing as a test (see docs/fuzzing.md): the GPX and FIT readers, strict and lenient, and reader
+ * Fuzzing as a test (see docs/fuzzing.md): the GPX, TCX and FIT readers, strict and lenient, and reader
  * then analytics (resampling every 10 m, smoothing, climbs, Douglas-Peucker, one point per second),
  * on mutated corpus files. Allowed outcomes: the readers' {@link GPXParseException} and {@link
  * FitFormatException}, and the documented {@link LimitExceededException}; nothing else, no
@@ -101,6 +103,27 @@ class ReadersFuzzTest {
         analyse(GPXFileReader.lenient().read(new ByteArrayInputStream(b), "f.gpx"));
     }
 
+    /**
+     * One mutated TCX file: the format chosen by content as every command chooses it ({@link
+     * TrackFiles#readDetailed(byte[], String, GPXFileReader)}, which may read it as GPX or FIT once
+     * mutated), the strict TCX reader, the lenient one, then the analyses of what it kept.
+     */
+    static void tcxPipeline(byte[] b) throws IOException {
+        if (b.length > 0) {
+            try {
+                TrackFiles.readDetailed(b, "f.tcx", GPXFileReader.lenient());
+            } catch (GPXParseException | FitFormatException allowed) {
+                // what the content says it is may be unreadable: the TCX readers below still run
+            }
+        }
+        try {
+            new TcxFileReader().readDetailed(new ByteArrayInputStream(b), "f.tcx");
+        } catch (GPXParseException allowed) {
+            // the strict reader refuses it: the lenient one may still read it
+        }
+        analyse(TcxFileReader.lenient().read(new ByteArrayInputStream(b), "f.tcx"));
+    }
+
     /** One mutated FIT file through the strict reader, the lenient reader, then the analyses. */
     static void fitPipeline(byte[] b) throws IOException {
         try {
@@ -114,6 +137,11 @@ class ReadersFuzzTest {
     @Test
     void gpxReadersThenAnalytics() {
         fuzz(new FuzzHarness.Target("gpx", false, ReadersFuzzTest::gpxPipeline, ALLOWED), FuzzCorpus.gpx(SEED_BYTES));
+    }
+
+    @Test
+    void tcxReadersThenAnalytics() {
+        fuzz(new FuzzHarness.Target("tcx", false, ReadersFuzzTest::tcxPipeline, ALLOWED), FuzzCorpus.tcx(SEED_BYTES));
     }
 
     @Test
