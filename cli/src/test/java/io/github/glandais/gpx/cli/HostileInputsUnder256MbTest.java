@@ -209,6 +209,46 @@ class HostileInputsUnder256MbTest {
     }
 
     @Test
+    void aTcxOf300000PointsAndAHundredMegabyteTcxCommentStayUnder256Mb() throws Exception {
+        Path tcx = dir.resolve("ride-300k.tcx");
+        long t0 = Instant.parse("2024-06-01T06:00:00Z").getEpochSecond();
+        try (BufferedWriter w = Files.newBufferedWriter(tcx, StandardCharsets.UTF_8)) {
+            w.write("<?xml version=\"1.0\"?><TrainingCenterDatabase"
+                    + " xmlns=\"http://www.garmin.com/xmlschemas/TrainingCenterDatabase/v2\""
+                    + " xmlns:ns3=\"http://www.garmin.com/xmlschemas/ActivityExtension/v2\"><Activities>"
+                    + "<Activity Sport=\"Biking\"><Id>r</Id><Lap><Track>\n");
+            for (int i = 0; i < 300_000; i++) {
+                w.write("<Trackpoint><Time>" + Instant.ofEpochSecond(t0 + i) + "</Time><Position><LatitudeDegrees>"
+                        + String.format(Locale.ROOT, "%.7f", 40 + i * 1.1 / 111_195.0)
+                        + "</LatitudeDegrees><LongitudeDegrees>6</LongitudeDegrees></Position><AltitudeMeters>"
+                        + (600 + i % 100) + "</AltitudeMeters><HeartRateBpm><Value>140</Value></HeartRateBpm>"
+                        + "<Extensions><ns3:TPX><ns3:Watts>200</ns3:Watts></ns3:TPX></Extensions></Trackpoint>\n");
+            }
+            w.write("</Track></Lap></Activity></Activities></TrainingCenterDatabase>\n");
+        }
+        Run r = gpx2web(dir, "info", "--json", tcx.toString());
+        assertNoTrace(r);
+        assertEquals(0, r.exitCode(), r.err());
+        assertTrue(r.out().contains("\"format\" : \"TCX\""), r.out());
+        assertTrue(r.out().contains("\"points\" : 300000"), r.out());
+        Files.delete(tcx);
+
+        Path comment = dir.resolve("comment.tcx");
+        try (Writer w = Files.newBufferedWriter(comment, StandardCharsets.UTF_8)) {
+            w.write("<TrainingCenterDatabase xmlns=\"http://www.garmin.com/xmlschemas/TrainingCenterDatabase/v2\">");
+            w.write("<!--");
+            char[] chunk = new char[1 << 20];
+            java.util.Arrays.fill(chunk, 'x');
+            for (int i = 0; i < 100; i++) {
+                w.write(chunk);
+            }
+            w.write("--></TrainingCenterDatabase>\n");
+        }
+        String line = assertOneLine(gpx2web(dir, "info", comment.toString()), "info", comment);
+        assertTrue(line.contains("ReadLimits.maxCommentBytes"), line);
+    }
+
+    @Test
     void climbsAndFitOfAValid800000PointRideGiveAResult() throws Exception {
         Path ride = dir.resolve("ride-800k.gpx");
         writeRide(ride, 800_000);

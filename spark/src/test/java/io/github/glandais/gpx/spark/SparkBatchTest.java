@@ -111,10 +111,29 @@ class SparkBatchTest {
     }
 
     @Test
+    void tcxIsReadByContentWhateverItsName() throws Exception {
+        Path in = tmp.resolve("tcx");
+        Files.createDirectories(in);
+        Path tcx = Path.of("../gpx/src/test/resources/tcx/multi-lap.tcx");
+        Files.copy(tcx, in.resolve("run.tcx"));
+        Files.copy(tcx, in.resolve("misnamed.gpx"));
+        Path out = tmp.resolve("tcx-out");
+        SparkBatch.Report report =
+                SparkBatch.run(spark, JobOptions.parse("convert", in.toString(), out.toString(), "--to", "gpx"));
+        assertEquals(2, report.filesOk(), () -> report.results().toString());
+        assertEquals(Set.of("run.gpx", "misnamed.gpx"), SparkTesting.files(out).keySet());
+        for (String name : List.of("run.gpx", "misnamed.gpx")) {
+            GPX gpx = io.github.glandais.gpx.io.TrackFiles.read(out.resolve(name));
+            assertEquals(5, gpx.getPointCount(), name);
+            assertEquals(2, gpx.getPaths().get(0).getSegmentCount(), name);
+        }
+    }
+
+    @Test
     void inputsAreNamedAsTheBatchRunnerNamesThem() throws Exception {
         Path in = tmp.resolve("names");
-        for (String name :
-                List.of("ride.gpx", "ride.fit", "RIDE.Gpx", "x/ride.gpx", "x/y/z.FIT", "notes.txt", ".hidden.gpx")) {
+        for (String name : List.of(
+                "ride.gpx", "ride.fit", "RIDE.Gpx", "x/ride.gpx", "x/y/z.FIT", "run.TCX", "notes.txt", ".hidden.gpx")) {
             Files.createDirectories(in.resolve(name).getParent());
             Files.writeString(in.resolve(name), "x");
         }
