@@ -25,18 +25,20 @@ class BatchInputTest {
     }
 
     @Test
-    void folderIsWalkedRecursivelyForGpxAndFitKeepingSubFolders() throws IOException {
+    void folderIsWalkedRecursivelyForGpxTcxAndFitKeepingSubFolders() throws IOException {
         Path in = dir.resolve("in");
         touch("in/b.gpx");
         touch("in/a.FIT");
         touch("in/sub/deeper/c.gpx");
         touch("in/notes.txt");
         touch("in/sub/d.tcx");
+        touch("in/sub/e.kml");
         List<BatchInput> inputs = BatchInput.expand(List.of(in), null);
         assertEquals(
-                List.of("a", "b", "sub/deeper/c"),
+                List.of("a", "b", "sub/d", "sub/deeper/c"),
                 inputs.stream().map(BatchInput::outputBase).toList());
-        assertEquals(in.resolve("sub/deeper/c.gpx"), inputs.get(2).file());
+        assertEquals(in.resolve("sub/d.tcx"), inputs.get(2).file());
+        assertEquals(in.resolve("sub/deeper/c.gpx"), inputs.get(3).file());
     }
 
     @Test

@@ -3,9 +3,9 @@ package io.github.glandais.gpx.io.read;
 import java.io.IOException;
 
 /**
- * A GPX document that cannot be read: malformed XML, a refused DTD, a root element other than
- * {@code <gpx>}, or (in strict mode) an unreadable point such as a latitude out of [-90, 90] or a
- * longitude that is not a number.
+ * A GPX or TCX document that cannot be read: malformed XML, a refused DTD, a root element other
+ * than {@code <gpx>} (or {@code <TrainingCenterDatabase>} for {@link TcxFileReader}), or (in strict
+ * mode) an unreadable point such as a latitude out of [-90, 90] or a longitude that is not a number.
  *
  * <p>The message reads {@code "<source>: line L, column C: <reason>"}; the parts are also available
  * on their own. Line and column are 1-based and point at (or just after) the offending markup;
