@@ -359,6 +359,10 @@ public final class GPXEnhancer {
             q.powerSpikes(POWER_SPIKES.drop(gpxPath));
         }
         if (course.getCyclistPowerProvider() instanceof PowerProviderFromData fromData) {
+            if (gpxPath.getStartTime().isPresent()) {
+                // recorded stops and gaps are pauses, not riding
+                q.pauses(PowerProviderFromData.dropPauses(gpxPath));
+            }
             q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());
         }
         gpxPerDistance.computeOnePointPerDistance(gpxPath, STEP_M);

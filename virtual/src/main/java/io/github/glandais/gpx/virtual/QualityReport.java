@@ -62,6 +62,11 @@ public final class QualityReport {
         POSITION_JUMPS("position-jumps", false),
         /** Recorded power values no rider produces, cleared before the ride (informational). */
         POWER_SPIKES("power-spikes", false),
+        /**
+         * Recorded stops and recording gaps made pauses of a replay (informational, {@link
+         * PowerProviderFromData#dropPauses}).
+         */
+        PAUSES("pauses", false),
         /** Recorded power dropouts filled by interpolation (informational). */
         POWER_BRIDGED("power-bridged", false),
         /** Points without recorded power ridden by the fallback rider (informational). */
@@ -121,12 +126,27 @@ public final class QualityReport {
     private final String pathName;
     private final int spikesDropped;
     private final List<Finding> findings;
+    private final PowerProviderFromData.Pauses pauses;
 
-    private QualityReport(int pathIndex, String pathName, int spikesDropped, List<Finding> findings) {
+    private QualityReport(
+            int pathIndex,
+            String pathName,
+            int spikesDropped,
+            List<Finding> findings,
+            PowerProviderFromData.Pauses pauses) {
         this.pathIndex = pathIndex;
         this.pathName = pathName;
         this.spikesDropped = spikesDropped;
         this.findings = List.copyOf(findings);
+        this.pauses = pauses;
+    }
+
+    /**
+     * @return the recorded stops and gaps a replay ({@link PowerProviderFromData}) did not ride;
+     *     empty when the ride is not a replay of a timed recording
+     */
+    public java.util.Optional<PowerProviderFromData.Pauses> pauses() {
+        return java.util.Optional.ofNullable(pauses);
     }
 
     /** @return the path's index in its document (0 for a single course) */
@@ -175,6 +195,7 @@ public final class QualityReport {
         private final String pathName;
         private int spikesDropped;
         private final List<Finding> findings = new ArrayList<>();
+        private PowerProviderFromData.Pauses pauses;
 
         Builder(int pathIndex, String pathName) {
             this.pathIndex = pathIndex;
@@ -243,6 +264,28 @@ public final class QualityReport {
                         r.spikes().firstIndex(),
                         r.spikes().firstAmount(),
                         r.describe().get(0));
+            }
+        }
+
+        void pauses(PowerProviderFromData.Pauses p) {
+            pauses = p;
+            if (p.count() > 0 || p.droppedPoints() > 0) {
+                add(
+                        Check.PAUSES,
+                        Math.max(1, p.count()),
+                        p.firstIndex(),
+                        p.pausedS(),
+                        String.format(
+                                Locale.ROOT,
+                                "%d stop%s and %d recording gap%s not ridden (%.0f s, %.0f m of the recording; %d points"
+                                        + " dropped)",
+                                p.stops(),
+                                p.stops() == 1 ? "" : "s",
+                                p.gaps(),
+                                p.gaps() == 1 ? "" : "s",
+                                p.pausedS(),
+                                p.pausedM(),
+                                p.droppedPoints()));
             }
         }
 
@@ -427,7 +470,7 @@ public final class QualityReport {
         }
 
         QualityReport build() {
-            return new QualityReport(pathIndex, pathName, spikesDropped, findings);
+            return new QualityReport(pathIndex, pathName, spikesDropped, findings, pauses);
         }
     }
 }

@@ -5,6 +5,7 @@ import io.github.glandais.gpx.data.Point;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.util.Checks;
 import io.github.glandais.gpx.virtual.Course;
+import io.github.glandais.gpx.virtual.MovingTime;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
 import java.util.Objects;
 
@@ -40,6 +41,29 @@ public final class PowerProviderFromData implements PowerProvider {
      */
     public record Dropouts(int bridged, int bridgedPoints, int fallbackPoints, int firstFallbackIndex) {}
 
+    /**
+     * What {@link #dropPauses} did.
+     *
+     * @param stops pauses made of short intervals only (standing still: GPS jitter below 1 m/s)
+     * @param gaps pauses with a recording gap (an interval over {@value MovingTime#MAX_INTERVAL_S} s)
+     * @param pausedS the recorded duration of all the pauses, seconds
+     * @param pausedM the recorded distance of all the pauses (jitter, and the jump across a gap), metres
+     * @param droppedPoints the points dropped (those strictly inside a pause, and before the first and
+     *     after the last riding interval)
+     * @param firstIndex the index, in the path as it was, of the first pause's first point; {@code -1}
+     *     when none
+     */
+    public record Pauses(int stops, int gaps, double pausedS, double pausedM, int droppedPoints, int firstIndex) {
+
+        /** @return stops plus gaps */
+        public int count() {
+            return stops + gaps;
+        }
+    }
+
+    /** Below this recorded power (W at the pedals) a location is coasting, for the lag rule. */
+    public static final double COAST_W = 10;
+
     private final PowerProvider fallback;
     private final double maxBridgeS;
 
@@ -70,17 +94,83 @@ public final class PowerProviderFromData implements PowerProvider {
 
     @Override
     public double getPowerW(Course course, Point location) {
-        double p = location.get(PropertyKeys.powerRecorded);
-        if (Double.isNaN(p)) {
-            p = location.getPower();
-        }
+        double p = recorded(location);
         if (Double.isNaN(p)) {
             return fallback.getPowerW(course, location);
+        }
+        if (p < COAST_W && !Double.isNaN(location.get(PropertyKeys.elapsed))) {
+            // the lag rule: a late rider does not crawl through the recording's coasting
+            p = lagging(course, location, p);
+            if (Double.isNaN(p)) {
+                return fallback.getPowerW(course, location);
+            }
         }
         if (!(p > 0) || p == Double.POSITIVE_INFINITY) {
             return 0.0;
         }
         return p * course.getBike().getEfficiency();
+    }
+
+    private static double recorded(Point location) {
+        double p = location.get(PropertyKeys.powerRecorded);
+        return Double.isNaN(p) ? location.getPower() : p;
+    }
+
+    /**
+     * The lag rule, where the recording coasts ({@code p} below {@link #COAST_W}): when the virtual
+     * rider is later at this location than the recording was (its elapsed time t above the
+     * recording's elapsed time at the same distance), it takes the recording's power at its own time
+     * t instead; when that is coasting too and the rider is slower than {@link
+     * MovingTime#MIN_SPEED_MS}, NaN (the fallback's power): a coast is never crawled at the floor.
+     */
+    private static double lagging(Course course, Point location, double p) {
+        GPXPath path = course.getPath();
+        double[] time = path.rawColumn(PropertyKeys.time);
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        int n = path.size();
+        if (time == null || dist == null || n < 2 || Double.isNaN(time[0])) {
+            return p;
+        }
+        double t = location.get(PropertyKeys.elapsed);
+        double recordedT = interpolate(dist, time, n, location.getDist()) - time[0];
+        if (!(t > recordedT)) {
+            return p; // on time or early: the location's power
+        }
+        double[] power =
+                path.rawColumn(path.has(PropertyKeys.powerRecorded) ? PropertyKeys.powerRecorded : PropertyKeys.power);
+        double q = power == null ? Double.NaN : interpolate(time, power, n, time[0] + t);
+        if (Double.isNaN(q)) {
+            q = p;
+        }
+        if (q < COAST_W && location.getSpeed() < MovingTime.MIN_SPEED_MS) {
+            return Double.NaN;
+        }
+        return Math.max(p, q);
+    }
+
+    /** y at x on the polyline (xs ascending, NaN ys kept), clamped at the ends; O(log n). */
+    private static double interpolate(double[] xs, double[] ys, int n, double x) {
+        if (!(x > xs[0])) {
+            return ys[0];
+        }
+        if (!(x < xs[n - 1])) {
+            return ys[n - 1];
+        }
+        int lo = 0;
+        int hi = n - 1;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (xs[mid] <= x) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        double span = xs[hi] - xs[lo];
+        if (!(span > 0)) {
+            return ys[hi];
+        }
+        return ys[lo] + (ys[hi] - ys[lo]) * (x - xs[lo]) / span;
     }
 
     /** @return the largest recorded power of the course's path, or the fallback's maximum if larger */
@@ -99,6 +189,101 @@ public final class PowerProviderFromData implements PowerProvider {
             }
         }
         return max;
+    }
+
+    /**
+     * Turns the pauses of a recorded ride into segment breaks, in place, before it is replayed: an
+     * interval that is not riding by {@link MovingTime#movingIntervals} (under {@value
+     * MovingTime#MIN_SPEED_MS} m/s over ±5 s, or a recording gap over {@value
+     * MovingTime#MAX_INTERVAL_S} s) is a pause. The points strictly inside a run of pauses are
+     * dropped, the point that ends it starts a new segment, and the time after it is moved back by
+     * the pause's duration, so that the path's time is the recording's moving clock (the lag rule of
+     * {@link #getPowerW} compares the virtual rider with it). Pauses before the first and after the
+     * last riding interval are dropped with their points. An untimed path, or one without any riding
+     * interval, is left alone.
+     *
+     * @param path the recorded path (derived columns up to date), changed in place (its derived
+     *     columns recomputed)
+     * @return what was dropped
+     */
+    public static Pauses dropPauses(GPXPath path) {
+        int n = path.size();
+        boolean[] moving = MovingTime.movingIntervals(path);
+        boolean[] keep = new boolean[n];
+        boolean any = false;
+        for (int i = 1; i < n; i++) {
+            if (moving[i]) {
+                keep[i - 1] = true;
+                keep[i] = true;
+                any = true;
+            }
+        }
+        if (!any) {
+            return new Pauses(0, 0, 0, 0, 0, -1);
+        }
+        double[] time = path.values(PropertyKeys.time);
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        int[] segment = new int[n];
+        int stops = 0;
+        int gaps = 0;
+        int dropped = 0;
+        int firstIndex = -1;
+        double pausedS = 0;
+        double pausedM = 0;
+        double shift = 0;
+        int seg = 0;
+        int previous = -1; // the last kept point
+        boolean gap = false;
+        for (int i = 0; i < n; i++) {
+            if (i > 0 && !moving[i]) {
+                double dt = time[i] - time[i - 1];
+                if (dt > 0) {
+                    pausedS += dt;
+                }
+                if (!(dt <= MovingTime.MAX_INTERVAL_S)) {
+                    gap = true;
+                }
+                pausedM += dist[i] - dist[i - 1];
+                if (firstIndex < 0) {
+                    firstIndex = i - 1;
+                }
+            }
+            if (!keep[i]) {
+                dropped++;
+                continue;
+            }
+            if (previous >= 0) {
+                boolean paused = !moving[i]; // the chain previous -> i is not all riding
+                if (paused) {
+                    double dt = time[i] - time[previous];
+                    if (dt > 0) {
+                        shift += dt;
+                    }
+                    if (gap) {
+                        gaps++;
+                    } else {
+                        stops++;
+                    }
+                    seg++;
+                } else if (path.getSegment(i) != path.getSegment(previous)) {
+                    seg++;
+                }
+            }
+            gap = false;
+            segment[i] = seg;
+            time[i] -= shift;
+            previous = i;
+        }
+        if (dropped == 0 && stops + gaps == 0) {
+            return new Pauses(0, 0, 0, 0, 0, -1);
+        }
+        path.replaceValues(PropertyKeys.time, time);
+        for (int i = 0; i < n; i++) {
+            path.setSegment(i, segment[i]);
+        }
+        path.retain(keep);
+        path.computeArrays();
+        return new Pauses(stops, gaps, pausedS, pausedM, dropped, firstIndex);
     }
 
     /**
