@@ -32,6 +32,7 @@ import picocli.CommandLine.ScopeType;
             MapCommand.class,
             ElevationMapCommand.class,
             ProfileCommand.class,
+            CalibrateCommand.class,
             HrCommand.class
         })
 public final class Gpx2Web {

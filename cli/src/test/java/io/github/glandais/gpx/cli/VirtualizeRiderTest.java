@@ -74,4 +74,46 @@ class VirtualizeRiderTest {
         assertTrue(run.err().contains("rider.json") && run.err().contains("version"), run.err());
         assertEquals(1, run.err().strip().lines().count(), run.err());
     }
+
+    @Test
+    void calibrateWritesAProfileVirtualizeRides(@TempDir Path dir) throws IOException {
+        Path fit = io.github.glandais.gpx.testsupport.TestData.file("fit/hr_power/gc_osynce_20130717_143733.fit");
+        Path rider = dir.resolve("rider.json");
+        CliRun run = CliRun.of("calibrate", fit.toString(), "-o", rider.toString(), "--mass", "75", "--json");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().contains("\"resistanceFactor\""), run.out());
+        RiderProfile p = RiderProfile.read(rider);
+        assertEquals(75, p.massKg());
+        assertEquals("calibrate timematch on gc_osynce_20130717_143733.fit", p.source("resistanceFactor"));
+        assertTrue(Math.abs(p.calibration().figures().get("errorPct")) < 0.1, p.toString());
+        run = CliRun.of(
+                "virtualize",
+                fit.toString(),
+                "-o",
+                dir.resolve("o").toString(),
+                "--rider",
+                rider.toString(),
+                "--power-from-data",
+                "--no-elevation-fix",
+                "--no-hr",
+                "--json");
+        assertEquals(0, run.exitCode(), run.err());
+        CliRun ve = CliRun.of(
+                "calibrate", fit.toString(), "-o", dir.resolve("ve.json").toString(), "--method", "ve");
+        assertEquals(0, ve.exitCode(), ve.err());
+        assertTrue(ve.out().contains("cdAFirstHalfM2"), ve.out());
+    }
+
+    @Test
+    void calibrateRefusesARideWithoutPowerInOneLine(@TempDir Path dir) {
+        CliRun run = CliRun.of(
+                "calibrate",
+                InfoCommandTest.SAMPLE.toString(),
+                "-o",
+                dir.resolve("r.json").toString());
+        assertEquals(1, run.exitCode());
+        assertTrue(run.err().contains("col-de-l-exemple.gpx") && run.err().contains("no time"), run.err());
+        assertEquals(1, run.err().strip().lines().count(), run.err());
+        assertTrue(!Files.exists(dir.resolve("r.json")));
+    }
 }
