@@ -271,7 +271,7 @@ class QualityReportTest {
         Map<Check, QualityReport.Finding> f = byCheck(r);
         assertTrue(f.get(Check.POWER_BRIDGED).count() > 0, r.toString());
         assertTrue(f.get(Check.POWER_FALLBACK).count() > 0, r.toString());
-        double virtual = RideSummary.of(path).totalTimeS();
+        double virtual = RideSummary.of(path).movingTimeS();
         assertEquals(moving, virtual, 0.15 * moving, "virtual " + virtual + " s, real moving " + moving + " s");
     }
 
@@ -291,7 +291,7 @@ class QualityReportTest {
             rides++;
             double moving = movingTimeS(path);
             rideWithItsPower(path);
-            double virtual = RideSummary.of(path).totalTimeS();
+            double virtual = RideSummary.of(path).movingTimeS();
             if (Math.abs(virtual - moving) > 0.15 * moving) {
                 off.add(file.getFileName() + ": virtual " + Math.round(virtual) + " s, moving " + Math.round(moving));
             }

@@ -64,6 +64,18 @@ public final class PowerProviderFromData implements PowerProvider {
     /** Below this recorded power (W at the pedals) a location is coasting, for the lag rule. */
     public static final double COAST_W = 10;
 
+    /** Below this grade a coasting location is a descent, where the lag rule does not apply. */
+    public static final double DESCENT_GRADE = -0.02;
+
+    /**
+     * The virtual rider lags where it is slower than this fraction of the recording's speed at the
+     * same place.
+     */
+    public static final double LAG_SPEED_RATIO = 0.5;
+
+    /** How far ahead in recording time the lag rule looks for the end of a coast, seconds. */
+    public static final double LOOK_AHEAD_S = 60;
+
     private final PowerProvider fallback;
     private final double maxBridgeS;
 
@@ -98,7 +110,7 @@ public final class PowerProviderFromData implements PowerProvider {
         if (Double.isNaN(p)) {
             return fallback.getPowerW(course, location);
         }
-        if (p < COAST_W && !Double.isNaN(location.get(PropertyKeys.elapsed))) {
+        if (p < COAST_W) {
             // the lag rule: a late rider does not crawl through the recording's coasting
             p = lagging(course, location, p);
             if (Double.isNaN(p)) {
@@ -117,45 +129,52 @@ public final class PowerProviderFromData implements PowerProvider {
     }
 
     /**
-     * The lag rule, where the recording coasts ({@code p} below {@link #COAST_W}): when the virtual
-     * rider is later at this location than the recording was (its elapsed time t above the
-     * recording's elapsed time at the same distance), it takes the recording's power at its own time
-     * t instead; when that is coasting too and the rider is slower than {@link
-     * MovingTime#MIN_SPEED_MS}, NaN (the fallback's power): a coast is never crawled at the floor.
+     * The lag rule, where the recording coasts ({@code p} below {@link #COAST_W}) and the location is
+     * not a descent (grade at least {@value #DESCENT_GRADE}): when the virtual rider is slower here
+     * than the recording was (it lags, and would crawl through the coast), it takes the recording's
+     * power at the end of the coast instead, the first power of at least {@link #COAST_W} within
+     * {@value #LOOK_AHEAD_S} s of recording time in the same segment; when there is none and it is
+     * slower than {@link MovingTime#MIN_SPEED_MS}, NaN (the fallback's power): a coast is never
+     * crawled at the 2 km/h floor.
      */
     private static double lagging(Course course, Point location, double p) {
+        if (location.getGrade() < DESCENT_GRADE) {
+            return p;
+        }
         GPXPath path = course.getPath();
         double[] time = path.rawColumn(PropertyKeys.time);
         double[] dist = path.rawColumn(PropertyKeys.dist);
         int n = path.size();
-        if (time == null || dist == null || n < 2 || Double.isNaN(time[0])) {
+        double x = location.getDist();
+        if (time == null || dist == null || n < 2 || !(x >= dist[0]) || !(x < dist[n - 1])) {
             return p;
         }
-        double t = location.get(PropertyKeys.elapsed);
-        double recordedT = interpolate(dist, time, n, location.getDist()) - time[0];
-        if (!(t > recordedT)) {
-            return p; // on time or early: the location's power
+        int lo = floor(dist, n, x);
+        int hi = lo + 1;
+        while (hi < n - 1 && !(dist[hi] > dist[lo])) {
+            hi++;
+        }
+        double dt = time[hi] - time[lo];
+        double recordedSpeed = dt > 0 ? (dist[hi] - dist[lo]) / dt : Double.NaN;
+        double v = location.getSpeed();
+        if (!(v < LAG_SPEED_RATIO * recordedSpeed)) {
+            return p; // as fast as the recording, or untimed: the location's power
         }
         double[] power =
                 path.rawColumn(path.has(PropertyKeys.powerRecorded) ? PropertyKeys.powerRecorded : PropertyKeys.power);
-        double q = power == null ? Double.NaN : interpolate(time, power, n, time[0] + t);
-        if (Double.isNaN(q)) {
-            q = p;
+        if (power != null) {
+            int seg = path.getSegment(lo);
+            for (int k = hi; k < n && path.getSegment(k) == seg && time[k] - time[lo] <= LOOK_AHEAD_S; k++) {
+                if (power[k] >= COAST_W) {
+                    return power[k];
+                }
+            }
         }
-        if (q < COAST_W && location.getSpeed() < MovingTime.MIN_SPEED_MS) {
-            return Double.NaN;
-        }
-        return Math.max(p, q);
+        return v < MovingTime.MIN_SPEED_MS ? Double.NaN : p;
     }
 
-    /** y at x on the polyline (xs ascending, NaN ys kept), clamped at the ends; O(log n). */
-    private static double interpolate(double[] xs, double[] ys, int n, double x) {
-        if (!(x > xs[0])) {
-            return ys[0];
-        }
-        if (!(x < xs[n - 1])) {
-            return ys[n - 1];
-        }
+    /** The last index whose value is at most x (xs ascending, xs[0] <= x). */
+    private static int floor(double[] xs, int n, double x) {
         int lo = 0;
         int hi = n - 1;
         while (hi - lo > 1) {
@@ -166,11 +185,7 @@ public final class PowerProviderFromData implements PowerProvider {
                 hi = mid;
             }
         }
-        double span = xs[hi] - xs[lo];
-        if (!(span > 0)) {
-            return ys[hi];
-        }
-        return ys[lo] + (ys[hi] - ys[lo]) * (x - xs[lo]) / span;
+        return lo;
     }
 
     /** @return the largest recorded power of the course's path, or the fallback's maximum if larger */
@@ -196,9 +211,10 @@ public final class PowerProviderFromData implements PowerProvider {
      * interval that is not riding by {@link MovingTime#movingIntervals} (under {@value
      * MovingTime#MIN_SPEED_MS} m/s over ±5 s, or a recording gap over {@value
      * MovingTime#MAX_INTERVAL_S} s) is a pause. The points strictly inside a run of pauses are
-     * dropped, the point that ends it starts a new segment, and the time after it is moved back by
-     * the pause's duration, so that the path's time is the recording's moving clock (the lag rule of
-     * {@link #getPowerW} compares the virtual rider with it). Pauses before the first and after the
+     * dropped and the point that ends it starts a new segment: {@link
+     * io.github.glandais.gpx.virtual.VirtualizeService} pauses there for the recorded duration (so the
+     * virtual and the recorded clocks stay comparable, for the lag rule of {@link #getPowerW}) and
+     * does not ride the distance in between. Pauses before the first and after the
      * last riding interval are dropped with their points. An untimed path, or one without any riding
      * interval, is left alone.
      *
@@ -221,7 +237,7 @@ public final class PowerProviderFromData implements PowerProvider {
         if (!any) {
             return new Pauses(0, 0, 0, 0, 0, -1);
         }
-        double[] time = path.values(PropertyKeys.time);
+        double[] time = path.rawColumn(PropertyKeys.time);
         double[] dist = path.rawColumn(PropertyKeys.dist);
         int[] segment = new int[n];
         int stops = 0;
@@ -230,7 +246,6 @@ public final class PowerProviderFromData implements PowerProvider {
         int firstIndex = -1;
         double pausedS = 0;
         double pausedM = 0;
-        double shift = 0;
         int seg = 0;
         int previous = -1; // the last kept point
         boolean gap = false;
@@ -255,10 +270,6 @@ public final class PowerProviderFromData implements PowerProvider {
             if (previous >= 0) {
                 boolean paused = !moving[i]; // the chain previous -> i is not all riding
                 if (paused) {
-                    double dt = time[i] - time[previous];
-                    if (dt > 0) {
-                        shift += dt;
-                    }
                     if (gap) {
                         gaps++;
                     } else {
@@ -271,13 +282,11 @@ public final class PowerProviderFromData implements PowerProvider {
             }
             gap = false;
             segment[i] = seg;
-            time[i] -= shift;
             previous = i;
         }
         if (dropped == 0 && stops + gaps == 0) {
             return new Pauses(0, 0, 0, 0, 0, -1);
         }
-        path.replaceValues(PropertyKeys.time, time);
         for (int i = 0; i < n; i++) {
             path.setSegment(i, segment[i]);
         }
