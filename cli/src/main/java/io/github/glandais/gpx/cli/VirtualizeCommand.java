@@ -440,6 +440,14 @@ final class VirtualizeCommand implements Callable<Integer> {
                 r.put("movingTimeS", round(s.movingTimeS(), 1));
                 r.put("pauses", ride.getGapCount());
                 QualityReport q = reportOf.get(k);
+                r.put("stalledS", round(s.stalledS(), 1));
+                // a replay (--power-from-data): the recorded stops and gaps not ridden
+                r.put(
+                        "stopsDropped",
+                        q == null ? 0 : q.pauses().map(p -> p.count()).orElse(0));
+                r.put(
+                        "stoppedRecordedS",
+                        q == null ? 0.0 : round(q.pauses().map(p -> p.pausedS()).orElse(0.0), 1));
                 r.put("spikesDropped", q == null ? 0 : q.spikesDropped());
                 r.put("warnings", q == null ? List.of() : q.warnings());
                 rides.add(r);

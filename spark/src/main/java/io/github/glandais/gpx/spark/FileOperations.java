@@ -29,7 +29,6 @@ import io.github.glandais.gpx.io.write.PathJsonWriter;
 import io.github.glandais.gpx.io.write.PowerEncoding;
 import io.github.glandais.gpx.virtual.Bike;
 import io.github.glandais.gpx.virtual.Constants;
-import io.github.glandais.gpx.virtual.Course;
 import io.github.glandais.gpx.virtual.CourseFactory;
 import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.ElevationStep;
@@ -37,12 +36,13 @@ import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.HeartRateModel;
 import io.github.glandais.gpx.virtual.RideDocuments;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
-import io.github.glandais.gpx.virtual.power.aero.AeroProviderConstant;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderConstant;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderNone;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
+import io.github.glandais.gpx.virtual.rider.AirDensityRule;
+import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -135,7 +135,7 @@ public final class FileOperations {
                 }
                 return virtualize(
                         enhancer,
-                        courseFactory(options),
+                        courseFactory(options, conf),
                         options.start(),
                         options.simplify(),
                         powerEncoding(options),
@@ -553,7 +553,12 @@ public final class FileOperations {
         return simulator::simulateHeartRate;
     }
 
-    private static CourseFactory courseFactory(JobOptions o) {
+    /**
+     * The rider of {@code gpx2web virtualize}: the {@code --rider} profile (read with the Hadoop
+     * configuration) or the defaults, the rider options on top (with a profile, only those given),
+     * {@code --air-density} fixing the density.
+     */
+    private static CourseFactory courseFactory(JobOptions o, Configuration conf) throws IOException {
         Cyclist cyclist =
                 new Cyclist(o.massKg(), o.powerW(), o.maxBrakeG(), o.cd(), o.areaM2(), o.maxLeanDeg(), o.maxSpeedKmh());
         Bike bike = new Bike(
@@ -566,7 +571,36 @@ public final class FileOperations {
         WindProvider wind = o.windSpeedMs() == 0
                 ? new WindProviderNone()
                 : new WindProviderConstant(o.windSpeedMs(), Math.toRadians(o.windDirectionDeg()));
-        AeroProviderConstant aero = new AeroProviderConstant();
-        return (path, startTime) -> new Course(path, startTime, cyclist, bike, power, wind, aero);
+        RiderProfile profile = RiderProfile.defaults();
+        boolean fromFile = o.riderFile() != null;
+        if (fromFile) {
+            org.apache.hadoop.fs.Path file = new org.apache.hadoop.fs.Path(o.riderFile());
+            try (InputStream in = file.getFileSystem(conf).open(file)) {
+                profile = RiderProfile.read(in, o.riderFile());
+            }
+        }
+        List<String> given = o.explicitRiderOptions();
+        if (!fromFile || given.contains("--mass")) {
+            profile = profile.withMassKg(o.massKg(), source(given, "--mass"));
+        }
+        if (!fromFile || given.contains("--cd") || given.contains("--area")) {
+            double cd = fromFile && !given.contains("--cd") ? profile.cdAM2() / Constants.DEFAULT_FRONTAL_AREA : o.cd();
+            double area = fromFile && !given.contains("--area") ? Constants.DEFAULT_FRONTAL_AREA : o.areaM2();
+            profile = profile.withCdAM2(cd * area, source(given, given.contains("--cd") ? "--cd" : "--area"));
+        }
+        if (!fromFile || given.contains("--crr")) {
+            profile = profile.withCrr(o.crr(), source(given, "--crr"));
+        }
+        if (!fromFile || given.contains("--efficiency")) {
+            profile = profile.withEfficiency(o.efficiency(), source(given, "--efficiency"));
+        }
+        if (o.airDensityKgM3() != null) {
+            profile = profile.withAirDensity(AirDensityRule.fixed(o.airDensityKgM3()), "option --air-density");
+        }
+        return CourseFactory.of(profile, cyclist, bike, power, wind);
+    }
+
+    private static String source(List<String> given, String option) {
+        return given.contains(option) ? "option " + option : RiderProfile.DEFAULT_SOURCE;
     }
 }

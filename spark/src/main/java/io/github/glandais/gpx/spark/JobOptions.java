@@ -7,6 +7,7 @@ import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.PathStart;
+import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import java.io.Serializable;
 import java.time.Duration;
 import java.time.Instant;
@@ -103,6 +104,13 @@ import java.util.Set;
  * @param ftpW convert, virtualize: FIT activity threshold power, W ({@code --ftp}), or {@code null}
  * @param excludePowerZeros convert, virtualize: FIT average power over the non-zero values only
  *     ({@code --exclude-power-zeros})
+ * @param riderFile virtualize: a rider profile file ({@code --rider}, readable by every executor), or
+ *     {@code null}
+ * @param airDensityKgM3 virtualize: a fixed air density, kg/m³ ({@code --air-density}), or {@code
+ *     null} (from the points' temperature and elevation)
+ * @param explicitRiderOptions virtualize: the rider options given ({@code --mass}, {@code --cd},
+ *     {@code --area}, {@code --crr}, {@code --efficiency}): with {@code --rider}, only these override
+ *     the profile
  * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
  *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
  *     OutputLimits#maxPathsPerDocument()})
@@ -162,7 +170,10 @@ public record JobOptions(
         String pathStart,
         int maxPaths,
         Double ftpW,
-        boolean excludePowerZeros)
+        boolean excludePowerZeros,
+        String riderFile,
+        Double airDensityKgM3,
+        List<String> explicitRiderOptions)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -188,6 +199,9 @@ public record JobOptions(
     private static final Set<Operation> TILES =
             EnumSet.of(Operation.FIX_ELEVATION, Operation.VIRTUALIZE, Operation.CLIMBS);
     private static final Set<Operation> ALL = EnumSet.allOf(Operation.class);
+
+    /** The rider options that override a {@code --rider} profile when given. */
+    static final List<String> RIDER_OPTIONS = List.of("--mass", "--cd", "--area", "--crr", "--efficiency");
 
     /** The options with a value, and the operations that take them. */
     private static final Map<String, Set<Operation>> VALUED = new LinkedHashMap<>();
@@ -238,7 +252,9 @@ public record JobOptions(
             "--wind-speed",
             "--wind-direction",
             "--start",
-            "--hr-model"
+            "--hr-model",
+            "--rider",
+            "--air-density"
         }) {
             VALUED.put(o, VIRTUALIZE);
         }
@@ -321,6 +337,12 @@ public record JobOptions(
         }
         if (maxPaths < 1 || maxPaths > MAX_PATHS_LIMIT) {
             throw new IllegalArgumentException("--max-paths must be in [1, " + MAX_PATHS_LIMIT + "], got " + maxPaths);
+        }
+        explicitRiderOptions = explicitRiderOptions == null ? List.of() : List.copyOf(explicitRiderOptions);
+        if (airDensityKgM3 != null
+                && !(airDensityKgM3 >= AirDensityRule.MIN_KG_M3 && airDensityKgM3 <= AirDensityRule.MAX_KG_M3)) {
+            throw new IllegalArgumentException("--air-density must be in [" + AirDensityRule.MIN_KG_M3 + ", "
+                    + AirDensityRule.MAX_KG_M3 + "] kg/m³, got " + airDensityKgM3);
         }
         if (maxWaypointsPerDocument < 0) {
             throw new IllegalArgumentException(
@@ -453,7 +475,10 @@ public record JobOptions(
                 values.getOrDefault("--path-start", "sequential").toLowerCase(Locale.ROOT),
                 count(values, "--max-paths", OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
                 values.containsKey("--ftp") ? number(values, "--ftp", 0) : null,
-                values.containsKey("--exclude-power-zeros"));
+                values.containsKey("--exclude-power-zeros"),
+                values.get("--rider"),
+                values.containsKey("--air-density") ? number(values, "--air-density", 0) : null,
+                RIDER_OPTIONS.stream().filter(values::containsKey).toList());
     }
 
     /** @return {@link #pathStart()} as the enhancer's rule */
@@ -659,6 +684,9 @@ public record JobOptions(
                 pathStart,
                 maxPaths,
                 ftpW,
-                excludePowerZeros);
+                excludePowerZeros,
+                riderFile,
+                airDensityKgM3,
+                explicitRiderOptions);
     }
 }
