@@ -371,6 +371,10 @@ public final class GPXEnhancer {
         (spikeFilter == null ? DEFAULT_GAPS : spikeFilter).joinRideableGaps(gpxPath);
         checkRideable(gpxPath, pathIndex);
         if (course.getCyclistPowerProvider() instanceof PowerProviderFromData fromData) {
+            if (gpxPath.getStartTime().isPresent()) {
+                // recorded stops and gaps are pauses, not riding
+                q.pauses(PowerProviderFromData.dropPauses(gpxPath));
+            }
             q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());
         }
         gpxPerDistance.computeOnePointPerDistance(gpxPath, STEP_M);

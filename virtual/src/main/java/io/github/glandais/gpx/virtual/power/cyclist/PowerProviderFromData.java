@@ -5,6 +5,7 @@ import io.github.glandais.gpx.data.Point;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.util.Checks;
 import io.github.glandais.gpx.virtual.Course;
+import io.github.glandais.gpx.virtual.MovingTime;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
 import java.util.Objects;
 
@@ -40,6 +41,41 @@ public final class PowerProviderFromData implements PowerProvider {
      */
     public record Dropouts(int bridged, int bridgedPoints, int fallbackPoints, int firstFallbackIndex) {}
 
+    /**
+     * What {@link #dropPauses} did.
+     *
+     * @param stops pauses made of short intervals only (standing still: GPS jitter below 1 m/s)
+     * @param gaps pauses with a recording gap (an interval over {@value MovingTime#MAX_INTERVAL_S} s)
+     * @param pausedS the recorded duration of all the pauses, seconds
+     * @param pausedM the recorded distance of all the pauses (jitter, and the jump across a gap), metres
+     * @param droppedPoints the points dropped (those strictly inside a pause, and before the first and
+     *     after the last riding interval)
+     * @param firstIndex the index, in the path as it was, of the first pause's first point; {@code -1}
+     *     when none
+     */
+    public record Pauses(int stops, int gaps, double pausedS, double pausedM, int droppedPoints, int firstIndex) {
+
+        /** @return stops plus gaps */
+        public int count() {
+            return stops + gaps;
+        }
+    }
+
+    /** Below this recorded power (W at the pedals) a location is coasting, for the lag rule. */
+    public static final double COAST_W = 10;
+
+    /** Below this grade a coasting location is a descent, where the lag rule does not apply. */
+    public static final double DESCENT_GRADE = -0.02;
+
+    /**
+     * The virtual rider lags where it is slower than this fraction of the recording's speed at the
+     * same place.
+     */
+    public static final double LAG_SPEED_RATIO = 0.5;
+
+    /** How far ahead in recording time the lag rule looks for the end of a coast, seconds. */
+    public static final double LOOK_AHEAD_S = 60;
+
     private final PowerProvider fallback;
     private final double maxBridgeS;
 
@@ -70,17 +106,86 @@ public final class PowerProviderFromData implements PowerProvider {
 
     @Override
     public double getPowerW(Course course, Point location) {
-        double p = location.get(PropertyKeys.powerRecorded);
-        if (Double.isNaN(p)) {
-            p = location.getPower();
-        }
+        double p = recorded(location);
         if (Double.isNaN(p)) {
             return fallback.getPowerW(course, location);
+        }
+        if (p < COAST_W) {
+            // the lag rule: a late rider does not crawl through the recording's coasting
+            p = lagging(course, location, p);
+            if (Double.isNaN(p)) {
+                return fallback.getPowerW(course, location);
+            }
         }
         if (!(p > 0) || p == Double.POSITIVE_INFINITY) {
             return 0.0;
         }
         return p * course.getBike().getEfficiency();
+    }
+
+    private static double recorded(Point location) {
+        double p = location.get(PropertyKeys.powerRecorded);
+        return Double.isNaN(p) ? location.getPower() : p;
+    }
+
+    /**
+     * The lag rule, where the recording coasts ({@code p} below {@link #COAST_W}) and the location is
+     * not a descent (grade at least {@value #DESCENT_GRADE}): when the virtual rider is slower here
+     * than the recording was (it lags, and would crawl through the coast), it takes the recording's
+     * power at the end of the coast instead, the first power of at least {@link #COAST_W} within
+     * {@value #LOOK_AHEAD_S} s of recording time in the same segment; when there is none and it is
+     * slower than {@link MovingTime#MIN_SPEED_MS}, NaN (the fallback's power): a coast is never
+     * crawled at the 2 km/h floor.
+     */
+    private static double lagging(Course course, Point location, double p) {
+        if (location.getGrade() < DESCENT_GRADE) {
+            return p;
+        }
+        GPXPath path = course.getPath();
+        double[] time = path.rawColumn(PropertyKeys.time);
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        int n = path.size();
+        double x = location.getDist();
+        if (time == null || dist == null || n < 2 || !(x >= dist[0]) || !(x < dist[n - 1])) {
+            return p;
+        }
+        int lo = floor(dist, n, x);
+        int hi = lo + 1;
+        while (hi < n - 1 && !(dist[hi] > dist[lo])) {
+            hi++;
+        }
+        double dt = time[hi] - time[lo];
+        double recordedSpeed = dt > 0 ? (dist[hi] - dist[lo]) / dt : Double.NaN;
+        double v = location.getSpeed();
+        if (!(v < LAG_SPEED_RATIO * recordedSpeed)) {
+            return p; // as fast as the recording, or untimed: the location's power
+        }
+        double[] power =
+                path.rawColumn(path.has(PropertyKeys.powerRecorded) ? PropertyKeys.powerRecorded : PropertyKeys.power);
+        if (power != null) {
+            int seg = path.getSegment(lo);
+            for (int k = hi; k < n && path.getSegment(k) == seg && time[k] - time[lo] <= LOOK_AHEAD_S; k++) {
+                if (power[k] >= COAST_W) {
+                    return power[k];
+                }
+            }
+        }
+        return v < MovingTime.MIN_SPEED_MS ? Double.NaN : p;
+    }
+
+    /** The last index whose value is at most x (xs ascending, xs[0] <= x). */
+    private static int floor(double[] xs, int n, double x) {
+        int lo = 0;
+        int hi = n - 1;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (xs[mid] <= x) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
     }
 
     /** @return the largest recorded power of the course's path, or the fallback's maximum if larger */
@@ -99,6 +204,95 @@ public final class PowerProviderFromData implements PowerProvider {
             }
         }
         return max;
+    }
+
+    /**
+     * Turns the pauses of a recorded ride into segment breaks, in place, before it is replayed: an
+     * interval that is not riding by {@link MovingTime#movingIntervals} (under {@value
+     * MovingTime#MIN_SPEED_MS} m/s over ±5 s, or a recording gap over {@value
+     * MovingTime#MAX_INTERVAL_S} s) is a pause. The points strictly inside a run of pauses are
+     * dropped and the point that ends it starts a new segment: {@link
+     * io.github.glandais.gpx.virtual.VirtualizeService} pauses there for the recorded duration (so the
+     * virtual and the recorded clocks stay comparable, for the lag rule of {@link #getPowerW}) and
+     * does not ride the distance in between. Pauses before the first and after the
+     * last riding interval are dropped with their points. An untimed path, or one without any riding
+     * interval, is left alone.
+     *
+     * @param path the recorded path (derived columns up to date), changed in place (its derived
+     *     columns recomputed)
+     * @return what was dropped
+     */
+    public static Pauses dropPauses(GPXPath path) {
+        int n = path.size();
+        boolean[] moving = MovingTime.movingIntervals(path);
+        boolean[] keep = new boolean[n];
+        boolean any = false;
+        for (int i = 1; i < n; i++) {
+            if (moving[i]) {
+                keep[i - 1] = true;
+                keep[i] = true;
+                any = true;
+            }
+        }
+        if (!any) {
+            return new Pauses(0, 0, 0, 0, 0, -1);
+        }
+        double[] time = path.rawColumn(PropertyKeys.time);
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        int[] segment = new int[n];
+        int stops = 0;
+        int gaps = 0;
+        int dropped = 0;
+        int firstIndex = -1;
+        double pausedS = 0;
+        double pausedM = 0;
+        int seg = 0;
+        int previous = -1; // the last kept point
+        boolean gap = false;
+        for (int i = 0; i < n; i++) {
+            if (i > 0 && !moving[i]) {
+                double dt = time[i] - time[i - 1];
+                if (dt > 0) {
+                    pausedS += dt;
+                }
+                if (!(dt <= MovingTime.MAX_INTERVAL_S)) {
+                    gap = true;
+                }
+                pausedM += dist[i] - dist[i - 1];
+                if (firstIndex < 0) {
+                    firstIndex = i - 1;
+                }
+            }
+            if (!keep[i]) {
+                dropped++;
+                continue;
+            }
+            if (previous >= 0) {
+                boolean paused = !moving[i]; // the chain previous -> i is not all riding
+                if (paused) {
+                    if (gap) {
+                        gaps++;
+                    } else {
+                        stops++;
+                    }
+                    seg++;
+                } else if (path.getSegment(i) != path.getSegment(previous)) {
+                    seg++;
+                }
+            }
+            gap = false;
+            segment[i] = seg;
+            previous = i;
+        }
+        if (dropped == 0 && stops + gaps == 0) {
+            return new Pauses(0, 0, 0, 0, 0, -1);
+        }
+        for (int i = 0; i < n; i++) {
+            path.setSegment(i, segment[i]);
+        }
+        path.retain(keep);
+        path.computeArrays();
+        return new Pauses(stops, gaps, pausedS, pausedM, dropped, firstIndex);
     }
 
     /**
