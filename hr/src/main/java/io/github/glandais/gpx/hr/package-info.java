@@ -5,7 +5,10 @@
  * io.github.glandais.gpx.hr.HRTraining}), stored as readable JSON ({@link
  * io.github.glandais.gpx.hr.HRModel}), measured free-running on unseen rides ({@link
  * io.github.glandais.gpx.hr.HREvaluator}), and the free-running simulation of a heart rate from a
- * path's power ({@link io.github.glandais.gpx.hr.HRSimulator}).
+ * path's power ({@link io.github.glandais.gpx.hr.HRSimulator}); a rider's own first-order model
+ * ({@link io.github.glandais.gpx.hr.PersonalHRModel}, fitted by {@link
+ * io.github.glandais.gpx.hr.PersonalHRCalibrator} without Smile, measured by {@link
+ * io.github.glandais.gpx.hr.PersonalHREvaluation}).
  *
  * <pre>{@code
  * // simulate with the shipped model (no Smile needed at run time: a linear model is a dot product)
@@ -18,6 +21,10 @@
  *
  * // measure a model free-running (only the first heart rate given) on rides it has not seen
  * HREvaluator.Summary s = new HREvaluator().evaluate(HRModel.defaultModel(), rides);
+ *
+ * // a rider's own model, calibrated on the first 20 minutes of a recorded ride
+ * PersonalHRModel own = new PersonalHRCalibrator().calibrate(ride, "ride.fit", 20 * 60);
+ * own.simulateHeartRate(path);
  * }</pre>
  *
  * <p>Units: heart rates in bpm (clamped to [60, 220]), powers in W, times in elapsed seconds.
