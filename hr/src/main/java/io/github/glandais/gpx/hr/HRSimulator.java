@@ -1,6 +1,8 @@
 package io.github.glandais.gpx.hr;
 
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.LimitExceededException;
+import io.github.glandais.gpx.data.Limits;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.util.Checks;
@@ -214,6 +216,10 @@ public final class HRSimulator {
             if (elapsed[i] > lastS) {
                 lastS = elapsed[i];
             }
+        }
+        double maxS = Limits.defaults().maxDurationS();
+        if (lastS > maxS) {
+            throw new LimitExceededException("the heart-rate simulation", path.getName(), "seconds", lastS, maxS);
         }
         Grid grid = run(m, path, startHrBpm, lastS);
         double[] out = new double[n];

@@ -1,6 +1,8 @@
 package io.github.glandais.gpx.hr;
 
 import io.github.glandais.gpx.data.GPXPath;
+import io.github.glandais.gpx.data.LimitExceededException;
+import io.github.glandais.gpx.data.Limits;
 import io.github.glandais.gpx.data.PropertyKeys;
 import java.util.Arrays;
 
@@ -100,6 +102,7 @@ final class RideSeries {
      * @param label how to name it in errors
      * @return its series
      * @throws IllegalArgumentException if it has no time or no valid power
+     * @throws LimitExceededException if it lasts more than {@link Limits#maxDurationS()} (defaults)
      */
     static RideSeries of(GPXPath path, String label) {
         Samples.requireTimed(path, label);
@@ -122,6 +125,10 @@ final class RideSeries {
             }
         }
         double lastS = m == 0 ? 0 : Math.max(0, t[m - 1]);
+        double maxS = Limits.defaults().maxDurationS();
+        if (lastS > maxS) {
+            throw new LimitExceededException("the heart-rate simulation", path.getName(), "seconds", lastS, maxS);
+        }
         // power: piecewise linear through the valid values, with its running integral
         double[] pt = new double[m];
         double[] pv = new double[m];

@@ -242,4 +242,19 @@ class PersonalHRModelTest {
         assertTrue(Double.isNaN(PersonalHRCalibrator.populationOffsetBpm(
                 HRModel.defaultModel(), SyntheticRides.randomPowerRide(200, 1))));
     }
+
+    @Test
+    void aTimeJumpingYearsIsALimitNotAnOutOfMemory() {
+        GPXPath ride = SyntheticRides.ride(10, 1, i -> 200);
+        double[] time = ride.values(PropertyKeys.time);
+        time[9] += 3 * 365 * 86_400.0;
+        ride.setValues(PropertyKeys.time, time);
+        ride.computeArrays();
+        PersonalHRModel m = new PersonalHRModel(70, 0.3, 30, 60, 0.3, null);
+        io.github.glandais.gpx.data.LimitExceededException e = assertThrows(
+                io.github.glandais.gpx.data.LimitExceededException.class, () -> m.simulateHeartRate(ride.copy()));
+        assertTrue(e.getMessage().contains("heart-rate simulation would cover"), e.getMessage());
+        assertThrows(io.github.glandais.gpx.data.LimitExceededException.class, () -> HRSimulator.withDefaultModel()
+                .simulateHeartRate(ride.copy()));
+    }
 }
