@@ -32,7 +32,11 @@ final class WithoutNativesMain {
                 for (double h : hr) {
                     sum += h;
                 }
-                System.out.printf(Locale.ROOT, "simulated %d points, mean %.1f bpm%n", hr.length, sum / hr.length);
+                System.out.printf(Locale.ROOT, "simulated %d points, mean %.1f bpm", hr.length, sum / hr.length);
+                // the personal model is fitted and simulated without Smile at all
+                PersonalHRModel own = new PersonalHRCalibrator().calibrate(ride, "ride", 1200);
+                own.simulateHeartRate(ride.copy());
+                System.out.printf(Locale.ROOT, ", personal %.3f bpm/W%n", own.bpmPerW());
             }
             case "train" -> {
                 HRSimulator.withDefaultModel().simulateHeartRate(ride);

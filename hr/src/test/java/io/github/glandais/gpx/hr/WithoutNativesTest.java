@@ -30,6 +30,7 @@ class WithoutNativesTest {
         assertTrue(out.startsWith("simulated 3600 points, mean "), out);
         double mean = Double.parseDouble(out.replaceAll(".*mean ([0-9.]+) bpm.*", "$1"));
         assertTrue(mean > 100 && mean < 180, out);
+        assertTrue(out.contains(", personal 0."), out);
     }
 
     @Test
