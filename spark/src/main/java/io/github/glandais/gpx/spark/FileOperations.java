@@ -15,6 +15,7 @@ import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.hr.HRSimulator;
+import io.github.glandais.gpx.hr.PersonalHRModel;
 import io.github.glandais.gpx.io.fit.FitDocument;
 import io.github.glandais.gpx.io.fit.FitEditResult;
 import io.github.glandais.gpx.io.fit.FitEdits;
@@ -42,6 +43,7 @@ import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderNone;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import io.github.glandais.gpx.virtual.rider.AirDensityRule;
+import io.github.glandais.gpx.virtual.rider.RiderHeartRate;
 import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
@@ -54,6 +56,7 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.WeakHashMap;
 import org.apache.hadoop.conf.Configuration;
 import org.apache.hadoop.fs.FileSystem;
@@ -536,21 +539,39 @@ public final class FileOperations {
                 ::fixElevation;
     }
 
+    /**
+     * As {@code gpx2web virtualize}: the {@code --rider} profile's personal heart-rate model when it
+     * has one and no {@code --hr-model} is given, else the population model ({@code --hr-model} or the
+     * shipped one) plus the profile's heart-rate offset.
+     */
     private static HeartRateModel heartRateModel(JobOptions options, Configuration conf) throws IOException {
         if (options.noHr()) {
             return HeartRateModel.none();
         }
-        HRSimulator simulator;
+        RiderProfile profile = RiderProfile.defaults();
+        if (options.riderFile() != null) {
+            org.apache.hadoop.fs.Path file = new org.apache.hadoop.fs.Path(options.riderFile());
+            try (InputStream in = file.getFileSystem(conf).open(file)) {
+                profile = RiderProfile.read(in, options.riderFile());
+            }
+            if (options.hrModel() == null) {
+                Optional<PersonalHRModel> personal = RiderHeartRate.personalModel(profile, options.riderFile());
+                if (personal.isPresent()) {
+                    return personal.get()::simulateHeartRate;
+                }
+            }
+        }
+        HRModel population;
         if (options.hrModel() != null) {
             org.apache.hadoop.fs.Path file = new org.apache.hadoop.fs.Path(options.hrModel());
             FileSystem fs = file.getFileSystem(conf);
             try (InputStream in = fs.open(file)) {
-                simulator = new HRSimulator(HRModel.read(in, options.hrModel()));
+                population = HRModel.read(in, options.hrModel());
             }
         } else {
-            simulator = HRSimulator.withDefaultModel();
+            population = HRModel.defaultModel();
         }
-        return simulator::simulateHeartRate;
+        return HRSimulator.withOffset(population, profile.hrOffsetBpm())::simulateHeartRate;
     }
 
     /**
