@@ -34,7 +34,7 @@ final class HrCalibrateCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "RIDE", description = "GPX or FIT ride with time, heart rate and power")
+    @Parameters(index = "0", paramLabel = "RIDE", description = "GPX, TCX or FIT ride with time, heart rate and power")
     private Path input;
 
     @Option(
