@@ -10,6 +10,7 @@ import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
+import io.github.glandais.gpx.filter.GPXPerSecond;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.hr.HRSimulator;
@@ -30,9 +31,11 @@ import io.github.glandais.gpx.virtual.QualityCheckException;
 import io.github.glandais.gpx.virtual.QualityReport;
 import io.github.glandais.gpx.virtual.RideDocuments;
 import io.github.glandais.gpx.virtual.RideSummary;
+import io.github.glandais.gpx.virtual.VirtualizeService;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
 import io.github.glandais.gpx.virtual.power.aero.AeroProviderConstant;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import java.io.IOException;
@@ -145,6 +148,29 @@ final class VirtualizeCommand implements Callable<Integer> {
             description = "ride with the file's recorded power instead of the constant power")
     private boolean powerFromData;
 
+    /** How the rider spends its power. */
+    enum Pacing {
+        /** The course's rider as it is: the constant P* (or the recorded power). */
+        constant,
+        /** Power varied with grade at the constant rider's normalized power ({@link PacingPlanner}). */
+        np
+    }
+
+    @Option(
+            names = "--pacing",
+            paramLabel = "RULE",
+            description = "constant (the optimal power P* with the original's speed band) or np (power varied with"
+                    + " grade, more uphill, less downhill, at the normalized power of the constant ride, bounded by"
+                    + " --max-power and the speed limits); default: ${DEFAULT-VALUE}")
+    private Pacing pacing = Pacing.constant;
+
+    @Option(
+            names = "--max-power",
+            paramLabel = "W",
+            description = "the rider's maximum power for --pacing np, W (default: 1.5 x --power)")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_POWER_W, unit = "W")
+    private Double maxPower;
+
     @Option(names = "--no-hr", description = "do not simulate heart rate")
     private boolean noHr;
 
@@ -253,6 +279,13 @@ final class VirtualizeCommand implements Callable<Integer> {
                 .withStrictQuality(strict)
                 .withPathStart(pathStart.rule)
                 .withOutputLimits(OutputLimits.defaults().withMaxPathsPerDocument(maxPaths));
+        if (maxPower != null && pacing != Pacing.np) {
+            throw new IllegalArgumentException("--max-power is for --pacing np");
+        }
+        if (pacing == Pacing.np) {
+            enhancer = enhancer.withPacing(new PacingPlanner(
+                    new VirtualizeService(), new GPXPerSecond(), maxPower == null ? Double.NaN : maxPower));
+        }
         Instant startTime = parseStart(start);
         // before any work: times the outputs can hold, for the longest rides the limits allow
         try {
@@ -402,6 +435,7 @@ final class VirtualizeCommand implements Callable<Integer> {
                 r.put("avgSpeedMs", round(s.avgSpeedMs(), 3));
                 r.put("maxSpeedMs", round(s.maxSpeedMs(), 3));
                 r.put("avgPowerW", round(s.avgPowerW(), 1));
+                r.put("normalizedPowerW", round(s.normalizedPowerW(), 1));
                 r.put("avgHrBpm", round(s.avgHrBpm(), 1));
                 QualityReport q = reportOf.get(k);
                 r.put("spikesDropped", q == null ? 0 : q.spikesDropped());
@@ -409,13 +443,16 @@ final class VirtualizeCommand implements Callable<Integer> {
                 rides.add(r);
                 lines.add(String.format(
                         Locale.ROOT,
-                        "%s: %.2f km in %s, %.1f km/h (max %.1f), %s, %s",
+                        "%s: %.2f km in %s, %.1f km/h (max %.1f), %s%s, %s",
                         gpxOut,
                         s.distanceM() / 1000,
                         hms(s.totalTimeS()),
                         s.avgSpeedMs() * 3.6,
                         s.maxSpeedMs() * 3.6,
                         Double.isNaN(s.avgPowerW()) ? "no power" : String.format(Locale.ROOT, "%.0f W", s.avgPowerW()),
+                        Double.isNaN(s.normalizedPowerW())
+                                ? ""
+                                : String.format(Locale.ROOT, " (NP %.0f W)", s.normalizedPowerW()),
                         Double.isNaN(s.avgHrBpm())
                                 ? "no heart rate"
                                 : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm())));

@@ -159,6 +159,16 @@ public final class Course {
     }
 
     /**
+     * @param provider another cyclist power provider (power at the wheel), not {@code null}
+     * @return a copy of this course, on the same path, ridden by that provider (e.g. a {@link
+     *     io.github.glandais.gpx.virtual.power.cyclist.PowerProviderPaced paced} rider)
+     * @throws NullPointerException when {@code provider} is null
+     */
+    public Course withCyclistPowerProvider(PowerProvider provider) {
+        return new Course(path, start, cyclist, bike, provider, windProvider, aeroProvider, powerProviders, rhoKgM3);
+    }
+
+    /**
      * @param providers the new resistance providers
      * @return a copy of this course with other resistances (e.g. gravity only, for tests)
      */

@@ -15,6 +15,7 @@ import io.github.glandais.gpx.filter.PowerSpikeFilter;
 import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.hr.HRSimulator;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import java.time.Clock;
 import java.time.Instant;
@@ -81,6 +82,8 @@ public final class GPXEnhancer {
     private final boolean strictQuality;
     private final PathStart pathStart;
     private final OutputLimits outputLimits;
+    /** {@code null}: the course's own rider (the constant P*, the original's rule). */
+    private final PacingPlanner pacing;
 
     /**
      * With the standard resampling, max-speed and ride services.
@@ -127,6 +130,7 @@ public final class GPXEnhancer {
         this.strictQuality = false;
         this.pathStart = PathStart.SEQUENTIAL;
         this.outputLimits = OutputLimits.defaults();
+        this.pacing = null;
     }
 
     private GPXEnhancer(GPXEnhancer base, GpsSpikeFilter spikeFilter, boolean strictQuality) {
@@ -149,6 +153,38 @@ public final class GPXEnhancer {
         this.strictQuality = strictQuality;
         this.pathStart = Objects.requireNonNull(pathStart, "pathStart");
         this.outputLimits = Objects.requireNonNull(outputLimits, "outputLimits");
+        this.pacing = base.pacing;
+    }
+
+    private GPXEnhancer(GPXEnhancer base, PacingPlanner pacing) {
+        this.gpxPerDistance = base.gpxPerDistance;
+        this.elevationStep = base.elevationStep;
+        this.maxSpeedComputer = base.maxSpeedComputer;
+        this.virtualizeService = base.virtualizeService;
+        this.heartRateModel = base.heartRateModel;
+        this.gpxPerSecond = base.gpxPerSecond;
+        this.spikeFilter = base.spikeFilter;
+        this.strictQuality = base.strictQuality;
+        this.pathStart = base.pathStart;
+        this.outputLimits = base.outputLimits;
+        this.pacing = pacing;
+    }
+
+    /**
+     * How the rider spends its power: {@code null} (the default) rides each course with its own
+     * cyclist provider (the constant P* of the original); a {@link PacingPlanner} replaces it, after
+     * step 3, by a paced rider at the same normalized power ({@code --pacing np}).
+     *
+     * @param planner the planner, {@code null} for none
+     * @return an enhancer like this one
+     */
+    public GPXEnhancer withPacing(PacingPlanner planner) {
+        return new GPXEnhancer(this, planner);
+    }
+
+    /** @return the pacing planner, {@code null} when the course's own rider rides */
+    public PacingPlanner getPacing() {
+        return pacing;
     }
 
     /**
@@ -368,8 +404,9 @@ public final class GPXEnhancer {
         q.elevations(gpxPath);
         check(q);
         maxSpeedComputer.computeMaxSpeeds(course);
-        double maxPowerW = course.getCyclistPowerProvider().getMaxPowerW(course);
-        virtualizeService.virtualizeTrack(course);
+        Course riding = paced(course, pathIndex);
+        double maxPowerW = riding.getCyclistPowerProvider().getMaxPowerW(riding);
+        virtualizeService.virtualizeTrack(riding);
         q.speeds(gpxPath, course.getCyclist().getMaxSpeedMs());
         q.powers(gpxPath, maxPowerW);
         check(q);
@@ -387,6 +424,27 @@ public final class GPXEnhancer {
             }
         }
         return report;
+    }
+
+    /** The course, or the same course with the paced rider when pacing is on. */
+    private Course paced(Course course, int pathIndex) {
+        if (pacing == null) {
+            return course;
+        }
+        PacingPlanner.Plan plan = pacing.plan(course);
+        if (LOG.isInfoEnabled()) {
+            LOG.info(
+                    "path {} '{}': paced at NP {} W (reference {} W), {} s instead of {} s, max {} W, {} ride(s)",
+                    pathIndex + 1,
+                    course.getPath().getName(),
+                    Math.round(plan.npW()),
+                    Math.round(plan.referenceNpW()),
+                    Math.round(plan.timeS()),
+                    Math.round(plan.referenceTimeS()),
+                    Math.round(plan.maxPowerW()),
+                    plan.rides());
+        }
+        return course.withCyclistPowerProvider(plan.provider());
     }
 
     private void check(QualityReport.Builder q) {

@@ -2,6 +2,7 @@ package io.github.glandais.gpx.virtual;
 
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.fit.NormalizedPower;
 
 /**
  * Figures of a timed ride.
@@ -12,9 +13,18 @@ import io.github.glandais.gpx.data.PropertyKeys;
  * @param maxSpeedMs maximum of the points' speed, m/s; NaN when no point has a speed
  * @param avgPowerW time-weighted average power, watts; NaN when the ride has no power
  * @param avgHrBpm time-weighted average heart rate, bpm; NaN when the ride has no heart rate
+ * @param normalizedPowerW normalized power, watts, as the ride's FIT session carries it ({@link
+ *     NormalizedPower#ofPath}: 30 s rolling mean, fourth-power mean); NaN without power or with
+ *     fewer than 30 s of it
  */
 public record RideSummary(
-        double totalTimeS, double distanceM, double avgSpeedMs, double maxSpeedMs, double avgPowerW, double avgHrBpm) {
+        double totalTimeS,
+        double distanceM,
+        double avgSpeedMs,
+        double maxSpeedMs,
+        double avgPowerW,
+        double avgHrBpm,
+        double normalizedPowerW) {
 
     /**
      * @param path a timed path (its derived columns computed)
@@ -39,7 +49,7 @@ public record RideSummary(
         double avgSpeed = total > 0 ? distance / total : Double.NaN;
         double avgPower = average(path, PropertyKeys.power, total);
         double avgHr = average(path, PropertyKeys.heartRate, total);
-        return new RideSummary(total, distance, avgSpeed, maxSpeed, avgPower, avgHr);
+        return new RideSummary(total, distance, avgSpeed, maxSpeed, avgPower, avgHr, NormalizedPower.ofPath(path));
     }
 
     private static double average(GPXPath path, PropertyKeys key, double total) {
