@@ -10,7 +10,6 @@ import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.elevation.fix.GPXElevationFixer;
 import io.github.glandais.gpx.elevation.fix.MapterhornConfig;
-import io.github.glandais.gpx.filter.GPXPerSecond;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.hr.HRModel;
 import io.github.glandais.gpx.hr.HRSimulator;
@@ -283,8 +282,8 @@ final class VirtualizeCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--max-power is for --pacing np");
         }
         if (pacing == Pacing.np) {
-            enhancer = enhancer.withPacing(new PacingPlanner(
-                    new VirtualizeService(), new GPXPerSecond(), maxPower == null ? Double.NaN : maxPower));
+            enhancer = enhancer.withPacing(
+                    new PacingPlanner(new VirtualizeService(), maxPower == null ? Double.NaN : maxPower));
         }
         Instant startTime = parseStart(start);
         // before any work: times the outputs can hold, for the longest rides the limits allow

@@ -404,9 +404,7 @@ public final class GPXEnhancer {
         q.elevations(gpxPath);
         check(q);
         maxSpeedComputer.computeMaxSpeeds(course);
-        Course riding = paced(course, pathIndex);
-        double maxPowerW = riding.getCyclistPowerProvider().getMaxPowerW(riding);
-        virtualizeService.virtualizeTrack(riding);
+        double maxPowerW = ride(course, pathIndex);
         q.speeds(gpxPath, course.getCyclist().getMaxSpeedMs());
         q.powers(gpxPath, maxPowerW);
         check(q);
@@ -426,12 +424,19 @@ public final class GPXEnhancer {
         return report;
     }
 
-    /** The course, or the same course with the paced rider when pacing is on. */
-    private Course paced(Course course, int pathIndex) {
+    /**
+     * Step 4: the course's own rider, or the paced one when pacing is on (the planner's last ride is
+     * the ride).
+     *
+     * @return the most the rider's provider can give, watts at the pedals (for the quality check)
+     */
+    private double ride(Course course, int pathIndex) {
         if (pacing == null) {
-            return course;
+            double maxPowerW = course.getCyclistPowerProvider().getMaxPowerW(course);
+            virtualizeService.virtualizeTrack(course);
+            return maxPowerW;
         }
-        PacingPlanner.Plan plan = pacing.plan(course);
+        PacingPlanner.Plan plan = pacing.ride(course);
         if (LOG.isInfoEnabled()) {
             LOG.info(
                     "path {} '{}': paced at NP {} W (reference {} W), {} s instead of {} s, max {} W, {} ride(s)",
@@ -444,7 +449,7 @@ public final class GPXEnhancer {
                     Math.round(plan.maxPowerW()),
                     plan.rides());
         }
-        return course.withCyclistPowerProvider(plan.provider());
+        return plan.provider().getMaxPowerW(course);
     }
 
     private void check(QualityReport.Builder q) {

@@ -36,23 +36,53 @@ public final class NormalizedPower {
             return Double.NaN;
         }
         int n = path.size();
+        double[] time = new double[n];
+        double[] power = new double[n];
+        double[] cadence = path.has(PropertyKeys.cadence) ? new double[n] : null;
+        int[] segment = new int[n];
+        for (int i = 0; i < n; i++) {
+            time[i] = path.get(PropertyKeys.time, i);
+            power[i] = path.get(PropertyKeys.power, i);
+            if (cadence != null) {
+                cadence[i] = path.get(PropertyKeys.cadence, i);
+            }
+            segment[i] = path.getSegment(i);
+        }
+        return of(time, power, cadence, segment);
+    }
+
+    /**
+     * {@link #ofPath} of columns.
+     *
+     * @param unixTimeS time of each point, seconds since the Unix epoch (NaN: the point is left out)
+     * @param powerW power of each point, watts (NaN: no power)
+     * @param cadenceRpm cadence of each point, rpm, or {@code null} (for the spike rule)
+     * @param segment segment of each point (a segment break pauses the timer)
+     * @return watts, {@code NaN} with fewer than {@value #WINDOW_S} seconds of power
+     * @throws IllegalArgumentException when the arrays differ in length
+     */
+    public static double of(double[] unixTimeS, double[] powerW, double[] cadenceRpm, int[] segment) {
+        int n = unixTimeS.length;
+        if (powerW.length != n || segment.length != n || (cadenceRpm != null && cadenceRpm.length != n)) {
+            throw new IllegalArgumentException("columns of different lengths");
+        }
         long[] t = new long[n];
         double[] power = new double[n];
         double[] cadence = new double[n];
-        int[] segment = new int[n];
+        int[] seg = new int[n];
         int m = 0;
         long last = Long.MIN_VALUE;
         for (int i = 0; i < n; i++) {
-            double unix = path.get(PropertyKeys.time, i);
+            double unix = unixTimeS[i];
             if (!Double.isFinite(unix)) {
                 continue;
             }
             // ascending as the writer makes them
             last = Math.max(last, FitUnits.unixToFitSeconds(unix));
             t[m] = last;
-            power[m] = path.get(PropertyKeys.power, i);
-            cadence[m] = path.get(PropertyKeys.cadence, i);
-            segment[m] = path.getSegment(i);
+            power[m] = powerW[i];
+            cadence[m] = cadenceRpm == null ? Double.NaN : cadenceRpm[i];
+            seg[m] = segment[i];
             m++;
         }
         if (m == 0) {
@@ -62,7 +92,7 @@ public final class NormalizedPower {
             t = Arrays.copyOf(t, m);
             power = Arrays.copyOf(power, m);
             cadence = Arrays.copyOf(cadence, m);
-            segment = Arrays.copyOf(segment, m);
+            seg = Arrays.copyOf(seg, m);
         }
         boolean[] spikes = POWER_SPIKES.flags(power, cadence);
         if (spikes != null) {
@@ -72,7 +102,7 @@ public final class NormalizedPower {
                 }
             }
         }
-        FitTimer timer = FitTimer.fromGaps(t, segment, FitWriteOptions.DEFAULT_PAUSE_THRESHOLD_S);
+        FitTimer timer = FitTimer.fromGaps(t, seg, FitWriteOptions.DEFAULT_PAUSE_THRESHOLD_S);
         return FitSummary.normalizedPowerW(t, power, timer.intervalOf(t));
     }
 

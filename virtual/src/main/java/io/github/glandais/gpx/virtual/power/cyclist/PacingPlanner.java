@@ -21,9 +21,9 @@ import java.util.Objects;
  * maximum power and by the path's speed limits.
  *
  * <p>The reference: the course is first ridden as it is (its cyclist provider, e.g. the constant
- * rider P*) by the engine, resampled to one point per second as the pipeline does, and its NP taken
- * as the FIT session carries it ({@link NormalizedPower#ofPath}: 30 s rolling mean, fourth-power
- * mean). That ridden NP, not P*, is the target: the constant rider's NP differs from P* (3·P* out of
+ * rider P*) by the engine, and its NP taken as the FIT session of the written ride carries it (the
+ * power at every whole second as {@link GPXPerSecond} resamples it, then {@link NormalizedPower#of}:
+ * 30 s rolling mean, fourth-power mean). That ridden NP, not P*, is the target: the constant rider's NP differs from P* (3·P* out of
  * a hairpin, 0 W on a fast descent), and the comparison a user makes is between the two written
  * rides.
  *
@@ -59,35 +59,31 @@ public final class PacingPlanner {
     /** Relative tolerance on the ridden NP against the reference. */
     public static final double NP_TOLERANCE = 0.001;
 
-    /** Most planned rides of the engine per course. */
+    /** Most planned rides of the engine per course (besides the reference ride). */
     public static final int MAX_RIDES = 6;
 
     /** Speeds at which a segment's resistances are sampled, m/s. */
     private static final double[] SAMPLE_SPEEDS_MS = {2, 7, 14};
 
     private final VirtualizeService engine;
-    private final GPXPerSecond perSecond;
     private final MaxSpeedComputer maxSpeedComputer;
     private final PowerComputer powerComputer;
     private final double maxPowerW;
 
-    /** With a default engine and resampler, and the default maximum power. */
+    /** With a default engine and the default maximum power. */
     public PacingPlanner() {
-        this(new VirtualizeService(), new GPXPerSecond(), Double.NaN);
+        this(new VirtualizeService(), Double.NaN);
     }
 
     /**
      * @param engine rides the reference and the plans, not {@code null}
-     * @param perSecond resamples those rides to one point per second before their NP is taken (as the
-     *     pipeline does before writing), not {@code null}
      * @param maxPowerW the rider's maximum pedal power, watts, in (0, {@value Cyclist#MAX_POWER_W}];
      *     {@code NaN}: {@value #DEFAULT_MAX_POWER_FACTOR} × the course cyclist's {@link
      *     Cyclist#powerW()}
      * @throws IllegalArgumentException when {@code maxPowerW} is neither NaN nor in range
      */
-    public PacingPlanner(VirtualizeService engine, GPXPerSecond perSecond, double maxPowerW) {
+    public PacingPlanner(VirtualizeService engine, double maxPowerW) {
         this.engine = Objects.requireNonNull(engine, "engine");
-        this.perSecond = Objects.requireNonNull(perSecond, "perSecond");
         if (!Double.isNaN(maxPowerW)) {
             Checks.check(
                     maxPowerW > 0 && maxPowerW <= Cyclist.MAX_POWER_W,
@@ -160,6 +156,25 @@ public final class PacingPlanner {
      *     limits
      */
     public Plan plan(Course course) {
+        return plan(course, false);
+    }
+
+    /**
+     * {@link #plan} and the ride: the course's path is replaced by the paced ride, exactly as {@link
+     * VirtualizeService#virtualizeTrack} of the course with {@link Plan#provider()} would replace it
+     * (it is that ride, made while planning, not ridden again).
+     *
+     * @param course the course, its path not empty (replaced by the ride)
+     * @return the plan
+     * @throws IllegalArgumentException when the path is empty
+     * @throws io.github.glandais.gpx.data.LimitExceededException when a ride passes the engine's limits
+     *     (the path is then unchanged, except for distances and speed limits computed first)
+     */
+    public Plan ride(Course course) {
+        return plan(course, true);
+    }
+
+    private Plan plan(Course course, boolean adopt) {
         GPXPath path = course.getPath();
         int n = path.size();
         if (n == 0) {
@@ -180,6 +195,9 @@ public final class PacingPlanner {
             PowerProviderPaced flat =
                     new PowerProviderPaced(new double[] {path.get(PropertyKeys.dist, 0)}, new double[] {p});
             Ridden r = ride(course, flat);
+            if (adopt) {
+                replaceContent(path, r.ride);
+            }
             return new Plan(flat, targetW, reference.timeS, r.metricW(), r.timeS, maxW, 1);
         }
         double aim = targetW;
@@ -212,11 +230,37 @@ public final class PacingPlanner {
             prevGot = got;
             aim = next;
         }
+        if (adopt) {
+            replaceContent(path, bestRide.ride);
+        }
         return new Plan(best, targetW, reference.timeS, bestRide.metricW(), bestRide.timeS, maxW, rides);
     }
 
-    /** A trial ride's figures. */
-    private record Ridden(double npW, double avgW, double timeS) {
+    /** Gives {@code path} the content of {@code ride} (columns, segments, derived flags). */
+    private static void replaceContent(GPXPath path, GPXPath ride) {
+        int m = ride.size();
+        path.retain(new boolean[path.size()]);
+        for (int i = 0; i < m; i++) {
+            path.addPoint(ride.get(PropertyKeys.lat, i), ride.get(PropertyKeys.lon, i));
+        }
+        for (PropertyKeys key : PropertyKeys.values()) {
+            if (key == PropertyKeys.lat || key == PropertyKeys.lon) {
+                continue;
+            }
+            if (ride.hasColumn(key) && !ride.isDerived(key)) {
+                path.setValues(key, ride.values(key));
+            } else if (path.hasColumn(key)) {
+                path.clear(key);
+            }
+        }
+        for (int i = 0; i < m; i++) {
+            path.setSegment(i, ride.getSegment(i));
+        }
+        path.computeArrays();
+    }
+
+    /** A trial ride's figures, and the ride (the engine's output). */
+    private record Ridden(double npW, double avgW, double timeS, GPXPath ride) {
         double metricW() {
             return Double.isNaN(npW) ? avgW : npW;
         }
@@ -226,13 +270,56 @@ public final class PacingPlanner {
         GPXPath copy = course.getPath().copy();
         Course trial = course.withPath(copy, course.getStart()).withCyclistPowerProvider(provider);
         engine.virtualizeTrack(trial);
-        perSecond.computeOnePointPerSecond(copy);
-        double np = NormalizedPower.ofPath(copy);
-        double start = GPXPath.toEpochSeconds(copy.getStartTime().orElseThrow());
-        double end = GPXPath.toEpochSeconds(copy.getEndTime().orElseThrow());
-        double time = end - start;
-        double avg = time > 0 ? copy.getAverage(0, time, PropertyKeys.power) : Double.NaN;
-        return new Ridden(np, avg, time);
+        return measure(copy);
+    }
+
+    /**
+     * The NP and duration of an engine ride as the written FIT will carry them: the power at every
+     * whole second (linear in time between the ride's points, the first and last points themselves
+     * kept, as {@link GPXPerSecond} resamples before writing), then {@link NormalizedPower#of}.
+     */
+    static Ridden measure(GPXPath ride) {
+        int n = ride.size();
+        double[] t = ride.rawColumn(PropertyKeys.time);
+        double[] p = ride.rawColumn(PropertyKeys.power);
+        double t0 = t[0];
+        double tn = t[n - 1];
+        double time = tn - t0;
+        double avg = time > 0 ? ride.getAverage(0, time, PropertyKeys.power) : Double.NaN;
+        long first = (long) Math.ceil(t0);
+        long last = (long) Math.floor(tn);
+        int size = (int) Math.max(0, last - first + 1) + (first != t0 ? 1 : 0) + (last != tn && tn > t0 ? 1 : 0);
+        double[] gt = new double[size];
+        double[] gp = new double[size];
+        int[] gs = new int[size];
+        int k = 0;
+        if (first != t0) {
+            gt[k] = t0;
+            gp[k] = p[0];
+            gs[k] = ride.getSegment(0);
+            k++;
+        }
+        int j = 0;
+        for (long s = first; s <= last; s++) {
+            while (j + 1 < n && t[j + 1] <= s) {
+                j++;
+            }
+            double w = p[j];
+            if (t[j] != s && j + 1 < n && t[j + 1] > t[j]) {
+                w += (p[j + 1] - p[j]) * (s - t[j]) / (t[j + 1] - t[j]);
+            }
+            gt[k] = s;
+            gp[k] = w;
+            gs[k] = ride.getSegment(j);
+            k++;
+        }
+        if (k < size) {
+            gt[k] = tn;
+            gp[k] = p[n - 1];
+            gs[k] = ride.getSegment(n - 1);
+        }
+        double np = NormalizedPower.of(gt, gp, null, gs);
+        return new Ridden(np, avg, time, ride);
     }
 
     /**
