@@ -62,6 +62,9 @@ public final class PacingPlanner {
     /** Most planned rides of the engine per course (besides the reference ride). */
     public static final int MAX_RIDES = 6;
 
+    /** Relative tolerance of the plan's NP against its target (well below {@link #NP_TOLERANCE}). */
+    private static final double PLAN_TOLERANCE = 1e-5;
+
     /** Speeds at which a segment's resistances are sampled, m/s. */
     private static final double[] SAMPLE_SPEEDS_MS = {2, 7, 14};
 
@@ -339,6 +342,8 @@ public final class PacingPlanner {
         final double[] power;
         final double efficiency;
         final double maxW;
+        /** Q / target of the last solution, 0 before the first. */
+        double lastRatio;
 
         Segments(Course course, PowerComputer powerComputer, double maxW) {
             GPXPath path = course.getPath();
@@ -511,7 +516,7 @@ public final class PacingPlanner {
                         if (!(next > lo && next < hi)) {
                             next = (lo + hi) / 2;
                         }
-                        if (Math.abs(next - v) <= 1e-9 * (1 + v)) {
+                        if (Math.abs(next - v) <= 1e-8 * (1 + v)) {
                             v = next;
                             break;
                         }
@@ -535,11 +540,29 @@ public final class PacingPlanner {
          * @return whether the plan is saturated (even the fastest plan within the limits falls short)
          */
         boolean solve(double targetW) {
-            // P <= (1/3)^(1/4)·Q on every segment, so the plan's NP at Q = target is below the target
-            double qLo = targetW;
-            double fLo = Math.log(solveFor(qLo) / targetW);
-            double qHi = 2 * targetW;
-            double fHi = Math.log(solveFor(qHi) / targetW);
+            double qLo;
+            double fLo;
+            double qHi;
+            double fHi;
+            if (lastRatio > 0) {
+                // the previous solution scaled to this target: a narrow bracket around it
+                double q0 = lastRatio * targetW;
+                qLo = q0 / 1.01;
+                fLo = Math.log(solveFor(qLo) / targetW);
+                int grow = 0;
+                while (fLo > 0 && grow++ < 30) {
+                    qLo /= 1.5;
+                    fLo = Math.log(solveFor(qLo) / targetW);
+                }
+                qHi = q0 * 1.01;
+            } else {
+                // P <= (1/3)^(1/4)·Q on every segment (about 0.55·Q on the flat, 0.76·Q uphill), so the
+                // plan's NP at Q = target is below the target, and usually above it at Q = 2·target
+                qLo = targetW;
+                fLo = Math.log(solveFor(qLo) / targetW);
+                qHi = 2 * targetW;
+            }
+            fHi = Math.log(solveFor(qHi) / targetW);
             int grow = 0;
             while (fHi < 0 && grow++ < 30) {
                 qLo = qHi;
@@ -559,7 +582,8 @@ public final class PacingPlanner {
                     x = (xLo + xHi) / 2;
                 }
                 double f = Math.log(solveFor(Math.exp(x)) / targetW);
-                if (Math.abs(f) < 1e-7 || xHi - xLo < 1e-12) {
+                if (Math.abs(f) < PLAN_TOLERANCE || xHi - xLo < 1e-12) {
+                    lastRatio = Math.exp(x) / targetW;
                     return false;
                 }
                 if (f > 0) {
