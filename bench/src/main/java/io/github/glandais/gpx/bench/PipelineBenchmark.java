@@ -9,6 +9,7 @@ import io.github.glandais.gpx.elevation.fix.MapterhornTileSource;
 import io.github.glandais.gpx.hr.HRSimulator;
 import io.github.glandais.gpx.virtual.Course;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import java.nio.file.Path;
 import java.time.Instant;
 import java.util.List;
@@ -46,6 +47,7 @@ public class PipelineBenchmark {
     GPXPath route;
     GPX work;
     GPXEnhancer enhancer;
+    GPXEnhancer paced;
 
     @Setup
     public void setup() {
@@ -65,6 +67,7 @@ public class PipelineBenchmark {
         MapterhornTileSource source = new MapterhornTileSource(BenchTiles.offline(root));
         GPXElevationFixer fixer = new GPXElevationFixer(source, ElevationFixOptions.defaults());
         enhancer = new GPXEnhancer(fixer::fixElevation, HRSimulator.withDefaultModel()::simulateHeartRate);
+        paced = enhancer.withPacing(new PacingPlanner());
         GPX once = new GPX(null, List.of(route.copy()), List.of());
         enhancer.virtualize(once, START, Course::getDefault, false);
         GPXPath ride = once.getPaths().get(0);
@@ -85,5 +88,11 @@ public class PipelineBenchmark {
     @Benchmark
     public List<Course> pipeline100km() {
         return enhancer.virtualize(work, START, Course::getDefault, false);
+    }
+
+    /** The same with {@code --pacing np} (a reference ride, the plan, its ride). */
+    @Benchmark
+    public List<Course> pipeline100kmPaced() {
+        return paced.virtualize(work, START, Course::getDefault, false);
     }
 }

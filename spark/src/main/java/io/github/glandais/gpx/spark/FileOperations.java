@@ -114,7 +114,8 @@ public final class FileOperations {
                         .withKeepSpikes(options.keepSpikes())
                         .withStrictQuality(options.strict())
                         .withPathStart(options.pathStartRule())
-                        .withOutputLimits(options.outputLimits());
+                        .withOutputLimits(options.outputLimits())
+                        .withPacing(options.pacingPlanner());
                 // before any file (on the driver, where the services are built first): the times the
                 // outputs can hold, for the longest rides the limits allow, as gpx2web virtualize
                 try {

@@ -5,8 +5,11 @@ import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
+import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.PathStart;
+import io.github.glandais.gpx.virtual.VirtualizeService;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import java.io.Serializable;
 import java.time.Duration;
 import java.time.Instant;
@@ -106,6 +109,10 @@ import java.util.Set;
  * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
  *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
  *     OutputLimits#maxPathsPerDocument()})
+ * @param pacing virtualize: {@code constant} (the default) or {@code np} ({@code --pacing}: power varied
+ *     with grade at the constant ride's normalized power, {@link PacingPlanner})
+ * @param maxPowerW virtualize: the rider's maximum power for {@code --pacing np}, W ({@code
+ *     --max-power}, in (0, {@value Cyclist#MAX_POWER_W}]), or {@code null} for the planner's default
  */
 public record JobOptions(
         Operation operation,
@@ -162,7 +169,9 @@ public record JobOptions(
         String pathStart,
         int maxPaths,
         Double ftpW,
-        boolean excludePowerZeros)
+        boolean excludePowerZeros,
+        String pacing,
+        Double maxPowerW)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -222,6 +231,8 @@ public record JobOptions(
         FLAGS.put("--offline", TILES);
         VALUED.put("--max-tiles", TILES);
         VALUED.put("--path-start", VIRTUALIZE);
+        VALUED.put("--pacing", VIRTUALIZE);
+        VALUED.put("--max-power", VIRTUALIZE);
         VALUED.put("--max-paths", EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE));
         VALUED.put("--tiles-deadline", TILES);
         for (String o : new String[] {
@@ -315,6 +326,16 @@ public record JobOptions(
         }
         if (tilesDeadlineS != null && tilesDeadlineS < 1) {
             throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
+        }
+        if (!List.of("constant", "np").contains(pacing)) {
+            throw new IllegalArgumentException("--pacing: constant or np, got '" + pacing + "'");
+        }
+        if (maxPowerW != null && !(maxPowerW > 0 && maxPowerW <= Cyclist.MAX_POWER_W)) {
+            throw new IllegalArgumentException(
+                    "--max-power must be in (0, " + Cyclist.MAX_POWER_W + "] W, got " + maxPowerW);
+        }
+        if (maxPowerW != null && !"np".equals(pacing)) {
+            throw new IllegalArgumentException("--max-power is for --pacing np");
         }
         if (!List.of("sequential", "same", "daily").contains(pathStart)) {
             throw new IllegalArgumentException("--path-start: sequential, same or daily, got '" + pathStart + "'");
@@ -453,7 +474,20 @@ public record JobOptions(
                 values.getOrDefault("--path-start", "sequential").toLowerCase(Locale.ROOT),
                 count(values, "--max-paths", OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
                 values.containsKey("--ftp") ? number(values, "--ftp", 0) : null,
-                values.containsKey("--exclude-power-zeros"));
+                values.containsKey("--exclude-power-zeros"),
+                values.getOrDefault("--pacing", "constant").toLowerCase(Locale.ROOT),
+                values.containsKey("--max-power") ? number(values, "--max-power", 0) : null);
+    }
+
+    /**
+     * @return the pacing planner of {@code --pacing np} (with {@link #maxPowerW()}), {@code null} for
+     *     {@code constant}
+     */
+    public PacingPlanner pacingPlanner() {
+        if (!"np".equals(pacing)) {
+            return null;
+        }
+        return new PacingPlanner(new VirtualizeService(), maxPowerW == null ? Double.NaN : maxPowerW);
     }
 
     /** @return {@link #pathStart()} as the enhancer's rule */
@@ -659,6 +693,8 @@ public record JobOptions(
                 pathStart,
                 maxPaths,
                 ftpW,
-                excludePowerZeros);
+                excludePowerZeros,
+                pacing,
+                maxPowerW);
     }
 }
