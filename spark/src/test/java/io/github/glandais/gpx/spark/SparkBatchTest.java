@@ -3,6 +3,7 @@ package io.github.glandais.gpx.spark;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -422,6 +423,32 @@ class SparkBatchTest {
                             + " command goes to JobOptions and FileOperations (spark module), or, when it only concerns"
                             + " the terminal, to notForSpark here");
         }
+    }
+
+    @Test
+    void pacingAsTheCommandLine() {
+        assertNull(JobOptions.parse("virtualize", "in", "out").pacingPlanner());
+        assertNull(JobOptions.parse("virtualize", "in", "out", "--pacing", "constant")
+                .pacingPlanner());
+        assertTrue(Double.isNaN(JobOptions.parse("virtualize", "in", "out", "--pacing", "np")
+                .pacingPlanner()
+                .getMaxPowerW()));
+        assertEquals(
+                350,
+                JobOptions.parse("virtualize", "in", "out", "--pacing", "np", "--max-power", "350")
+                        .pacingPlanner()
+                        .getMaxPowerW());
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class, () -> JobOptions.parse("virtualize", "in", "out", "--pacing", "fast"));
+        assertEquals("--pacing: constant or np, got 'fast'", e.getMessage());
+        e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("virtualize", "in", "out", "--pacing", "np", "--max-power", "0"));
+        assertTrue(e.getMessage().startsWith("--max-power must be in (0, 2500"), e.getMessage());
+        e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("virtualize", "in", "out", "--max-power", "300"));
+        assertEquals("--max-power is for --pacing np", e.getMessage());
     }
 
     @Test
