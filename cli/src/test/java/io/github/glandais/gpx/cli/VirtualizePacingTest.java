@@ -11,6 +11,7 @@ import com.garmin.fit.MesgNum;
 import com.garmin.fit.RecordMesg;
 import com.garmin.fit.SessionMesg;
 import io.github.glandais.gpx.testsupport.FitValidator;
+import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -131,6 +132,19 @@ class VirtualizePacingTest {
                 START);
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.out().matches("(?s).*col-de-l-exemple\\.gpx: .* W \\(NP \\d+ W\\), no heart rate.*"), run.out());
+    }
+
+    @Test
+    void theRiderProfilesMaximumPowerBoundsThePacingUnlessGiven(@TempDir Path dir) throws IOException {
+        Path rider = dir.resolve("rider.json");
+        RiderProfile.defaults().withMaxPowerW(320, "test").write(rider);
+        virtualize(dir.resolve("profile"), "--pacing", "np", "--rider", rider.toString());
+        FitRide bounded = readFit(dir.resolve("profile/col-de-l-exemple.fit"));
+        assertTrue(bounded.maxPowerW() <= 320, bounded.toString());
+        virtualize(dir.resolve("option"), "--pacing", "np", "--rider", rider.toString(), "--max-power", "400");
+        FitRide option = readFit(dir.resolve("option/col-de-l-exemple.fit"));
+        assertTrue(option.maxPowerW() > 320 && option.maxPowerW() <= 400, option.toString());
+        assertTrue(option.durationS() < bounded.durationS(), option + " vs " + bounded);
     }
 
     @Test
