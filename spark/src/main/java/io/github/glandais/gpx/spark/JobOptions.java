@@ -8,6 +8,7 @@ import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.PathStart;
+import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import io.github.glandais.gpx.virtual.VirtualizeService;
 import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import java.io.Serializable;
@@ -106,6 +107,13 @@ import java.util.Set;
  * @param ftpW convert, virtualize: FIT activity threshold power, W ({@code --ftp}), or {@code null}
  * @param excludePowerZeros convert, virtualize: FIT average power over the non-zero values only
  *     ({@code --exclude-power-zeros})
+ * @param riderFile virtualize: a rider profile file ({@code --rider}, readable by every executor), or
+ *     {@code null}
+ * @param airDensityKgM3 virtualize: a fixed air density, kg/m³ ({@code --air-density}), or {@code
+ *     null} (from the points' temperature and elevation)
+ * @param explicitRiderOptions virtualize: the rider options given ({@code --mass}, {@code --cd},
+ *     {@code --area}, {@code --crr}, {@code --efficiency}): with {@code --rider}, only these override
+ *     the profile
  * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
  *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
  *     OutputLimits#maxPathsPerDocument()})
@@ -170,6 +178,9 @@ public record JobOptions(
         int maxPaths,
         Double ftpW,
         boolean excludePowerZeros,
+        String riderFile,
+        Double airDensityKgM3,
+        List<String> explicitRiderOptions,
         String pacing,
         Double maxPowerW)
         implements Serializable {
@@ -197,6 +208,9 @@ public record JobOptions(
     private static final Set<Operation> TILES =
             EnumSet.of(Operation.FIX_ELEVATION, Operation.VIRTUALIZE, Operation.CLIMBS);
     private static final Set<Operation> ALL = EnumSet.allOf(Operation.class);
+
+    /** The rider options that override a {@code --rider} profile when given. */
+    static final List<String> RIDER_OPTIONS = List.of("--mass", "--cd", "--area", "--crr", "--efficiency");
 
     /** The options with a value, and the operations that take them. */
     private static final Map<String, Set<Operation>> VALUED = new LinkedHashMap<>();
@@ -249,7 +263,9 @@ public record JobOptions(
             "--wind-speed",
             "--wind-direction",
             "--start",
-            "--hr-model"
+            "--hr-model",
+            "--rider",
+            "--air-density"
         }) {
             VALUED.put(o, VIRTUALIZE);
         }
@@ -342,6 +358,12 @@ public record JobOptions(
         }
         if (maxPaths < 1 || maxPaths > MAX_PATHS_LIMIT) {
             throw new IllegalArgumentException("--max-paths must be in [1, " + MAX_PATHS_LIMIT + "], got " + maxPaths);
+        }
+        explicitRiderOptions = explicitRiderOptions == null ? List.of() : List.copyOf(explicitRiderOptions);
+        if (airDensityKgM3 != null
+                && !(airDensityKgM3 >= AirDensityRule.MIN_KG_M3 && airDensityKgM3 <= AirDensityRule.MAX_KG_M3)) {
+            throw new IllegalArgumentException("--air-density must be in [" + AirDensityRule.MIN_KG_M3 + ", "
+                    + AirDensityRule.MAX_KG_M3 + "] kg/m³, got " + airDensityKgM3);
         }
         if (maxWaypointsPerDocument < 0) {
             throw new IllegalArgumentException(
@@ -475,19 +497,23 @@ public record JobOptions(
                 count(values, "--max-paths", OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
                 values.containsKey("--ftp") ? number(values, "--ftp", 0) : null,
                 values.containsKey("--exclude-power-zeros"),
+                values.get("--rider"),
+                values.containsKey("--air-density") ? number(values, "--air-density", 0) : null,
+                RIDER_OPTIONS.stream().filter(values::containsKey).toList(),
                 values.getOrDefault("--pacing", "constant").toLowerCase(Locale.ROOT),
                 values.containsKey("--max-power") ? number(values, "--max-power", 0) : null);
     }
 
     /**
-     * @return the pacing planner of {@code --pacing np} (with {@link #maxPowerW()}), {@code null} for
-     *     {@code constant}
+     * @param profileMaxPowerW the rider profile's maximum power, W, NaN when it has none
+     * @return the pacing planner of {@code --pacing np}, {@code null} for {@code constant}; its maximum
+     *     power is {@link #maxPowerW()}, else the profile's, else the planner's default
      */
-    public PacingPlanner pacingPlanner() {
+    public PacingPlanner pacingPlanner(double profileMaxPowerW) {
         if (!"np".equals(pacing)) {
             return null;
         }
-        return new PacingPlanner(new VirtualizeService(), maxPowerW == null ? Double.NaN : maxPowerW);
+        return new PacingPlanner(new VirtualizeService(), maxPowerW == null ? profileMaxPowerW : maxPowerW);
     }
 
     /** @return {@link #pathStart()} as the enhancer's rule */
@@ -694,6 +720,9 @@ public record JobOptions(
                 maxPaths,
                 ftpW,
                 excludePowerZeros,
+                riderFile,
+                airDensityKgM3,
+                explicitRiderOptions,
                 pacing,
                 maxPowerW);
     }

@@ -427,17 +427,23 @@ class SparkBatchTest {
 
     @Test
     void pacingAsTheCommandLine() {
-        assertNull(JobOptions.parse("virtualize", "in", "out").pacingPlanner());
+        assertNull(JobOptions.parse("virtualize", "in", "out").pacingPlanner(Double.NaN));
         assertNull(JobOptions.parse("virtualize", "in", "out", "--pacing", "constant")
-                .pacingPlanner());
+                .pacingPlanner(Double.NaN));
         assertTrue(Double.isNaN(JobOptions.parse("virtualize", "in", "out", "--pacing", "np")
-                .pacingPlanner()
+                .pacingPlanner(Double.NaN)
                 .getMaxPowerW()));
         assertEquals(
                 350,
                 JobOptions.parse("virtualize", "in", "out", "--pacing", "np", "--max-power", "350")
-                        .pacingPlanner()
+                        .pacingPlanner(300)
                         .getMaxPowerW());
+        assertEquals(
+                300,
+                JobOptions.parse("virtualize", "in", "out", "--pacing", "np")
+                        .pacingPlanner(300)
+                        .getMaxPowerW(),
+                "the profile's maximum when --max-power is not given");
         IllegalArgumentException e = assertThrows(
                 IllegalArgumentException.class, () -> JobOptions.parse("virtualize", "in", "out", "--pacing", "fast"));
         assertEquals("--pacing: constant or np, got 'fast'", e.getMessage());
