@@ -113,11 +113,13 @@ public final class FileOperations {
                                         .withDensifyMaxStepM(options.densifyM()))),
                         options.readLimits());
             case VIRTUALIZE:
+                RiderProfile profile = riderProfile(options, conf);
                 GPXEnhancer enhancer = new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
                         .withKeepSpikes(options.keepSpikes())
                         .withStrictQuality(options.strict())
                         .withPathStart(options.pathStartRule())
-                        .withOutputLimits(options.outputLimits());
+                        .withOutputLimits(options.outputLimits())
+                        .withPacing(options.pacingPlanner(profile.maxPowerW()));
                 // before any file (on the driver, where the services are built first): the times the
                 // outputs can hold, for the longest rides the limits allow, as gpx2web virtualize
                 try {
@@ -138,7 +140,7 @@ public final class FileOperations {
                 }
                 return virtualize(
                         enhancer,
-                        courseFactory(options, conf),
+                        courseFactory(options, profile),
                         options.start(),
                         options.simplify(),
                         powerEncoding(options),
@@ -579,7 +581,7 @@ public final class FileOperations {
      * configuration) or the defaults, the rider options on top (with a profile, only those given),
      * {@code --air-density} fixing the density.
      */
-    private static CourseFactory courseFactory(JobOptions o, Configuration conf) throws IOException {
+    private static CourseFactory courseFactory(JobOptions o, RiderProfile profile) {
         Cyclist cyclist =
                 new Cyclist(o.massKg(), o.powerW(), o.maxBrakeG(), o.cd(), o.areaM2(), o.maxLeanDeg(), o.maxSpeedKmh());
         Bike bike = new Bike(
@@ -592,6 +594,14 @@ public final class FileOperations {
         WindProvider wind = o.windSpeedMs() == 0
                 ? new WindProviderNone()
                 : new WindProviderConstant(o.windSpeedMs(), Math.toRadians(o.windDirectionDeg()));
+        return CourseFactory.of(profile, cyclist, bike, power, wind);
+    }
+
+    /**
+     * The rider profile as gpx2web virtualize builds it: {@code --rider} (read through Hadoop) or the
+     * defaults, the explicit options on top, {@code --air-density} fixing the density.
+     */
+    private static RiderProfile riderProfile(JobOptions o, Configuration conf) throws IOException {
         RiderProfile profile = RiderProfile.defaults();
         boolean fromFile = o.riderFile() != null;
         if (fromFile) {
@@ -618,7 +628,7 @@ public final class FileOperations {
         if (o.airDensityKgM3() != null) {
             profile = profile.withAirDensity(AirDensityRule.fixed(o.airDensityKgM3()), "option --air-density");
         }
-        return CourseFactory.of(profile, cyclist, bike, power, wind);
+        return profile;
     }
 
     private static String source(List<String> given, String option) {

@@ -2,6 +2,7 @@ package io.github.glandais.gpx.virtual;
 
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
+import io.github.glandais.gpx.io.fit.NormalizedPower;
 import java.util.Arrays;
 
 /**
@@ -22,6 +23,9 @@ import java.util.Arrays;
  * @param stalledS time within segments below {@link MovingTime#MIN_SPEED_MS} (both ends of an
  *     interval, by their speed), seconds: a rider crawling at the 2 km/h floor; the recorded stops a
  *     replay did not ride are in {@link QualityReport#pauses()}
+ * @param normalizedPowerW normalized power, watts, as the ride's FIT session carries it ({@link
+ *     NormalizedPower#ofPath}: 30 s rolling mean, fourth-power mean, pauses left out); NaN without
+ *     power or with fewer than 30 s of it
  */
 public record RideSummary(
         double totalTimeS,
@@ -31,7 +35,8 @@ public record RideSummary(
         double avgPowerW,
         double avgHrBpm,
         double movingTimeS,
-        double stalledS) {
+        double stalledS,
+        double normalizedPowerW) {
 
     /**
      * @param path a timed path (its derived columns computed)
@@ -74,7 +79,8 @@ public record RideSummary(
                 stalled += dt;
             }
         }
-        return new RideSummary(total, distance, avgSpeed, maxSpeed, avgPower, avgHr, moving, stalled);
+        return new RideSummary(
+                total, distance, avgSpeed, maxSpeed, avgPower, avgHr, moving, stalled, NormalizedPower.ofPath(path));
     }
 
     /** @return the pauses between segments, {@code totalTimeS − movingTimeS}, seconds */
