@@ -18,7 +18,7 @@ import org.slf4j.LoggerFactory;
  *   fix-elevation IN… OUT [--no-smooth] [--densify M] [--tiles URL] [--cache DIR] [--offline]
  *   virtualize IN… OUT [--power W --mass KG --cd --area M2 --crr --efficiency --max-brake-g G
  *       --max-lean-deg DEG --max-speed-kmh KMH --wheel-radius M --wind-speed MS --wind-direction DEG
- *       --start ISO-8601 --no-elevation-fix --power-from-data --no-hr --hr-model FILE --simplify
+ *       --start ISO-8601 --no-elevation-fix --power-from-data --rider FILE --air-density KG_M3 --no-hr --hr-model FILE --simplify
  *       --tiles URL --cache DIR --offline --strava-power]
  *   points|paths|climbs IN… OUT [--fix-elevation --tiles URL --cache DIR --offline (climbs)]
  *   every operation: [--files-per-task N]
