@@ -22,6 +22,12 @@ import java.util.Objects;
  * the first and after the last recorded value, a path without power), this provider gives what the
  * fallback gives: by default {@link PowerProviderConstant}, the configured rider. Both are counted
  * ({@link Dropouts}) and reported by the pipeline.
+ *
+ * <p><b>A replay without artefacts.</b> The pipeline first turns the recording's stops and gaps into
+ * pauses ({@link #dropPauses}): the virtual ride pauses there for the recorded time and never rides
+ * them. And where the recording coasts, a virtual rider who arrived much slower does not crawl
+ * through the coast at the 2 km/h floor: it takes the power the recording has at the end of the
+ * coast (the lag rule, {@link #getPowerW}; {@code docs/virtual.md}, "Your own rider").
  */
 public final class PowerProviderFromData implements PowerProvider {
 
