@@ -13,9 +13,17 @@ import java.time.Instant;
  * @param time the time, {@code null} when missing
  * @param description the description ({@code <desc>}), may be {@code null}
  * @param symbol the symbol name ({@code <sym>}), may be {@code null}
+ * @param type the classification ({@code <type>}, e.g. {@code rest_area}), may be {@code null}
  */
 public record GPXWaypoint(
-        String name, double latDeg, double lonDeg, double eleM, Instant time, String description, String symbol) {
+        String name,
+        double latDeg,
+        double lonDeg,
+        double eleM,
+        Instant time,
+        String description,
+        String symbol,
+        String type) {
 
     /** Validates the coordinates. */
     public GPXWaypoint {
@@ -23,8 +31,14 @@ public record GPXWaypoint(
         Checks.inRange("waypoint longitude", lonDeg, -180, 180);
     }
 
+    /** A waypoint without a type ({@code <type>}). */
+    public GPXWaypoint(
+            String name, double latDeg, double lonDeg, double eleM, Instant time, String description, String symbol) {
+        this(name, latDeg, lonDeg, eleM, time, description, symbol, null);
+    }
+
     /** A waypoint with a name and a position only. */
     public GPXWaypoint(String name, double latDeg, double lonDeg) {
-        this(name, latDeg, lonDeg, Double.NaN, null, null, null);
+        this(name, latDeg, lonDeg, Double.NaN, null, null, null, null);
     }
 }

@@ -65,8 +65,8 @@ import java.util.Objects;
  * FitWriteOptions#courseSpeedMs() course speed} from the {@link FitWriteOptions#courseStart()
  * course start} (default the writer's clock). Waypoints ({@link FitWriteOptions#withWaypoints})
  * become course points at the nearest point of the path, with its distance and time; the type comes
- * from the waypoint's symbol where it names a FIT course-point type (see {@link
- * #coursePointType(String)}), generic otherwise. Optionally the start and the summit of every climb
+ * from the waypoint's {@code <type>}, else its {@code <sym>}, where it names a FIT course-point type
+ * (see {@link #coursePointType(String)} and docs/fit.md), generic otherwise. Optionally the start and the summit of every climb
  * are course points too.
  *
  * <p><b>{@link FitFileType#ACTIVITY}</b> (a ride for Garmin Connect or Strava): {@code file_id}
@@ -111,6 +111,20 @@ import java.util.Objects;
  * or jump years ahead for one point. A point earlier than the previous one is written at the
  * previous timestamp, and a lone point later than its successor (while the successor is in order)
  * at its predecessor's; see {@link #makeAscending(long[])}. Nothing else about the point changes.
+ * Every such change is counted in the {@link FitWriteResult} of {@link #write(GPXPath,
+ * OutputStream, FitFileType, FitWriteOptions)} ("15 of 21 record times moved forward to keep them
+ * ascending (largest 12 min 0 s)"). The writer never moves or interpolates a position and never
+ * drops a point.
+ *
+ * <p>Times that say a path is untimed ({@link PathTimes#saysUntimed()}: all one instant, or a step
+ * back of more than {@link PathTimes#TOLERATED_STEP_BACK_S} s that the next time does not undo): a
+ * COURSE ignores them and is timed at the course speed from the earliest time (or the course
+ * start), with a warning; an ACTIVITY keeps them, moved forward, and fails when they then span more
+ * than 49.7 days, naming the path and its first, last, earliest and latest times. A COURSE of a
+ * timed path takes the stops out of its times by default ({@link
+ * FitWriteOptions.CourseTiming#MOVING}). A waypoint farther than {@link
+ * FitWriteOptions#coursePointMaxDistanceM()} (200 m) from the path is not a course point (a
+ * warning counts them); an unnamed course takes {@link FitWriteOptions#courseName()}.
  *
  * <p>Misuse raises {@link IllegalArgumentException}: an empty path, a NaN position, a time outside
  * FIT's UTC range (1998-07-03 to 2126-02-06), an untimed point in an ACTIVITY. Stateless and thread-safe.
@@ -218,16 +232,42 @@ public final class FitFileWriter {
      * @param file the target file, replaced if it exists
      * @param type course or activity
      * @param options course points, pauses, time zone, labels, FIT source
+     * @return what the writer changed (moved times, retimed course, course points left out)
      * @throws IOException when the file cannot be written
      * @throws IllegalArgumentException when the path cannot be written as {@code type}
      */
-    public void write(GPXPath path, Path file, FitFileType type, FitWriteOptions options) throws IOException {
+    public FitWriteResult write(GPXPath path, Path file, FitFileType type, FitWriteOptions options) throws IOException {
         Objects.requireNonNull(path, "path");
         Objects.requireNonNull(type, "type");
         Objects.requireNonNull(options, "options");
         Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
-        long dataBytes = count(path, type, options, once); // checks the path before the file is created
-        AtomicFiles.write(file, out -> writeTo(path, type, options, out, dataBytes, once));
+        Counted counted = count(path, type, options, once); // checks the path before the file is created
+        AtomicFiles.write(file, out -> writeTo(path, type, options, out, counted.dataBytes(), once));
+        return counted.result();
+    }
+
+    /**
+     * Writes a FIT file to a stream (not closed), saying what the writer changed.
+     *
+     * @param path the path
+     * @param out the stream
+     * @param type course or activity
+     * @param options course points, pauses, time zone, labels, FIT source
+     * @return what the writer changed (moved times, retimed course, course points left out)
+     * @throws IOException when the stream fails
+     * @throws IllegalArgumentException when the path cannot be written as {@code type}
+     */
+    public FitWriteResult write(GPXPath path, OutputStream out, FitFileType type, FitWriteOptions options)
+            throws IOException {
+        Objects.requireNonNull(path, "path");
+        Objects.requireNonNull(out, "out");
+        Objects.requireNonNull(type, "type");
+        Objects.requireNonNull(options, "options");
+        Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
+        Counted counted = count(path, type, options, once);
+        writeTo(path, type, options, out, counted.dataBytes(), once);
+        out.flush();
+        return counted.result();
     }
 
     /**
@@ -244,7 +284,7 @@ public final class FitFileWriter {
         Objects.requireNonNull(type, "type");
         FitWriteOptions options = FitWriteOptions.defaults();
         Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
-        writeTo(path, type, options, out, count(path, type, options, once), once);
+        writeTo(path, type, options, out, count(path, type, options, once).dataBytes(), once);
         out.flush();
     }
 
@@ -253,11 +293,18 @@ public final class FitFileWriter {
      * (the header holds them), then to its stream; the clock is read once so both passes agree.
      */
 
-    private static long count(GPXPath path, FitFileType type, FitWriteOptions options, Clock once) {
+    /** The data bytes of a file, and what its encoding changed. */
+    private record Counted(long dataBytes, FitWriteResult result) {}
+
+    private static Counted count(GPXPath path, FitFileType type, FitWriteOptions options, Clock once) {
         ChunkedFitEncoder counter = ChunkedFitEncoder.counting();
-        new Encoding(path, type, options, once).encode(counter);
+        Encoding encoding = new Encoding(path, type, options, once);
+        encoding.encode(counter);
         try {
-            return counter.finish();
+            return new Counted(
+                    counter.finish(),
+                    new FitWriteResult(
+                            type, encoding.n, encoding.movedTimes, encoding.largestShiftS, encoding.warnings));
         } catch (IOException e) {
             throw new UncheckedIOException(e); // never: counting writes nowhere
         }
@@ -303,7 +350,7 @@ public final class FitFileWriter {
         Objects.requireNonNull(type, "type");
         Objects.requireNonNull(options, "options");
         Clock once = Clock.fixed(clock.instant(), ZoneOffset.UTC);
-        long dataBytes = count(path, type, options, once);
+        long dataBytes = count(path, type, options, once).dataBytes();
         ByteArrayOutputStream out = new ByteArrayOutputStream((int) Math.min(Integer.MAX_VALUE - 16, dataBytes + 16));
         try {
             writeTo(path, type, options, out, dataBytes, once);
@@ -334,6 +381,9 @@ public final class FitFileWriter {
         private final double[] power;
         private final double[] temp;
         private final long createdFitS;
+        private final List<String> warnings = new ArrayList<>();
+        private int movedTimes;
+        private long largestShiftS;
         private ChunkedFitEncoder encoder;
 
         Encoding(GPXPath path, FitFileType type, FitWriteOptions options, Clock clock) {
@@ -352,6 +402,7 @@ public final class FitFileWriter {
             fitTime = new long[n];
             segment = new int[n];
             boolean allTimed = true;
+            int timedPoints = 0;
             for (int i = 0; i < n; i++) {
                 if (!(lat[i] >= -90 && lat[i] <= 90 && lon[i] >= -180 && lon[i] <= 180)) {
                     throw new IllegalArgumentException(String.format(
@@ -372,20 +423,66 @@ public final class FitFileWriter {
                     allTimed = false;
                     continue;
                 }
+                timedPoints++;
                 fitTime[i] = checkedFitTime(i, time[i]);
             }
             double[] deviceDist =
                     options.source() == null ? null : options.source().recordDistancesM(n);
             dist = deviceDist != null ? withDeviceDistances(deviceDist, lat, lon) : distances(path, lat, lon);
-            if (!allTimed) {
+            PathTimes times = allTimed && n > 1 ? PathTimes.of(path) : null;
+            boolean retime = type == FitFileType.COURSE
+                    && times != null
+                    && (times.saysUntimed() || options.courseTiming() == FitWriteOptions.CourseTiming.SPEED);
+            if (retime) {
+                // times that say the path is untimed (one instant, or stepping back): a course at the course speed
+                // starts at the course start if given, else at the earliest time (a real instant at least)
+                double start = options.courseStart() != null
+                        ? options.courseStart().getEpochSecond()
+                        : times.earliest().getEpochSecond();
+                Arrays.fill(time, Double.NaN);
+                time[0] = start;
                 fillCourseTimes(time, clock);
+                fitTime[0] = checkedFitTime(0, start);
+                warnings.add(String.format(
+                        Locale.ROOT,
+                        "%s: %s; timed at the course speed instead (%.1f km/h)",
+                        times.saysUntimed() ? "its times say it is untimed" : "its times are replaced",
+                        times.describe(),
+                        options.courseSpeedMs() * 3.6));
+            } else if (!allTimed) {
+                fillCourseTimes(time, clock);
+                if (timedPoints > 0) {
+                    warnings.add(String.format(
+                            Locale.ROOT,
+                            "%d of %d record times interpolated along the distance (those points had no time)",
+                            n - timedPoints,
+                            n));
+                }
             }
-            makeAscending(fitTime);
+            long[] stats = new long[3];
+            movedTimes = makeAscending(fitTime, stats);
+            largestShiftS = stats[0];
+            if (movedTimes > 0) {
+                long back = stats[2];
+                warnings.add(String.format(
+                        Locale.ROOT,
+                        "%d of %d record times moved %s to keep them ascending (largest %s)",
+                        movedTimes,
+                        n,
+                        back == 0 ? "forward" : back == movedTimes ? "back" : "forward or back",
+                        PathTimes.duration(largestShiftS)));
+            }
+            if (type == FitFileType.COURSE
+                    && !retime
+                    && allTimed
+                    && options.courseTiming() == FitWriteOptions.CourseTiming.MOVING) {
+                withoutStops();
+            }
             createdFitS = fitTime[0];
             if (type == FitFileType.ACTIVITY && fitTime[n - 1] - fitTime[0] > FitUnits.MAX_DURATION_S) {
-                throw new IllegalArgumentException("an activity cannot last longer than FIT's total_elapsed_time"
-                        + " holds (49.7 days): this path runs from " + GPXPath.toInstant(time[0]) + " to "
-                        + GPXPath.toInstant(time[n - 1]) + "; split it or write a COURSE");
+                throw new IllegalArgumentException(describe(path)
+                        + ": an activity cannot last longer than FIT's total_elapsed_time holds (49.7 days): its"
+                        + " times run " + PathTimes.of(path).describe() + "; split it or write a COURSE");
             }
             // bounded memory at the point limit: one shared all-NaN array for every absent column
             double[][] absent = new double[1][];
@@ -395,6 +492,69 @@ public final class FitFileWriter {
             cad = column(path, PropertyKeys.cadence, absent);
             power = column(path, PropertyKeys.power, absent);
             temp = column(path, PropertyKeys.temperature, absent);
+        }
+
+        /** {@code track "name"}, {@code unnamed route}: the path in a message. */
+        static String describe(GPXPath path) {
+            String kind =
+                    path.getType() == null ? "path" : path.getType().name().toLowerCase(Locale.ROOT);
+            return path.getName() == null || path.getName().isBlank()
+                    ? "unnamed " + kind
+                    : kind + " \"" + path.getName() + "\"";
+        }
+
+        /**
+         * {@link FitWriteOptions.CourseTiming#MOVING}: every step slower than {@link
+         * FitWriteOptions.CourseTiming#STOP_SPEED_MS} (a stop) lasts its distance at the path's moving
+         * speed instead, so that the virtual partner does not wait where the rider stopped; the step
+         * between two segments is kept.
+         */
+        private void withoutStops() {
+            double movingM = 0;
+            double movingS = 0;
+            for (int i = 1; i < n; i++) {
+                long dt = fitTime[i] - fitTime[i - 1];
+                double d = dist[i] - dist[i - 1];
+                if (dt > 0 && segment[i] == segment[i - 1] && d / dt >= FitWriteOptions.CourseTiming.STOP_SPEED_MS) {
+                    movingM += d;
+                    movingS += dt;
+                }
+            }
+            if (!(movingS > 0 && movingM > 0)) {
+                return; // never moving: nothing to compare stops with
+            }
+            double v = movingM / movingS;
+            long[] moved = new long[n];
+            moved[0] = fitTime[0];
+            double at = fitTime[0];
+            int stops = 0;
+            boolean inStop = false;
+            for (int i = 1; i < n; i++) {
+                long dt = fitTime[i] - fitTime[i - 1];
+                double d = dist[i] - dist[i - 1];
+                // a segment break stays as recorded (the course's timer stops over it)
+                boolean stop =
+                        dt > 0 && segment[i] == segment[i - 1] && d / dt < FitWriteOptions.CourseTiming.STOP_SPEED_MS;
+                at += stop ? d / v : dt;
+                moved[i] = Math.max(moved[i - 1], Math.round(at));
+                if (stop && !inStop) {
+                    stops++;
+                }
+                inStop = stop;
+            }
+            long removed = (fitTime[n - 1] - fitTime[0]) - (moved[n - 1] - moved[0]);
+            if (removed <= 0) {
+                return;
+            }
+            System.arraycopy(moved, 0, fitTime, 0, n);
+            warnings.add(String.format(
+                    Locale.ROOT,
+                    "%d %s (%s in all) taken out of the course's times: the virtual partner rides on at the"
+                            + " moving speed (%.1f km/h)",
+                    stops,
+                    stops == 1 ? "stop" : "stops",
+                    PathTimes.duration(removed),
+                    v * 3.6));
         }
 
         /** The column's values, or the shared all-NaN array (read only) when the path has none. */
@@ -559,9 +719,7 @@ public final class FitFileWriter {
                 writeDevices(source, summary);
             } else {
                 CourseMesg course = new CourseMesg();
-                course.setName(truncate(
-                        path.getName() == null || path.getName().isBlank() ? "Course" : path.getName(),
-                        MAX_STRING_BYTES));
+                course.setName(truncate(courseName(path, options), MAX_STRING_BYTES));
                 course.setSport(sport);
                 course.setSubSport(subSport);
                 encoder.write(course);
@@ -726,10 +884,36 @@ public final class FitFileWriter {
         private List<Timed> coursePoints() {
             List<Timed> out = new ArrayList<>();
             List<Object[]> points = new ArrayList<>(); // {index, name, type}
+            int far = 0;
+            double farthestM = 0;
+            String farthest = null;
+            double maxM = options.coursePointMaxDistanceM();
             for (GPXWaypoint w : options.waypoints()) {
-                int k = nearest(w.latDeg(), w.lonDeg());
+                double[] offM = new double[1];
+                int k = nearest(w.latDeg(), w.lonDeg(), offM);
                 String name = w.name() == null || w.name().isBlank() ? w.symbol() : w.name();
-                points.add(new Object[] {k, name, coursePointType(w.symbol())});
+                if (offM[0] > maxM) {
+                    far++;
+                    if (offM[0] > farthestM) {
+                        farthestM = offM[0];
+                        farthest = name;
+                    }
+                    continue;
+                }
+                points.add(new Object[] {k, name, coursePointType(w.type(), w.symbol())});
+            }
+            if (far > 0) {
+                warnings.add(String.format(
+                        Locale.ROOT,
+                        "%d of %d waypoints farther than %.0f m from the route not made course points"
+                                + " (farthest %s%s)",
+                        far,
+                        options.waypoints().size(),
+                        maxM,
+                        farthestM >= 1000
+                                ? String.format(Locale.ROOT, "%.1f km", farthestM / 1000)
+                                : String.format(Locale.ROOT, "%.0f m", farthestM),
+                        farthest == null ? "" : ": \"" + farthest + "\""));
             }
             if (options.climbCoursePoints()) {
                 for (Climb c : climbs()) {
@@ -787,7 +971,8 @@ public final class FitFileWriter {
             return ClimbDetector.getClimbs(d, e, ClimbParameters.defaults());
         }
 
-        private int nearest(double latDeg, double lonDeg) {
+        /** @return the nearest point; {@code offM[0]} receives its distance, metres */
+        private int nearest(double latDeg, double lonDeg, double[] offM) {
             int best = 0;
             double bestD = Double.POSITIVE_INFINITY;
             for (int i = 0; i < n; i++) {
@@ -798,6 +983,7 @@ public final class FitFileWriter {
                     best = i;
                 }
             }
+            offM[0] = bestD;
             return best;
         }
 
@@ -1003,6 +1189,27 @@ public final class FitFileWriter {
      * "Left"}/{@code "Right"}…); generic otherwise.
      */
     static CoursePoint coursePointType(String symbol) {
+        return coursePointType(null, symbol);
+    }
+
+    /**
+     * The FIT course-point type of a waypoint: from its {@code <type>} when that names one (see
+     * {@link #coursePointType(String)}), else from its {@code <sym>}, else generic.
+     */
+    static CoursePoint coursePointType(String type, String symbol) {
+        CoursePoint fromType = coursePointTypeOf(type);
+        return fromType != CoursePoint.GENERIC ? fromType : coursePointTypeOf(symbol);
+    }
+
+    /** The course name: the path's, else the option's (the input file's name), else "Course". */
+    static String courseName(GPXPath path, FitWriteOptions options) {
+        if (path.getName() != null && !path.getName().isBlank()) {
+            return path.getName();
+        }
+        return options.courseName() != null ? options.courseName() : "Course";
+    }
+
+    private static CoursePoint coursePointTypeOf(String symbol) {
         if (symbol == null || symbol.isBlank()) {
             return CoursePoint.GENERIC;
         }
@@ -1013,17 +1220,22 @@ public final class FitFileWriter {
             }
         }
         return switch (key) {
-            case "DRINKING_WATER", "WATER_SOURCE" -> CoursePoint.WATER;
-            case "RESTAURANT", "FOOD_SOURCE", "FAST_FOOD", "PIZZA" -> CoursePoint.FOOD;
-            case "DANGER_AREA", "SKULL_AND_CROSSBONES" -> CoursePoint.DANGER;
-            case "MEDICAL_FACILITY", "AID" -> CoursePoint.FIRST_AID;
+            case "DRINKING_WATER", "WATER_SOURCE", "FOUNTAIN", "SPRING", "DRINKING_FOUNTAIN" -> CoursePoint.WATER;
+            case "RESTAURANT", "FOOD_SOURCE", "FAST_FOOD", "PIZZA", "CAFE", "BAR", "BAKERY" -> CoursePoint.FOOD;
+            case "DANGER_AREA", "SKULL_AND_CROSSBONES", "DANGEROUS", "HAZARD", "WARNING" -> CoursePoint.DANGER;
+            case "MEDICAL_FACILITY", "AID", "HOSPITAL", "FIRST_AID_STATION" -> CoursePoint.FIRST_AID;
             case "CAMPGROUND", "CAMP" -> CoursePoint.CAMPSITE;
-            case "RESTROOM", "WC" -> CoursePoint.TOILET;
-            case "SHOPPING_CENTER", "CONVENIENCE_STORE", "SHOP" -> CoursePoint.STORE;
-            case "PEAK", "MOUNTAIN" -> CoursePoint.SUMMIT;
-            case "SCENIC_AREA" -> CoursePoint.OVERLOOK;
+            case "RESTROOM", "WC", "TOILETS" -> CoursePoint.TOILET;
+            case "SHOPPING_CENTER", "CONVENIENCE_STORE", "SHOP", "SUPERMARKET" -> CoursePoint.STORE;
+            case "PEAK", "MOUNTAIN", "TOP", "PASS", "COL" -> CoursePoint.SUMMIT;
+            case "VALLEY_BOTTOM", "LOW_POINT" -> CoursePoint.VALLEY;
+            case "SCENIC_AREA", "VIEWPOINT", "VIEW_POINT" -> CoursePoint.OVERLOOK;
+            case "REST_STOP", "PICNIC_AREA" -> CoursePoint.REST_AREA;
             case "TURN_LEFT" -> CoursePoint.LEFT;
             case "TURN_RIGHT" -> CoursePoint.RIGHT;
+            case "STRAIGHT_ON", "CONTINUE", "GO_STRAIGHT" -> CoursePoint.STRAIGHT;
+            case "SPRINT_POINT", "FINISH_SPRINT" -> CoursePoint.SPRINT;
+            case "CHECK_POINT", "CONTROL" -> CoursePoint.CHECKPOINT;
             default -> CoursePoint.GENERIC;
         };
     }
@@ -1053,7 +1265,24 @@ public final class FitFileWriter {
      * @return how many timestamps were changed
      */
     static int makeAscending(long[] fitTime) {
+        return makeAscending(fitTime, new long[3]);
+    }
+
+    /**
+     * {@link #makeAscending(long[])}, measuring what it moved.
+     *
+     * @param fitTime timestamps, {@link FitRecords#NO_TIME} where missing
+     * @param stats receives {@code [0]} the largest shift of any timestamp, seconds, {@code [1]} the
+     *     largest shift of a step back that the next time does not undo (the lone glitches and the
+     *     repairs of spikes ahead left out), seconds, and when it has a third
+     *     element {@code [2]} how many timestamps were moved back (spikes ahead repaired)
+     * @return how many timestamps were changed
+     */
+    static int makeAscending(long[] fitTime, long[] stats) {
         int changed = 0;
+        int movedBack = 0;
+        long largest = 0;
+        long largestStepBack = 0;
         long last = FitRecords.NO_TIME;
         int runStart = -1; // first point of a jump ahead by more than SPIKE_RUN_S, while it lasts
         long beforeRun = FitRecords.NO_TIME;
@@ -1068,6 +1297,8 @@ public final class FitFileWriter {
                     // the clock comes back from a run of points ahead: that run was the glitch
                     for (int k = runStart; k < i; k++) {
                         if (fitTime[k] != FitRecords.NO_TIME && fitTime[k] != beforeRun) {
+                            largest = Math.max(largest, Math.abs(fitTime[k] - beforeRun));
+                            movedBack++;
                             fitTime[k] = beforeRun;
                             changed++;
                         }
@@ -1086,6 +1317,15 @@ public final class FitFileWriter {
                 boolean stepBack = t < last;
                 boolean spike = next != FitRecords.NO_TIME && next < t && next >= last;
                 if (stepBack || spike) {
+                    largest = Math.max(largest, Math.abs(t - last));
+                    if (stepBack) {
+                        if (next == FitRecords.NO_TIME || next < last) {
+                            // the clock stepped back (a lone point behind, the next one in order, is a glitch)
+                            largestStepBack = Math.max(largestStepBack, last - t);
+                        }
+                    } else {
+                        movedBack++;
+                    }
                     fitTime[i] = last;
                     changed++;
                     continue;
@@ -1097,6 +1337,11 @@ public final class FitFileWriter {
                 }
             }
             last = t;
+        }
+        stats[0] = largest;
+        stats[1] = largestStepBack;
+        if (stats.length > 2) {
+            stats[2] = movedBack;
         }
         return changed;
     }

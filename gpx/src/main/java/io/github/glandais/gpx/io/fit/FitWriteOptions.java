@@ -33,6 +33,10 @@ import java.util.Objects;
  *   <tr><td>{@link #withThresholdPowerW(double) threshold power}</td><td>none ({@code NaN}): the FIT
  *       source's {@code threshold_power} when it has one, else no IF/TSS</td></tr>
  *   <tr><td>{@link #withAveragePowerIncludingZeros(boolean) average power}</td><td>zeros included</td></tr>
+ *   <tr><td>{@link #withCoursePointMaxDistanceM(double) course point distance}</td><td>{@value
+ *       #DEFAULT_COURSE_POINT_MAX_DISTANCE_M} m</td></tr>
+ *   <tr><td>{@link #withCourseTiming(CourseTiming) course timing}</td><td>{@link CourseTiming#MOVING}</td></tr>
+ *   <tr><td>{@link #withCourseName(String) course name}</td><td>none: an unnamed path gives "Course"</td></tr>
  * </table>
  */
 public final class FitWriteOptions {
@@ -45,6 +49,32 @@ public final class FitWriteOptions {
      * stopped over it), as a device's auto-pause would have done.
      */
     public static final double DEFAULT_PAUSE_THRESHOLD_S = 30.0;
+
+    /**
+     * A waypoint farther than this from the path, metres, is not pinned as a course point (a device
+     * would prompt it at the nearest point of the route, kilometres away from it): 200 m.
+     */
+    public static final double DEFAULT_COURSE_POINT_MAX_DISTANCE_M = 200.0;
+
+    /**
+     * How a COURSE made from a timed path is timed (an untimed path, or one whose times say it is
+     * untimed, is always timed at the {@link #courseSpeedMs() course speed}).
+     */
+    public enum CourseTiming {
+        /**
+         * The recorded times with the stops taken out (the default): a step slower than {@link
+         * #STOP_SPEED_MS} takes the time of the path's moving speed over its distance, so the virtual
+         * partner never waits where the rider stopped.
+         */
+        MOVING,
+        /** The recorded times as they are, stops included. */
+        RECORDED,
+        /** The recorded times ignored: the course is timed at the constant course speed. */
+        SPEED;
+
+        /** A step slower than this, m/s (1.8 km/h), is a stop for {@link #MOVING}. */
+        public static final double STOP_SPEED_MS = 0.5;
+    }
 
     /** Upper bound of a threshold power, W (FIT's {@code threshold_power} is a uint16). */
     public static final double MAX_THRESHOLD_POWER_W = 65_535;
@@ -60,7 +90,10 @@ public final class FitWriteOptions {
             null,
             null,
             Double.NaN,
-            true);
+            true,
+            DEFAULT_COURSE_POINT_MAX_DISTANCE_M,
+            CourseTiming.MOVING,
+            null);
 
     private final List<GPXWaypoint> waypoints;
     private final boolean climbCoursePoints;
@@ -73,6 +106,9 @@ public final class FitWriteOptions {
     private final FitSource source;
     private final double thresholdPowerW;
     private final boolean averagePowerIncludesZeros;
+    private final double coursePointMaxDistanceM;
+    private final CourseTiming courseTiming;
+    private final String courseName;
 
     private FitWriteOptions(
             List<GPXWaypoint> waypoints,
@@ -85,7 +121,10 @@ public final class FitWriteOptions {
             String subSport,
             FitSource source,
             double thresholdPowerW,
-            boolean averagePowerIncludesZeros) {
+            boolean averagePowerIncludesZeros,
+            double coursePointMaxDistanceM,
+            CourseTiming courseTiming,
+            String courseName) {
         this.waypoints = List.copyOf(waypoints);
         this.climbCoursePoints = climbCoursePoints;
         this.courseSpeedMs = courseSpeedMs;
@@ -97,6 +136,9 @@ public final class FitWriteOptions {
         this.source = source;
         this.thresholdPowerW = thresholdPowerW;
         this.averagePowerIncludesZeros = averagePowerIncludesZeros;
+        this.coursePointMaxDistanceM = coursePointMaxDistanceM;
+        this.courseTiming = courseTiming;
+        this.courseName = courseName;
     }
 
     /** @return the defaults (see the class documentation) */
@@ -122,7 +164,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -142,7 +187,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -166,7 +214,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -185,7 +236,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -209,7 +263,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -229,7 +286,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -249,7 +309,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -271,7 +334,10 @@ public final class FitWriteOptions {
                 key,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -291,7 +357,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -318,7 +387,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 watts,
-                averagePowerIncludesZeros);
+                averagePowerIncludesZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /**
@@ -340,7 +412,10 @@ public final class FitWriteOptions {
                 subSport,
                 source,
                 thresholdPowerW,
-                includeZeros);
+                includeZeros,
+                coursePointMaxDistanceM,
+                courseTiming,
+                courseName);
     }
 
     /** @return the threshold power, W, {@code NaN} when none was given */
@@ -398,6 +473,69 @@ public final class FitWriteOptions {
         return source;
     }
 
+    /**
+     * @param metres the farthest a waypoint may be from the path to become a course point, metres,
+     *     {@code >= 0} (infinity: every waypoint); farther ones are left out with a warning
+     * @return a copy
+     * @throws IllegalArgumentException when the distance is negative or NaN
+     */
+    public FitWriteOptions withCoursePointMaxDistanceM(double metres) {
+        if (!(metres >= 0)) {
+            throw new IllegalArgumentException("course point distance must be >= 0 m, got " + metres);
+        }
+        return copy(metres, courseTiming, courseName);
+    }
+
+    /**
+     * @param timing how a COURSE made from a timed path is timed
+     * @return a copy
+     */
+    public FitWriteOptions withCourseTiming(CourseTiming timing) {
+        return copy(coursePointMaxDistanceM, Objects.requireNonNull(timing, "timing"), courseName);
+    }
+
+    /**
+     * @param name the name of a COURSE whose path has none (such as the input file's base name),
+     *     {@code null} for {@code "Course"}
+     * @return a copy
+     */
+    public FitWriteOptions withCourseName(String name) {
+        return copy(coursePointMaxDistanceM, courseTiming, name == null || name.isBlank() ? null : name);
+    }
+
+    /** @return the farthest a waypoint may be from the path to become a course point, metres */
+    public double coursePointMaxDistanceM() {
+        return coursePointMaxDistanceM;
+    }
+
+    /** @return how a COURSE made from a timed path is timed */
+    public CourseTiming courseTiming() {
+        return courseTiming;
+    }
+
+    /** @return the name of a COURSE whose path has none, {@code null} when not given */
+    public String courseName() {
+        return courseName;
+    }
+
+    private FitWriteOptions copy(double maxDistanceM, CourseTiming timing, String name) {
+        return new FitWriteOptions(
+                waypoints,
+                climbCoursePoints,
+                courseSpeedMs,
+                courseStart,
+                pauseThresholdS,
+                gainPreset,
+                zone,
+                subSport,
+                source,
+                thresholdPowerW,
+                averagePowerIncludesZeros,
+                maxDistanceM,
+                timing,
+                name);
+    }
+
     static SubSport subSportOf(String name) {
         String key = name.trim().toUpperCase(Locale.ROOT).replace(' ', '_').replace('-', '_');
         for (SubSport s : SubSport.values()) {
@@ -415,6 +553,7 @@ public final class FitWriteOptions {
                 + ", courseSpeedMs=" + courseSpeedMs + ", courseStart=" + courseStart + ", pauseThresholdS="
                 + pauseThresholdS + ", gainPreset=" + gainPreset + ", zone=" + zone + ", subSport=" + subSport
                 + ", source=" + source + ", thresholdPowerW=" + thresholdPowerW + ", averagePowerIncludesZeros="
-                + averagePowerIncludesZeros + '}';
+                + averagePowerIncludesZeros + ", coursePointMaxDistanceM=" + coursePointMaxDistanceM
+                + ", courseTiming=" + courseTiming + ", courseName=" + courseName + '}';
     }
 }

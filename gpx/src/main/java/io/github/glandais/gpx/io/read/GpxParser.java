@@ -112,6 +112,7 @@ final class GpxParser {
     private String wptName;
     private String wptDesc;
     private String wptSym;
+    private String wptType;
     private Instant wptTime;
     private String url10;
     private String urlName10;
@@ -397,6 +398,7 @@ final class GpxParser {
         wptName = null;
         wptDesc = null;
         wptSym = null;
+        wptType = null;
         wptTime = null;
         boolean waypoint = path == null;
         String latText = null;
@@ -452,12 +454,19 @@ final class GpxParser {
                         skipElement();
                     }
                     break;
+                case "type":
+                    if (waypoint) {
+                        wptType = readString();
+                    } else {
+                        skipElement();
+                    }
+                    break;
                 default:
                     skipKnownOrUnknown(POINT_CHILDREN, ln, element);
             }
         }
         if (waypoint) {
-            gpx.getWaypoints().add(new GPXWaypoint(wptName, lat, lon, values[ELE], wptTime, wptDesc, wptSym));
+            gpx.getWaypoints().add(new GPXWaypoint(wptName, lat, lon, values[ELE], wptTime, wptDesc, wptSym, wptType));
         } else {
             int i = path.addPoint(lat, lon);
             documentPoints++;

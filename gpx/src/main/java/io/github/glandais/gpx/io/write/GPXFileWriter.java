@@ -318,6 +318,7 @@ public final class GPXFileWriter {
         element(x, NAME_OPEN, w.name(), NAME_CLOSE);
         element(x, DESC_OPEN, w.description(), DESC_CLOSE);
         element(x, SYM_OPEN, w.symbol(), SYM_CLOSE);
+        element(x, TYPE_OPEN, w.type(), TYPE_CLOSE);
         x.raw(WPT_CLOSE);
     }
 
