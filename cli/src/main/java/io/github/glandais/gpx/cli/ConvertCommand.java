@@ -3,7 +3,6 @@ package io.github.glandais.gpx.cli;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.OutputLimits;
-import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.filter.GpsSpikeFilter;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitDocument;
@@ -14,6 +13,7 @@ import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitReadResult;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
+import io.github.glandais.gpx.io.fit.FitWriteResult;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
@@ -83,7 +83,9 @@ final class ConvertCommand implements Callable<Integer> {
             paramLabel = "TYPE",
             description =
                     "FIT file type: ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}: activity when the path is"
-                            + " timed, course otherwise)")
+                            + " timed, course otherwise; a route whose times say it is untimed, all one instant or"
+                            + " stepping back, is a course at --course-speed, and so is a track at one instant or"
+                            + " one whose times, made ascending, span more than FIT's 49.7 days)")
     private FitType fitType = FitType.auto;
 
     @Option(
@@ -198,7 +200,7 @@ final class ConvertCommand implements Callable<Integer> {
             } else {
                 SpikeOptions.warnKept(gpx, file, err, "gpx2web convert");
             }
-            List<Path> written = write(gpx, target);
+            List<Path> written = write(gpx, file, target, err);
             out.printf(
                     Locale.ROOT,
                     "%s -> %s%n",
@@ -245,28 +247,38 @@ final class ConvertCommand implements Callable<Integer> {
      * Writes every output of one input to temporary files, then moves them into place together (a
      * failure leaves none of them).
      */
-    private List<Path> write(GPX gpx, Path target) throws IOException {
+    private List<Path> write(GPX gpx, Path file, Path target, PrintWriter err) throws IOException {
         Path parent = target.toAbsolutePath().getParent();
         if (parent != null) {
             Files.createDirectories(parent);
         }
         CliFiles.removeStaleTemporaries(target);
+        List<Path> written;
         try (AtomicFiles.Group outputs = AtomicFiles.group()) {
-            write(gpx, target, outputs);
+            written = write(gpx, file, target, outputs, err);
             outputs.commit();
         }
-        return writtenBy(gpx, target);
+        return written;
     }
 
-    private void write(GPX gpx, Path target, AtomicFiles.Group outputs) throws IOException {
+    /** @return the files written */
+    private List<Path> write(GPX gpx, Path file, Path target, AtomicFiles.Group outputs, PrintWriter err)
+            throws IOException {
         Format format = formatOf(target);
         switch (format) {
             case gpx -> {
                 GPXFileWriter writer = new GPXFileWriter(power.powerEncoding()).withDerivedValues(derivedSpeed);
                 outputs.add(target, o -> writer.write(gpx, o));
+                return List.of(target);
             }
-            case json -> outputs.add(target, o -> new PathJsonWriter().write(gpx, o));
-            case csv -> outputs.add(target, o -> new PathCsvWriter(csvSeparator).write(gpx, o));
+            case json -> {
+                outputs.add(target, o -> new PathJsonWriter().write(gpx, o));
+                return List.of(target);
+            }
+            case csv -> {
+                outputs.add(target, o -> new PathCsvWriter(csvSeparator).write(gpx, o));
+                return List.of(target);
+            }
             case fit -> {
                 if (gpx.getPaths().isEmpty()) {
                     throw new IllegalArgumentException("no track or route to write as FIT");
@@ -277,25 +289,57 @@ final class ConvertCommand implements Callable<Integer> {
                         .checkPaths(
                                 "FIT conversion", gpx.getName(), gpx.getPaths().size());
                 FitFileWriter writer = new FitFileWriter();
-                FitWriteOptions options = fitOptions.options(null).withWaypoints(gpx.getWaypoints());
-                List<Path> files = writtenBy(gpx, target);
-                for (int i = 0; i < gpx.getPaths().size(); i++) {
+                FitWriteOptions options = fitOptions
+                        .options(null)
+                        .withWaypoints(gpx.getWaypoints())
+                        .withCourseName(TrackFiles.baseName(file)); // an unnamed course takes the file's name
+                // every path on its own: one that FIT cannot hold is said and the others are written
+                List<byte[]> encoded = new ArrayList<>();
+                IllegalArgumentException firstFailure = null;
+                int paths = gpx.getPaths().size();
+                for (int i = 0; i < paths; i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    byte[] bytes = writer.toBytes(path, fitTypeFor(path), options);
+                    String which = paths == 1
+                            ? FitFileWriter.describe(path)
+                            : "path " + (i + 1) + " (" + FitFileWriter.describe(path) + ")";
+                    java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+                    FitWriteResult result;
+                    try {
+                        result = writer.write(path, bytes, fitTypeFor(path), options);
+                    } catch (IllegalArgumentException e) {
+                        if (firstFailure == null) {
+                            firstFailure =
+                                    paths == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
+                        }
+                        if (paths > 1) {
+                            err.println("gpx2web convert: " + file + ": " + which + " not written: " + e.getMessage());
+                        }
+                        continue;
+                    }
+                    // nothing moved silently: what the writer changed, one line each
+                    for (String w : result.warnings()) {
+                        err.println("gpx2web convert: " + file + ": " + which + ": " + w);
+                    }
+                    encoded.add(bytes.toByteArray());
+                }
+                if (encoded.isEmpty()) {
+                    throw firstFailure;
+                }
+                List<Path> files = fitFiles(target, encoded.size());
+                for (int i = 0; i < encoded.size(); i++) {
+                    byte[] bytes = encoded.get(i);
                     outputs.add(files.get(i), o -> o.write(bytes));
                 }
+                return files;
             }
             default -> throw new IllegalStateException("unknown format " + format);
         }
     }
 
-    /** The files written for a document: OUT, and for FIT OUT-2.fit, OUT-3.fit… per further path. */
-    private static List<Path> writtenBy(GPX gpx, Path target) {
-        if (formatOf(target) != Format.fit) {
-            return List.of(target);
-        }
+    /** OUT, then OUT-2.fit, OUT-3.fit… for the further paths written. */
+    private static List<Path> fitFiles(Path target, int count) {
         List<Path> files = new ArrayList<>();
-        for (int i = 0; i < gpx.getPaths().size(); i++) {
+        for (int i = 0; i < count; i++) {
             files.add(i == 0 ? target : target.resolveSibling(TrackFiles.baseName(target) + "-" + (i + 1) + ".fit"));
         }
         return files;
@@ -305,10 +349,7 @@ final class ConvertCommand implements Callable<Integer> {
         return switch (fitType) {
             case course -> FitFileType.COURSE;
             case activity -> FitFileType.ACTIVITY;
-            case auto ->
-                path.count(PropertyKeys.time) == path.size() && !path.isEmpty()
-                        ? FitFileType.ACTIVITY
-                        : FitFileType.COURSE;
+            case auto -> FitFileWriter.autoType(path);
         };
     }
 

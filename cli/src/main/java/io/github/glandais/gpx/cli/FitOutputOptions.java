@@ -19,9 +19,37 @@ final class FitOutputOptions {
     @Option(
             names = "--course-speed",
             paramLabel = "KMH",
-            description = "FIT course: the speed at which an untimed route is timed, km/h (default: 20)")
+            description = "FIT course: the speed at which an untimed route (or one whose times say so: all one"
+                    + " instant, or stepping back) is timed, km/h (default: 20)")
     @OptionRange(min = 0, minExclusive = true, max = 100, unit = "km/h")
     Double courseSpeedKmh;
+
+    @Option(
+            names = "--course-timing",
+            paramLabel = "HOW",
+            description = "FIT course of a timed track: moving (the recorded times without the stops, so that the"
+                    + " virtual partner never waits), recorded (stops included) or speed (at --course-speed);"
+                    + " default: moving")
+    CourseTiming courseTiming;
+
+    /** {@link FitWriteOptions.CourseTiming}, as typed on the command line. */
+    enum CourseTiming {
+        moving,
+        recorded,
+        speed;
+
+        FitWriteOptions.CourseTiming library() {
+            return FitWriteOptions.CourseTiming.valueOf(name().toUpperCase(java.util.Locale.ROOT));
+        }
+    }
+
+    @Option(
+            names = "--course-point-max-distance",
+            paramLabel = "M",
+            description = "FIT course: a waypoint farther than this from the route is not made a course point"
+                    + " (said on stderr), metres (default: 200)")
+    @OptionRange(min = 0, max = 1_000_000, unit = "m")
+    Double coursePointMaxDistanceM;
 
     @Option(
             names = "--pause-threshold",
@@ -72,6 +100,13 @@ final class FitOutputOptions {
             }
             o = o.withCourseSpeedMs(courseSpeedKmh / 3.6);
         }
+        if (courseTiming != null) {
+            o = o.withCourseTiming(courseTiming.library());
+        }
+        if (coursePointMaxDistanceM != null) {
+            // in [0, 1 000 000] m (@OptionRange, checked before the command runs)
+            o = o.withCoursePointMaxDistanceM(coursePointMaxDistanceM);
+        }
         if (pauseThresholdS != null) {
             if (!(pauseThresholdS > 0)) {
                 throw new IllegalArgumentException("--pause-threshold must be > 0 s, got " + pauseThresholdS);
@@ -110,6 +145,12 @@ final class FitOutputOptions {
         }
         if (courseSpeedKmh != null) {
             given.add("--course-speed");
+        }
+        if (courseTiming != null) {
+            given.add("--course-timing");
+        }
+        if (coursePointMaxDistanceM != null) {
+            given.add("--course-point-max-distance");
         }
         if (pauseThresholdS != null) {
             given.add("--pause-threshold");

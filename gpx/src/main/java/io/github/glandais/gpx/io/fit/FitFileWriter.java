@@ -494,15 +494,6 @@ public final class FitFileWriter {
             temp = column(path, PropertyKeys.temperature, absent);
         }
 
-        /** {@code track "name"}, {@code unnamed route}: the path in a message. */
-        static String describe(GPXPath path) {
-            String kind =
-                    path.getType() == null ? "path" : path.getType().name().toLowerCase(Locale.ROOT);
-            return path.getName() == null || path.getName().isBlank()
-                    ? "unnamed " + kind
-                    : kind + " \"" + path.getName() + "\"";
-        }
-
         /**
          * {@link FitWriteOptions.CourseTiming#MOVING}: every step slower than {@link
          * FitWriteOptions.CourseTiming#STOP_SPEED_MS} (a stop) lasts its distance at the path's moving
@@ -1238,6 +1229,43 @@ public final class FitFileWriter {
             case "CHECK_POINT", "CONTROL" -> CoursePoint.CHECKPOINT;
             default -> CoursePoint.GENERIC;
         };
+    }
+
+    /**
+     * The path in a message.
+     *
+     * @param path the path
+     * @return {@code track "name"}, {@code unnamed route}
+     */
+    public static String describe(GPXPath path) {
+        String kind = path.getType() == null ? "path" : path.getType().name().toLowerCase(Locale.ROOT);
+        return path.getName() == null || path.getName().isBlank()
+                ? "unnamed " + kind
+                : kind + " \"" + path.getName() + "\"";
+    }
+
+    /**
+     * The FIT type a path is written as when none is asked for ("auto"): an ACTIVITY when every point
+     * is timed and the times can be an activity's, a COURSE otherwise. A route whose times say it is
+     * untimed ({@link PathTimes#saysUntimed()}) is a course, and so is a track at one instant or one
+     * whose times, made ascending, span more than FIT's 49.7 days; a track whose clock stepped back
+     * stays an activity, its times moved forward (the {@link FitWriteResult} says how many).
+     *
+     * @param path the path
+     * @return the type
+     */
+    public static FitFileType autoType(GPXPath path) {
+        PathTimes times = PathTimes.of(path);
+        if (!times.allTimed()) {
+            return FitFileType.COURSE;
+        }
+        if (times.oneInstant() || times.spanS() > FitUnits.MAX_DURATION_S) {
+            return FitFileType.COURSE;
+        }
+        if (times.disordered() && path.getType() == io.github.glandais.gpx.data.PathType.ROUTE) {
+            return FitFileType.COURSE;
+        }
+        return FitFileType.ACTIVITY;
     }
 
     /** The sub-sport: the option's, else virtual_activity for a "VirtualRide" activity type, else generic. */
