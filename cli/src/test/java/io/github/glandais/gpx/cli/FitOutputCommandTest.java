@@ -142,7 +142,19 @@ class FitOutputCommandTest {
     void routeToCourseWithItsWaypoint(@TempDir Path dir) throws IOException {
         Path in = TestData.file("gpx/routes/gpxstudio_with_waypoint.gpx");
         Path out = dir.resolve("course.fit");
+        // the file's waypoint lies 231 m from the track: not a course point by default (200 m), said on stderr
         CliRun run = CliRun.of("convert", in.toString(), out.toString(), "--fit-type", "course");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(
+                run.err()
+                        .contains("1 of 1 waypoints farther than 200 m from the route not made course points"
+                                + " (farthest 231 m: \"Waypoint\")"),
+                run.err());
+        FitValidator.assertValid(Files.readAllBytes(out), "course");
+        assertEquals(
+                0, of(decode(out), MesgNum.COURSE_POINT, CoursePointMesg::new).size());
+        run = CliRun.of(
+                "convert", in.toString(), out.toString(), "--fit-type", "course", "--course-point-max-distance", "300");
         assertEquals(0, run.exitCode(), run.err());
         FitValidator.assertValid(Files.readAllBytes(out), "course");
         assertEquals(

@@ -5,13 +5,18 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.OutputLimits;
 import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
+import io.github.glandais.gpx.io.fit.FitWriteOptions;
+import io.github.glandais.gpx.io.fit.FitWriteResult;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * The formats a batch can write, each a {@link BatchOperations.Writer}. GPX, JSON and CSV write the
@@ -19,7 +24,11 @@ import java.util.Locale;
  * document with one non-empty path gives {@code <name>.fit}, with several {@code <name>-1.fit},
  * {@code <name>-2.fit}, … numbered in document order over its non-empty paths, at most {@link
  * OutputLimits#maxPathsPerDocument()} of them (100 by default; past it the document fails before
- * anything is written); a document without any point fails.
+ * anything is written); a document without any point fails. A path that FIT cannot hold is logged
+ * (SLF4J warning) and left out, the document's other paths written and numbered in order; the
+ * document fails only when none can be written. What the FIT writer changes ({@link
+ * FitWriteResult#warnings()}: moved times, a course timed at the course speed, stops, far waypoints)
+ * is logged as a warning per path; an unnamed course takes the input's name.
  */
 public enum OutputFormat implements BatchOperations.Writer {
     /** GPX 1.1 with Garmin extensions ({@link GPXFileWriter}, power as PowerInWatts). */
@@ -33,6 +42,7 @@ public enum OutputFormat implements BatchOperations.Writer {
     /** CSV export of the paths ({@link PathCsvWriter}, comma-separated). */
     CSV(".csv");
 
+    private static final Logger LOG = LoggerFactory.getLogger(OutputFormat.class);
     private static final GPXFileWriter GPX_WRITER = new GPXFileWriter();
     private static final FitFileWriter FIT_WRITER = new FitFileWriter();
     private static final PathJsonWriter JSON_WRITER = new PathJsonWriter();
@@ -119,11 +129,40 @@ public enum OutputFormat implements BatchOperations.Writer {
             throw new IllegalArgumentException("no point to write as FIT (a FIT file holds one non-empty path)");
         }
         limits.checkPaths("FIT conversion", outputs.baseName(), paths.size());
+        // an unnamed course takes the input's name; what the writer changes is logged (nothing moved silently)
+        FitWriteOptions options = FitWriteOptions.defaults().withCourseName(outputs.baseName());
+        List<byte[]> encoded = new ArrayList<>();
+        IllegalArgumentException firstFailure = null;
         for (int i = 0; i < paths.size(); i++) {
             GPXPath path = paths.get(i);
+            String which = paths.size() == 1
+                    ? FitFileWriter.describe(path)
+                    : "path " + (i + 1) + " (" + FitFileWriter.describe(path) + ")";
             // encode first, so that a path FIT cannot hold fails before any output is opened
-            byte[] bytes = FIT_WRITER.toBytes(path, type);
-            String suffix = paths.size() == 1 ? ".fit" : "-" + (i + 1) + ".fit";
+            ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+            FitWriteResult result;
+            try {
+                result = FIT_WRITER.write(path, bytes, type, options);
+            } catch (IllegalArgumentException e) {
+                // one bad path never stops the document's good ones
+                LOG.warn("{}: {} not written: {}", outputs.baseName(), which, e.getMessage());
+                if (firstFailure == null) {
+                    firstFailure =
+                            paths.size() == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
+                }
+                continue;
+            }
+            for (String w : result.warnings()) {
+                LOG.warn("{}: {}: {}", outputs.baseName(), which, w);
+            }
+            encoded.add(bytes.toByteArray());
+        }
+        if (encoded.isEmpty()) {
+            throw firstFailure;
+        }
+        for (int i = 0; i < encoded.size(); i++) {
+            byte[] bytes = encoded.get(i);
+            String suffix = encoded.size() == 1 ? ".fit" : "-" + (i + 1) + ".fit";
             outputs.write(suffix, out -> out.write(bytes));
         }
     }

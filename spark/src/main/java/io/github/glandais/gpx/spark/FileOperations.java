@@ -5,7 +5,6 @@ import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.OutputLimits;
-import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
@@ -23,6 +22,7 @@ import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitReadResult;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
+import io.github.glandais.gpx.io.fit.FitWriteResult;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
@@ -44,6 +44,7 @@ import io.github.glandais.gpx.virtual.power.aero.wind.WindProviderNone;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Path;
@@ -53,6 +54,7 @@ import java.time.ZoneId;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.WeakHashMap;
 import org.apache.hadoop.conf.Configuration;
@@ -170,6 +172,22 @@ public final class FileOperations {
                 throw new IllegalArgumentException("--course-speed must be > 0 km/h, got " + o.courseSpeedKmh());
             }
             f = f.withCourseSpeedMs(o.courseSpeedKmh() / 3.6);
+        }
+        if (o.courseTiming() != null) {
+            try {
+                f = f.withCourseTiming(FitWriteOptions.CourseTiming.valueOf(
+                        o.courseTiming().trim().toUpperCase(Locale.ROOT)));
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException(
+                        "--course-timing must be moving, recorded or speed, got " + o.courseTiming(), e);
+            }
+        }
+        if (o.coursePointMaxDistanceM() != null) {
+            if (!(o.coursePointMaxDistanceM() >= 0 && o.coursePointMaxDistanceM() <= 1_000_000)) {
+                throw new IllegalArgumentException(
+                        "--course-point-max-distance must be in [0, 1000000] m, got " + o.coursePointMaxDistanceM());
+            }
+            f = f.withCoursePointMaxDistanceM(o.coursePointMaxDistanceM());
         }
         if (o.pauseThresholdS() != null) {
             if (!(o.pauseThresholdS() > 0)) {
@@ -385,12 +403,38 @@ public final class FileOperations {
                 // one file per path, at most --max-paths, as gpx2web convert
                 outputLimits.checkPaths(
                         "FIT conversion", gpx.getName(), gpx.getPaths().size());
-                // encode every path first: a path FIT cannot hold fails the file before any output
-                FitWriteOptions withWaypoints = fitOptions.withWaypoints(gpx.getWaypoints());
+                // encode every path first: a path FIT cannot hold is logged and left out (the others
+                // are written, as gpx2web convert), the file fails only when none can be written
+                FitWriteOptions withWaypoints =
+                        fitOptions.withWaypoints(gpx.getWaypoints()).withCourseName(outputs.baseName());
                 List<byte[]> files = new ArrayList<>();
-                for (int i = 0; i < gpx.getPaths().size(); i++) {
+                IllegalArgumentException firstFailure = null;
+                int paths = gpx.getPaths().size();
+                for (int i = 0; i < paths; i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    files.add(fitWriter.toBytes(path, fitType(path), withWaypoints));
+                    String which = paths == 1
+                            ? FitFileWriter.describe(path)
+                            : "path " + (i + 1) + " (" + FitFileWriter.describe(path) + ")";
+                    ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+                    FitWriteResult result;
+                    try {
+                        result = fitWriter.write(path, bytes, fitType(path), withWaypoints);
+                    } catch (IllegalArgumentException e) {
+                        LOG.warn("{}: {} not written: {}", outputs.baseName(), which, e.getMessage());
+                        if (firstFailure == null) {
+                            firstFailure =
+                                    paths == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
+                        }
+                        continue;
+                    }
+                    // nothing moved silently: what the writer changed, logged per path
+                    for (String w : result.warnings()) {
+                        LOG.warn("{}: {}: {}", outputs.baseName(), which, w);
+                    }
+                    files.add(bytes.toByteArray());
+                }
+                if (files.isEmpty()) {
+                    throw firstFailure;
                 }
                 for (int i = 0; i < files.size(); i++) {
                     byte[] bytes = files.get(i);
@@ -405,9 +449,7 @@ public final class FileOperations {
                     case "activity":
                         return FitFileType.ACTIVITY;
                     default:
-                        return path.count(PropertyKeys.time) == path.size() && !path.isEmpty()
-                                ? FitFileType.ACTIVITY
-                                : FitFileType.COURSE;
+                        return FitFileWriter.autoType(path);
                 }
             }
         };

@@ -48,6 +48,10 @@ import java.util.Set;
  * @param strict virtualize: fail a file whose ride is implausible instead of warning
  * @param climbPoints convert, virtualize: FIT course points at the start and summit of every climb
  * @param courseSpeedKmh convert, virtualize: FIT course speed of an untimed route, or {@code null}
+ * @param courseTiming convert, virtualize: how a FIT course of a timed track is timed ({@code
+ *     --course-timing}: {@code moving}, {@code recorded} or {@code speed}), or {@code null} (moving)
+ * @param coursePointMaxDistanceM convert, virtualize: the farthest a waypoint may be from the route
+ *     to be a FIT course point, metres ({@code --course-point-max-distance}), or {@code null} (200 m)
  * @param pauseThresholdS convert, virtualize: FIT activity pause threshold, or {@code null}
  * @param timeZone convert, virtualize: FIT local time zone, or {@code null}
  * @param fitSubSport convert, virtualize: FIT sub-sport, or {@code null}
@@ -121,6 +125,8 @@ public record JobOptions(
         boolean strict,
         boolean climbPoints,
         Double courseSpeedKmh,
+        String courseTiming,
+        Double coursePointMaxDistanceM,
         Double pauseThresholdS,
         String timeZone,
         String fitSubSport,
@@ -208,6 +214,8 @@ public record JobOptions(
         Set<Operation> fitOut = EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE);
         FLAGS.put("--climb-points", fitOut);
         VALUED.put("--course-speed", fitOut);
+        VALUED.put("--course-timing", fitOut);
+        VALUED.put("--course-point-max-distance", fitOut);
         VALUED.put("--pause-threshold", fitOut);
         VALUED.put("--time-zone", fitOut);
         VALUED.put("--fit-sub-sport", fitOut);
@@ -412,6 +420,10 @@ public record JobOptions(
                 values.containsKey("--strict"),
                 values.containsKey("--climb-points"),
                 values.containsKey("--course-speed") ? number(values, "--course-speed", 0) : null,
+                values.get("--course-timing"),
+                values.containsKey("--course-point-max-distance")
+                        ? number(values, "--course-point-max-distance", 0)
+                        : null,
                 values.containsKey("--pause-threshold") ? number(values, "--pause-threshold", 0) : null,
                 values.get("--time-zone"),
                 values.get("--fit-sub-sport"),
@@ -618,6 +630,8 @@ public record JobOptions(
                 strict,
                 climbPoints,
                 courseSpeedKmh,
+                courseTiming,
+                coursePointMaxDistanceM,
                 pauseThresholdS,
                 timeZone,
                 fitSubSport,
