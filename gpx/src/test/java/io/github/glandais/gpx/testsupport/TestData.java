@@ -49,12 +49,75 @@ public final class TestData {
 
     /**
      * @param relative a path inside the corpus, e.g. {@code "gpx/climbs/gpx2web_ventoux.gpx"}
-     * @return the file; skips the calling test when the corpus or the file is absent
+     * @return the file: the shared corpus's, else the bundled copy ({@link #bundled(String)}); skips
+     *     the calling test when neither has it
      */
     public static Path file(String relative) {
-        Path p = corpus().resolve(relative);
-        assumeTrue(Files.exists(p), "corpus file " + relative + " not found: test skipped");
-        return p;
+        Optional<Path> root = root();
+        if (root.isPresent() && Files.exists(root.get().resolve(relative))) {
+            return root.get().resolve(relative);
+        }
+        Optional<Path> copy = bundled(relative);
+        if (copy.isPresent()) {
+            return copy.get();
+        }
+        assumeTrue(root.isPresent(), "corpus ../shared/testdata not found: corpus test skipped");
+        assumeTrue(false, "corpus file " + relative + " not found: test skipped");
+        return null; // never: the assumption aborted the test
+    }
+
+    /** Where the bundled copies live on the class path (the gpx test-jar), with a PROVENANCE.md. */
+    public static final String BUNDLED_ROOT = "corpus/";
+
+    private static Path extracted; // created on the first extraction
+
+    /**
+     * The bundled copy of a corpus file: the permissively licensed files of at most 300 KB, copied
+     * into the gpx module's {@code src/test/resources/corpus/} (see its PROVENANCE.md), so that a
+     * fresh clone runs real-file tests. From a jar (another module's tests) the file is extracted to
+     * a temporary folder, under its own name.
+     *
+     * @param relative a path inside the corpus
+     * @return the bundled file, if there is one
+     */
+    public static Optional<Path> bundled(String relative) {
+        java.net.URL url = TestData.class.getClassLoader().getResource(BUNDLED_ROOT + relative);
+        if (url == null) {
+            return Optional.empty();
+        }
+        try {
+            if ("file".equals(url.getProtocol())) {
+                return Optional.of(Path.of(url.toURI()));
+            }
+            synchronized (TestData.class) {
+                if (extracted == null) {
+                    extracted = extractionDir();
+                }
+                Path target = extracted.resolve(relative);
+                if (!Files.exists(target)) {
+                    Files.createDirectories(target.getParent());
+                    try (java.io.InputStream in = url.openStream()) {
+                        Files.copy(in, target);
+                    }
+                    target.toFile().deleteOnExit();
+                }
+                return Optional.of(target);
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        } catch (java.net.URISyntaxException e) {
+            throw new IllegalStateException(url.toString(), e);
+        }
+    }
+
+    private static Path extractionDir() {
+        try {
+            Path dir = Files.createTempDirectory("gpx2web-corpus");
+            dir.toFile().deleteOnExit();
+            return dir;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
     }
 
     /**
