@@ -384,11 +384,18 @@ final class VirtualizeCommand implements Callable<Integer> {
                 GPX doc = RideDocuments.document(gpx, ride);
                 GPXFileWriter gpxWriter = new GPXFileWriter(gpxPower.powerEncoding());
                 outputs.add(gpxOut, o -> gpxWriter.write(doc, o));
-                byte[] fit = new FitFileWriter()
-                        .toBytes(
+                java.io.ByteArrayOutputStream fitBytes = new java.io.ByteArrayOutputStream();
+                // what the FIT writer changes (far waypoints, moved times) is said, one line each
+                for (String w : new FitFileWriter()
+                        .write(
                                 ride,
+                                fitBytes,
                                 fitType == FitType.course ? FitFileType.COURSE : FitFileType.ACTIVITY,
-                                settings.fitOptions().withWaypoints(gpx.getWaypoints()));
+                                settings.fitOptions().withWaypoints(gpx.getWaypoints()))
+                        .warnings()) {
+                    err.println("gpx2web virtualize: " + file + ": " + name + ".fit: " + w);
+                }
+                byte[] fit = fitBytes.toByteArray();
                 outputs.add(fitOut, o -> o.write(fit));
                 RideSummary s = RideSummary.of(ride);
                 Map<String, Object> r = new LinkedHashMap<>();

@@ -8,13 +8,13 @@ public enum ClimbCategory {
     /** Below the category 4 threshold. */
     UNCATEGORIZED("NC"),
     /** Category 4. */
-    CAT_4("4"),
+    CAT_4("Cat 4"),
     /** Category 3. */
-    CAT_3("3"),
+    CAT_3("Cat 3"),
     /** Category 2. */
-    CAT_2("2"),
+    CAT_2("Cat 2"),
     /** Category 1. */
-    CAT_1("1"),
+    CAT_1("Cat 1"),
     /** Hors catégorie. */
     HC("HC");
 
@@ -24,7 +24,7 @@ public enum ClimbCategory {
         this.label = label;
     }
 
-    /** @return the short label: "NC", "4", "3", "2", "1" or "HC" */
+    /** @return the label as Strava prints it: "NC" (not categorised), "Cat 4", "Cat 3", "Cat 2", "Cat 1" or "HC" */
     public String label() {
         return label;
     }

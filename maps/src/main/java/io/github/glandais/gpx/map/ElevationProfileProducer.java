@@ -421,9 +421,7 @@ public final class ElevationProfileProducer {
         for (Climb climb : order) {
             String cat = climb.category() == ClimbCategory.UNCATEGORIZED
                     ? ""
-                    : climb.category() == ClimbCategory.HC
-                            ? "HC · "
-                            : "Cat " + climb.category().label() + " · ";
+                    : climb.category().label() + " · ";
             String text =
                     String.format(Locale.ROOT, "%s%.1f km · %.1f %%", cat, climb.lengthM() / 1000, climb.gradePct());
             TextLayout t = new TextLayout(text, Painter.SMALL_FONT, g.getFontRenderContext());

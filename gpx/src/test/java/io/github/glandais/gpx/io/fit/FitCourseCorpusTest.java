@@ -67,13 +67,24 @@ class FitCourseCorpusTest {
     }
 
     @Test
-    void everyWaypointIsACoursePoint() throws Exception {
+    void everyWaypointNearTheRouteIsACoursePoint() throws Exception {
         GPX gpx = new GPXFileReader().read(TestData.file("gpx/routes/gpxstudio_with_waypoint.gpx"));
         assertEquals(1, gpx.getWaypoints().size());
+        // the waypoint lies 231 m from the track: beyond the default 200 m it is not pinned, and said
+        java.io.ByteArrayOutputStream far = new java.io.ByteArrayOutputStream();
+        FitWriteResult farResult = writer.write(
+                gpx.getPaths().get(0),
+                far,
+                FitFileType.COURSE,
+                FitWriteOptions.defaults().withWaypoints(gpx.getWaypoints()));
+        assertEquals(
+                List.of("1 of 1 waypoints farther than 200 m from the route not made course points"
+                        + " (farthest 231 m: \"Waypoint\")"),
+                farResult.warnings());
         byte[] fit = writer.toBytes(
                 gpx.getPaths().get(0),
                 FitFileType.COURSE,
-                FitWriteOptions.defaults().withWaypoints(gpx.getWaypoints()));
+                FitWriteOptions.defaults().withWaypoints(gpx.getWaypoints()).withCoursePointMaxDistanceM(300));
         FitValidator.assertValid(fit, "gpxstudio course");
         List<CoursePointMesg> points = new ArrayList<>();
         for (Mesg x : decodeChecked(fit)) {
