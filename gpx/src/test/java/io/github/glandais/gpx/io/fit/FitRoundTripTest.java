@@ -131,7 +131,8 @@ class FitRoundTripTest {
         List<String> errors = new ArrayList<>();
         GPXPath expectedTimes = expectedTimes(in);
         // viaFit is a course: an untimed input was timed at the constant course speed
-        boolean timedAtCourseSpeed = in.count(PropertyKeys.time) < in.size();
+        boolean timedAtCourseSpeed =
+                in.count(PropertyKeys.time) < in.size() || PathTimes.of(in).saysUntimed();
         for (int i = 0; i < in.size() && errors.size() < 10; i++) {
             near(errors, i, PropertyKeys.lat, in, out, 1e-7);
             near(errors, i, PropertyKeys.lon, in, out, 1e-7);
@@ -199,7 +200,9 @@ class FitRoundTripTest {
     }
 
     private GPX assertRoundTrip(GPXPath in, FitFileType type, double timeTolS) throws Exception {
-        byte[] fit = writer.toBytes(in, type);
+        // a course keeps the recorded times here (by default its stops are taken out: FitWriteWarningsTest)
+        byte[] fit = writer.toBytes(
+                in, type, FitWriteOptions.defaults().withCourseTiming(FitWriteOptions.CourseTiming.RECORDED));
         List<Mesg> mesgs = decodeChecked(fit);
         assertTimestampsAscending(mesgs);
         FitValidator.assertValid(fit, type + " of " + in.getName());
@@ -212,7 +215,9 @@ class FitRoundTripTest {
         List<String> errors = new ArrayList<>();
         GPXPath expectedTimes = expectedTimes(in);
         // an untimed course is timed at the constant course speed: every point gets a time
-        boolean timedAtCourseSpeed = type == FitFileType.COURSE && in.count(PropertyKeys.time) < in.size();
+        // and so is one whose times say it is untimed (one instant, or stepping back: PathTimes)
+        boolean timedAtCourseSpeed = type == FitFileType.COURSE
+                && (in.count(PropertyKeys.time) < in.size() || PathTimes.of(in).saysUntimed());
         for (int i = 0; i < in.size() && errors.size() < 10; i++) {
             near(errors, i, PropertyKeys.lat, in, out, 1e-7);
             near(errors, i, PropertyKeys.lon, in, out, 1e-7);
