@@ -200,6 +200,16 @@ final class ConvertCommand implements Callable<Integer> {
             } else {
                 SpikeOptions.warnKept(gpx, file, err, "gpx2web convert");
             }
+            if (formatOf(target) == Format.fit) {
+                // a FIT file holds one path: an empty one has nothing to write, said and skipped
+                for (int i = 0; i < gpx.getPaths().size(); i++) {
+                    GPXPath path = gpx.getPaths().get(i);
+                    if (path.isEmpty()) {
+                        err.println("gpx2web convert: " + file + ": " + GpsSpikeFilter.label(i, path.getName())
+                                + "no point, skipped (not written as FIT)");
+                    }
+                }
+            }
             List<Path> written = write(gpx, file, target, err);
             out.printf(
                     Locale.ROOT,
@@ -280,14 +290,14 @@ final class ConvertCommand implements Callable<Integer> {
                 return List.of(target);
             }
             case fit -> {
-                if (gpx.getPaths().isEmpty()) {
-                    throw new IllegalArgumentException("no track or route to write as FIT");
+                List<GPXPath> paths = nonEmptyPaths(gpx);
+                if (paths.isEmpty()) {
+                    throw new IllegalArgumentException("no track or route with points to write as FIT");
                 }
-                // before any work: one file per path, at most --max-paths
+                // before any work: one file per non-empty path, at most --max-paths
                 OutputLimits.defaults()
                         .withMaxPathsPerDocument(maxPaths)
-                        .checkPaths(
-                                "FIT conversion", gpx.getName(), gpx.getPaths().size());
+                        .checkPaths("FIT conversion", gpx.getName(), paths.size());
                 FitFileWriter writer = new FitFileWriter();
                 FitWriteOptions options = fitOptions
                         .options(null)
@@ -296,10 +306,13 @@ final class ConvertCommand implements Callable<Integer> {
                 // every path on its own: one that FIT cannot hold is said and the others are written
                 List<byte[]> encoded = new ArrayList<>();
                 IllegalArgumentException firstFailure = null;
-                int paths = gpx.getPaths().size();
-                for (int i = 0; i < paths; i++) {
+                int all = gpx.getPaths().size();
+                for (int i = 0; i < all; i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    String which = paths == 1
+                    if (path.isEmpty()) {
+                        continue; // said above
+                    }
+                    String which = all == 1
                             ? FitFileWriter.describe(path)
                             : "path " + (i + 1) + " (" + FitFileWriter.describe(path) + ")";
                     java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
@@ -308,10 +321,11 @@ final class ConvertCommand implements Callable<Integer> {
                         result = writer.write(path, bytes, fitTypeFor(path), options);
                     } catch (IllegalArgumentException e) {
                         if (firstFailure == null) {
-                            firstFailure =
-                                    paths == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
+                            firstFailure = paths.size() == 1
+                                    ? e
+                                    : new IllegalArgumentException(which + ": " + e.getMessage(), e);
                         }
-                        if (paths > 1) {
+                        if (paths.size() > 1) {
                             err.println("gpx2web convert: " + file + ": " + which + " not written: " + e.getMessage());
                         }
                         continue;
@@ -336,7 +350,12 @@ final class ConvertCommand implements Callable<Integer> {
         }
     }
 
-    /** OUT, then OUT-2.fit, OUT-3.fit… for the further paths written. */
+    /** The paths a FIT conversion writes: the non-empty ones, in order (an empty one is skipped). */
+    private static List<GPXPath> nonEmptyPaths(GPX gpx) {
+        return gpx.getPaths().stream().filter(p -> !p.isEmpty()).toList();
+    }
+
+    /** OUT, then OUT-2.fit, OUT-3.fit… for the further paths written (skipped ones are not counted). */
     private static List<Path> fitFiles(Path target, int count) {
         List<Path> files = new ArrayList<>();
         for (int i = 0; i < count; i++) {
