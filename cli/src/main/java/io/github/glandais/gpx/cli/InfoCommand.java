@@ -11,6 +11,7 @@ import io.github.glandais.gpx.filter.SpikeReport;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.FitReadResult;
+import io.github.glandais.gpx.io.fit.PathTimes;
 import io.github.glandais.gpx.io.read.GPXFileReader;
 import io.github.glandais.gpx.io.read.GPXReadResult;
 import java.io.IOException;
@@ -125,6 +126,18 @@ final class InfoCommand implements Callable<Integer> {
             g.put("totalS", round1(gaps.totalS()));
             p.put("gaps", g);
         }
+        PathTimes clock = PathTimes.of(path);
+        if (clock.movedTimes() > 0 || clock.oneInstant()) {
+            // what FIT writing would fix in the times (convert to .fit says it too)
+            Map<String, Object> c = new LinkedHashMap<>();
+            c.put("movedTimes", clock.movedTimes());
+            c.put("stepBackS", clock.stepBackS());
+            c.put("oneInstant", clock.oneInstant());
+            c.put("saysUntimed", clock.saysUntimed());
+            c.put("earliest", formatTime(clock.earliest()));
+            c.put("latest", formatTime(clock.latest()));
+            p.put("clock", c);
+        }
         Elevations.describe(path, p);
         Instant start = path.getStartTime().orElse(null);
         Instant end = path.getEndTime().orElse(null);
@@ -222,6 +235,19 @@ final class InfoCommand implements Callable<Integer> {
                             g.get("longestAtPoint"),
                             ((Number) g.get("totalM")).doubleValue(),
                             g.get("totalS"));
+                    continue;
+                }
+                if (e.getKey().equals("clock") && v instanceof Map<?, ?> c) {
+                    out.printf(
+                            Locale.ROOT,
+                            "    %-20s %s times not ascending (largest step back %s s)%s%s%n",
+                            "clock:",
+                            c.get("movedTimes"),
+                            c.get("stepBackS"),
+                            Boolean.TRUE.equals(c.get("oneInstant")) ? ", all one instant" : "",
+                            Boolean.TRUE.equals(c.get("saysUntimed"))
+                                    ? "; untimed by evidence (a FIT course is timed at --course-speed)"
+                                    : "");
                     continue;
                 }
                 if (v instanceof Map) {

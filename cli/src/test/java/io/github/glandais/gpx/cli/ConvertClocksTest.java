@@ -80,6 +80,29 @@ class ConvertClocksTest {
     }
 
     @Test
+    void infoShowsTheClockFixes(@TempDir Path dir) throws IOException {
+        Path in = dir.resolve("log.gpx");
+        Files.writeString(in, gpx(clockStepsBack() + oneInstantRoute()));
+        CliRun run = CliRun.of("info", in.toString(), "--json");
+        assertEquals(0, run.exitCode(), run.err());
+        com.fasterxml.jackson.databind.JsonNode paths = new com.fasterxml.jackson.databind.ObjectMapper()
+                .readTree(run.out())
+                .findValue("paths");
+        com.fasterxml.jackson.databind.JsonNode log = paths.get(0).get("clock");
+        assertEquals(15, log.get("movedTimes").asInt());
+        assertEquals(720, log.get("stepBackS").asLong());
+        assertTrue(log.get("saysUntimed").asBoolean());
+        com.fasterxml.jackson.databind.JsonNode route = paths.get(1).get("clock");
+        assertTrue(route.get("oneInstant").asBoolean());
+        CliRun text = CliRun.of("info", in.toString());
+        assertTrue(
+                text.out()
+                        .contains("clock:               15 times not ascending (largest step back 720 s);"
+                                + " untimed by evidence"),
+                text.out());
+    }
+
+    @Test
     void aRouteAtOneInstantIsACourseAtTheCourseSpeedNamedAfterTheFile(@TempDir Path dir) throws IOException {
         Path in = dir.resolve("gdb-sample.gpx");
         Files.writeString(in, gpx(oneInstantRoute()));

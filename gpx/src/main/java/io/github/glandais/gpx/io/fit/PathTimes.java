@@ -23,6 +23,7 @@ import java.util.Objects;
  *     before it), {@code 0} when the times ascend
  * @param spanS last minus first time once made ascending, seconds (what a FIT file's elapsed time
  *     would be), {@code 0} with fewer than two timed points
+ * @param movedTimes how many times FIT writing moves to keep them ascending, in [0, timedPoints]
  */
 public record PathTimes(
         int points,
@@ -32,7 +33,8 @@ public record PathTimes(
         Instant earliest,
         Instant latest,
         long stepBackS,
-        long spanS) {
+        long spanS,
+        int movedTimes) {
 
     /**
      * A step back of at most this, seconds, is clock jitter (a receiver correcting its clock): the
@@ -44,6 +46,9 @@ public record PathTimes(
     public PathTimes {
         if (points < 0 || timedPoints < 0 || timedPoints > points) {
             throw new IllegalArgumentException("timed points " + timedPoints + " of " + points);
+        }
+        if (movedTimes < 0 || movedTimes > timedPoints) {
+            throw new IllegalArgumentException("moved times " + movedTimes + " of " + timedPoints);
         }
         if (stepBackS < 0 || spanS < 0) {
             throw new IllegalArgumentException("negative step back or span: " + stepBackS + ", " + spanS);
@@ -79,7 +84,7 @@ public record PathTimes(
             fit[i] = Math.round(time[i]); // seconds from any epoch: only differences matter here
         }
         long[] stats = new long[2];
-        FitFileWriter.makeAscending(fit, stats);
+        int moved = FitFileWriter.makeAscending(fit, stats);
         long span = timed < 2 ? 0 : Math.max(0, fit[lastTimed] - fit[firstTimed]);
         return new PathTimes(
                 n,
@@ -89,7 +94,8 @@ public record PathTimes(
                 timed == 0 ? null : GPXPath.toInstant(min),
                 timed == 0 ? null : GPXPath.toInstant(max),
                 stats[1],
-                span);
+                span,
+                moved);
     }
 
     /** @return whether every point (at least one) has a time */
