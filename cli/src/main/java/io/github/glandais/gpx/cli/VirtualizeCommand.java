@@ -72,7 +72,7 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true,
         sortOptions = false,
         description = {
-            "Rides every track and route of GPX or FIT files with a virtual cyclist (10 m resampling, elevation"
+            "Rides every track and route of GPX, TCX or FIT files with a virtual cyclist (10 m resampling, elevation"
                     + " fix, cornering and braking limits, power-balance simulation, heart rate, one point per"
                     + " second) and writes, per path, DIR/<name>.gpx and DIR/<name>.fit (a FIT activity).",
             "<name> is the input file's name without extension, with _1, _2… appended when the file has several"
@@ -88,7 +88,7 @@ final class VirtualizeCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "IN", description = "GPX or FIT files, or folders (read recursively)")
+    @Parameters(arity = "1..*", paramLabel = "IN", description = "GPX, TCX or FIT files, or folders (read recursively)")
     private List<Path> inputs;
 
     @Option(
@@ -460,6 +460,14 @@ final class VirtualizeCommand implements Callable<Integer> {
                 r.put("movingTimeS", round(s.movingTimeS(), 1));
                 r.put("pauses", ride.getGapCount());
                 QualityReport q = reportOf.get(k);
+                r.put("stalledS", round(s.stalledS(), 1));
+                // a replay (--power-from-data): the recorded stops and gaps not ridden
+                r.put(
+                        "stopsDropped",
+                        q == null ? 0 : q.pauses().map(p -> p.count()).orElse(0));
+                r.put(
+                        "stoppedRecordedS",
+                        q == null ? 0.0 : round(q.pauses().map(p -> p.pausedS()).orElse(0.0), 1));
                 r.put("spikesDropped", q == null ? 0 : q.spikesDropped());
                 r.put("warnings", q == null ? List.of() : q.warnings());
                 rides.add(r);

@@ -19,6 +19,9 @@ import java.util.Arrays;
  *     no heart rate
  * @param movingTimeS time inside segments, seconds: {@code totalTimeS} minus the pauses between
  *     segments (equal to it for one segment)
+ * @param stalledS time within segments below {@link MovingTime#MIN_SPEED_MS} (both ends of an
+ *     interval, by their speed), seconds: a rider crawling at the 2 km/h floor; the recorded stops a
+ *     replay did not ride are in {@link QualityReport#pauses()}
  */
 public record RideSummary(
         double totalTimeS,
@@ -27,7 +30,8 @@ public record RideSummary(
         double maxSpeedMs,
         double avgPowerW,
         double avgHrBpm,
-        double movingTimeS) {
+        double movingTimeS,
+        double stalledS) {
 
     /**
      * @param path a timed path (its derived columns computed)
@@ -58,7 +62,24 @@ public record RideSummary(
         double avgSpeed = moving > 0 ? distance / moving : Double.NaN;
         double avgPower = average(path, PropertyKeys.power, runs, moving);
         double avgHr = average(path, PropertyKeys.heartRate, runs, moving);
-        return new RideSummary(total, distance, avgSpeed, maxSpeed, avgPower, avgHr, moving);
+        double stalled = 0;
+        double[] time = path.rawColumn(PropertyKeys.time);
+        double[] speed = path.rawColumn(PropertyKeys.speed);
+        for (int i = 1; i < path.size() && speed != null; i++) {
+            double dt = time[i] - time[i - 1];
+            if (dt > 0
+                    && !path.isSegmentStart(i)
+                    && speed[i] < MovingTime.MIN_SPEED_MS
+                    && speed[i - 1] < MovingTime.MIN_SPEED_MS) {
+                stalled += dt;
+            }
+        }
+        return new RideSummary(total, distance, avgSpeed, maxSpeed, avgPower, avgHr, moving, stalled);
+    }
+
+    /** @return the pauses between segments, {@code totalTimeS − movingTimeS}, seconds */
+    public double stoppedS() {
+        return totalTimeS - movingTimeS;
     }
 
     /** Per segment: its first and last elapsed time (segments without a time are left out). */
