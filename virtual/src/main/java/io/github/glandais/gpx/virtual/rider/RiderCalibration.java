@@ -128,7 +128,40 @@ public final class RiderCalibration {
         Objects.requireNonNull(base, "base");
         Objects.requireNonNull(method, "method");
         checkRide(ride, name);
-        return method == Method.TIMEMATCH ? timeMatch(ride, name, base) : virtualElevation(ride, name, base);
+        RiderProfile calibrated =
+                method == Method.TIMEMATCH ? timeMatch(ride, name, base) : virtualElevation(ride, name, base);
+        return withPowersOf(ride, name, calibrated);
+    }
+
+    /**
+     * Fills a profile's unknown max and threshold power from a ride: max power the best {@value
+     * BestPower#MAX_POWER_WINDOW_S} s mean power ({@link BestPower}), threshold power {@value
+     * BestPower#THRESHOLD_SHARE} × the best {@value BestPower#THRESHOLD_WINDOW_S} s mean power. A
+     * value the profile already has (from an earlier profile or an option) is kept.
+     *
+     * @param ride the recorded ride
+     * @param name the ride's name, for the sources
+     * @param profile the profile
+     * @return the profile with the values it lacked and the ride gives
+     */
+    static RiderProfile withPowersOf(GPXPath ride, String name, RiderProfile profile) {
+        RiderProfile out = profile;
+        if (Double.isNaN(out.maxPowerW())) {
+            double best = BestPower.bestMeanW(ride, BestPower.MAX_POWER_WINDOW_S);
+            if (best > 0) {
+                out = out.withMaxPowerW(
+                        round(best, 0), "calibrate: best " + BestPower.MAX_POWER_WINDOW_S + " s power of " + name);
+            }
+        }
+        if (Double.isNaN(out.thresholdPowerW())) {
+            double best = BestPower.bestMeanW(ride, BestPower.THRESHOLD_WINDOW_S);
+            if (best > 0) {
+                out = out.withThresholdPowerW(
+                        round(BestPower.THRESHOLD_SHARE * best, 0),
+                        "calibrate: 95 % of the best 20 min power of " + name);
+            }
+        }
+        return out;
     }
 
     /**
