@@ -23,8 +23,9 @@ import org.openjdk.jmh.annotations.Warmup;
 /**
  * Reading the 10.8 MB, 32 k-point BWR GPX from memory (and, beside it, the GPS spike filter on the
  * path read, {@code spikeDetect}) (no disk I/O timed), ours against jpx 3.2.1,
- * and a bare StAX scan of the same bytes with the JDK's parser (every event pulled, nothing done
- * with it) as the ceiling of any StAX reader. Throughput in files/s; the {@code bytes} counter gives
+ * ours with the fast path off ({@code oursFullParser}), and bare StAX scans of the same bytes with
+ * the JDK's parser, Aalto and Woodstox (every event pulled, nothing done with it) as the ceiling of
+ * any StAX reader. Throughput in files/s; the {@code bytes} counter gives
  * bytes/s (MB/s = bytes/s ÷ 10⁶). One thread (JMH's default), so "on one core".
  */
 @State(Scope.Benchmark)
@@ -37,7 +38,12 @@ public class GpxReadBenchmark {
 
     byte[] bwr;
     private final GPXFileReader ours = new GPXFileReader();
-    private final XMLInputFactory stax = XMLInputFactory.newFactory();
+    private final GPXFileReader oursFull = new GPXFileReader().withFastPath(false);
+    /** The JDK's own parser, whatever else is on the class path. */
+    private final XMLInputFactory stax = XMLInputFactory.newDefaultFactory();
+
+    private final XMLInputFactory aalto = new com.fasterxml.aalto.stax.InputFactoryImpl();
+    private final XMLInputFactory woodstox = new com.ctc.wstx.stax.WstxInputFactory();
 
     private final GpsSpikeFilter spikes = new GpsSpikeFilter();
     private GPXPath bwrPath;
@@ -48,6 +54,11 @@ public class GpxReadBenchmark {
         bwrPath = ours.read(new ByteArrayInputStream(bwr), "bwr.gpx").getPaths().get(0);
         stax.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         stax.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, true);
+        for (XMLInputFactory f : new XMLInputFactory[] {aalto, woodstox}) {
+            f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
+            f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, true);
+            f.setProperty(XMLInputFactory.IS_COALESCING, false);
+        }
     }
 
     @Benchmark
@@ -98,10 +109,36 @@ public class GpxReadBenchmark {
         return io.jenetics.jpx.GPX.Reader.DEFAULT.read(new ByteArrayInputStream(bwr));
     }
 
+    /**
+     * Our reader with its byte-level fast path off ({@code
+     * GPXFileReader.withFastPath(false)}): the full StAX parser every time.
+     */
+    @Benchmark
+    public Object oursFullParser(Counters.Bytes b) throws IOException {
+        b.bytes += bwr.length;
+        return oursFull.read(new ByteArrayInputStream(bwr), "bwr.gpx");
+    }
+
     @Benchmark
     public int staxScanJdk(Counters.Bytes b) throws XMLStreamException {
+        return scan(stax, b);
+    }
+
+    /** The bare scan with Aalto 1.3.3 (every event pulled, nothing done with it). */
+    @Benchmark
+    public int staxScanAalto(Counters.Bytes b) throws XMLStreamException {
+        return scan(aalto, b);
+    }
+
+    /** The bare scan with Woodstox 7.3.0 (every event pulled, nothing done with it). */
+    @Benchmark
+    public int staxScanWoodstox(Counters.Bytes b) throws XMLStreamException {
+        return scan(woodstox, b);
+    }
+
+    private int scan(XMLInputFactory factory, Counters.Bytes b) throws XMLStreamException {
         b.bytes += bwr.length;
-        XMLStreamReader r = stax.createXMLStreamReader(new ByteArrayInputStream(bwr));
+        XMLStreamReader r = factory.createXMLStreamReader(new ByteArrayInputStream(bwr));
         int events = 0;
         while (r.hasNext()) {
             events += r.next();

@@ -123,30 +123,69 @@ public final class GPXFileReader {
     private static final GpsSpikeFilter SPIKES = new GpsSpikeFilter();
     private static final PowerSpikeFilter POWER_SPIKES = new PowerSpikeFilter();
 
+    /**
+     * The system property that turns the {@linkplain #withFastPath fast path} off by default when
+     * set to {@code false} ({@code -Dgpx2web.gpx.fastPath=false}).
+     */
+    public static final String FAST_PATH_PROPERTY = "gpx2web.gpx.fastPath";
+
+    /** The largest document the fast path holds in memory (64 MiB, at most an eighth of the heap). */
+    static final long FAST_PATH_MAX_BYTES =
+            Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 8);
+
     private final boolean lenient;
     private final ReadLimits limits;
+    private final boolean fastPath;
 
     /** A strict reader with the default {@link ReadLimits}. */
     public GPXFileReader() {
-        this(false, ReadLimits.defaults());
+        this(false, ReadLimits.defaults(), fastPathByDefault());
     }
 
-    private GPXFileReader(boolean lenient, ReadLimits limits) {
+    private GPXFileReader(boolean lenient, ReadLimits limits, boolean fastPath) {
         this.lenient = lenient;
         this.limits = Objects.requireNonNull(limits, "limits");
+        this.fastPath = fastPath;
+    }
+
+    private static boolean fastPathByDefault() {
+        return !"false"
+                .equalsIgnoreCase(System.getProperty(FAST_PATH_PROPERTY, "true").strip());
     }
 
     /** @return a reader that skips unreadable points instead of failing (see the class comment) */
     public static GPXFileReader lenient() {
-        return new GPXFileReader(true, ReadLimits.defaults());
+        return new GPXFileReader(true, ReadLimits.defaults(), fastPathByDefault());
     }
 
     /**
      * @param limits the bounds of one document (see {@link ReadLimits})
-     * @return a reader like this one (strict or lenient) with those limits
+     * @return a reader like this one (strict or lenient, fast path or not) with those limits
      */
     public GPXFileReader withReadLimits(ReadLimits limits) {
-        return new GPXFileReader(lenient, limits);
+        return new GPXFileReader(lenient, limits, fastPath);
+    }
+
+    /**
+     * The fast path (on unless {@value #FAST_PATH_PROPERTY} is {@code false}): a document of at
+     * most 64 MiB (and an eighth of the heap) is read whole into memory and scanned byte by byte
+     * without an XML parser when it is plain UTF-8 GPX (no DOCTYPE, comment, processing instruction
+     * or CDATA section, namespaces declared on the root, predefined entities and character
+     * references only); the moment it is anything else, or anything the full parser would warn
+     * about, fail on or refuse, the full StAX parser reads it from its start. Either way the
+     * result, the warnings, the errors (line and column) and the limits are the full parser's:
+     * turning it off changes only the speed.
+     *
+     * @param on whether to try the fast path first
+     * @return a reader like this one with the fast path on or off
+     */
+    public GPXFileReader withFastPath(boolean on) {
+        return new GPXFileReader(lenient, limits, on);
+    }
+
+    /** @return whether this reader tries the {@linkplain #withFastPath fast path} first */
+    public boolean isFastPath() {
+        return fastPath;
     }
 
     /** @return whether this reader is lenient */
@@ -194,6 +233,13 @@ public final class GPXFileReader {
     public GPXReadResult readDetailed(Path file) throws IOException {
         Objects.requireNonNull(file, "file");
         String name = file.toString();
+        if (fastPath) {
+            long size = Files.size(file);
+            if (size <= FAST_PATH_MAX_BYTES && size <= limits.maxDocumentBytes()) {
+                byte[] bytes = Files.readAllBytes(file);
+                return readBytes(bytes, bytes.length, name);
+            }
+        }
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file), BUFFER_SIZE)) {
             if (!lenient) {
                 return readStrict(in, name);
@@ -212,11 +258,44 @@ public final class GPXFileReader {
      */
     public GPXReadResult readDetailed(InputStream in, String sourceName) throws IOException {
         Objects.requireNonNull(in, "in");
+        if (fastPath) {
+            long max = Math.min(FAST_PATH_MAX_BYTES, limits.maxDocumentBytes());
+            byte[] head = new byte[(int) Math.min(max + 1, Math.max(in.available(), 0) + 1L + BUFFER_SIZE)];
+            int n = 0;
+            while (true) {
+                int r = in.readNBytes(head, n, head.length - n);
+                n += r;
+                if (n < head.length) {
+                    return readBytes(head, n, sourceName); // the whole stream, within the bound
+                }
+                if (head.length > max) {
+                    break;
+                }
+                head = Arrays.copyOf(head, (int) Math.min(max + 1, (long) head.length * 2));
+            }
+            // longer than the fast path holds: the full parser streams what was read, then the rest
+            in = new SequenceInputStream(new ByteArrayInputStream(head, 0, n), in);
+        }
         if (!lenient) {
             return readStrict(in, sourceName);
         }
         Replay replay = new Replay(in, REPLAY_BYTES);
         return readLenient(new BufferedInputStream(replay, BUFFER_SIZE), sourceName, replay::again);
+    }
+
+    /** The fast path on a whole document, then, when it cannot, the full parser on the same bytes. */
+    private GPXReadResult readBytes(byte[] bytes, int len, String source) throws IOException {
+        GPX gpx = FastGpxScanner.scan(bytes, len, limits);
+        if (gpx != null) {
+            List<String> warnings = new ArrayList<>();
+            qualityWarnings(gpx.getPaths(), warnings);
+            return new GPXReadResult(gpx, 0, false, warnings);
+        }
+        InputStream in = new ByteArrayInputStream(bytes, 0, len);
+        if (!lenient) {
+            return readStrict(in, source);
+        }
+        return readLenient(in, source, () -> new ByteArrayInputStream(bytes, 0, len));
     }
 
     private GPXReadResult readStrict(InputStream in, String source) throws IOException {
@@ -364,7 +443,19 @@ public final class GPXFileReader {
 
     private static GPXReadResult finish(GpxParser parser, boolean truncated) {
         List<String> warnings = new ArrayList<>(parser.warnings);
-        List<GPXPath> paths = parser.gpx.getPaths();
+        qualityWarnings(parser.gpx.getPaths(), warnings);
+        return new GPXReadResult(parser.gpx, parser.skippedPoints, truncated, warnings);
+    }
+
+    /**
+     * What both XML readers do with the paths they read: elevations out of physical bounds cleared,
+     * arrays computed, GPS and power spikes reported (at most {@link GPXReadResult#MAX_WARNINGS}
+     * warnings in all).
+     *
+     * @param paths the paths read, trimmed and computed in place
+     * @param warnings where the findings are added
+     */
+    static void qualityWarnings(List<GPXPath> paths, List<String> warnings) {
         for (int k = 0; k < paths.size(); k++) {
             GPXPath path = paths.get(k);
             path.trimToSize();
@@ -381,7 +472,6 @@ public final class GPXFileReader {
                 }
             }
         }
-        return new GPXReadResult(parser.gpx, parser.skippedPoints, truncated, warnings);
     }
 
     private static XMLInputFactory factory(boolean namespaceAware, ReadLimits limits) {

@@ -33,7 +33,7 @@ final class GpxParser {
     private static final String CLUETRUST_NS = "http://www.cluetrust.com/XML/GPXDATA/1/0";
 
     /** Children of {@code <gpx>} in GPX 1.0 or 1.1 that are skipped without complaint. */
-    private static final Set<String> GPX_CHILDREN = Set.of(
+    static final Set<String> GPX_CHILDREN = Set.of(
             "metadata",
             "wpt",
             "rte",
@@ -51,12 +51,12 @@ final class GpxParser {
             "copyright",
             "link");
     /** Children of {@code <trk>} and {@code <rte>} in GPX 1.0 or 1.1. */
-    private static final Set<String> PATH_CHILDREN = Set.of(
+    static final Set<String> PATH_CHILDREN = Set.of(
             "name", "cmt", "desc", "src", "url", "urlname", "link", "number", "type", "extensions", "trkseg", "rtept");
     /** Children of {@code <trkseg>}. */
-    private static final Set<String> SEGMENT_CHILDREN = Set.of("trkpt", "extensions");
+    static final Set<String> SEGMENT_CHILDREN = Set.of("trkpt", "extensions");
     /** Children of {@code <wpt>}, {@code <rtept>}, {@code <trkpt>} in GPX 1.0 or 1.1. */
-    private static final Set<String> POINT_CHILDREN = Set.of(
+    static final Set<String> POINT_CHILDREN = Set.of(
             "ele",
             "time",
             "course",
@@ -548,10 +548,16 @@ final class GpxParser {
             return true;
         }
         String ns = ns();
+        return ns.equals(gpxNs) || ns.equals(GPX11_NS) || ns.equals(GPX10_NS) || isExtensionNamespace(ns);
+    }
+
+    /**
+     * @param ns a namespace URI, {@code ""} for none
+     * @return whether extension elements in it are read, besides the GPX namespaces: none, Garmin's,
+     *     ClueTrust's
+     */
+    static boolean isExtensionNamespace(String ns) {
         return ns.isEmpty()
-                || ns.equals(gpxNs)
-                || ns.equals(GPX11_NS)
-                || ns.equals(GPX10_NS)
                 || ns.startsWith(GARMIN_NS_PREFIX)
                 || ns.startsWith(GARMIN_NS_PREFIX_HTTPS)
                 || ns.equals(CLUETRUST_NS);
