@@ -42,8 +42,18 @@ public class GpxReadBenchmark {
     /** The JDK's own parser, whatever else is on the class path. */
     private final XMLInputFactory stax = XMLInputFactory.newDefaultFactory();
 
-    private final XMLInputFactory aalto = new com.fasterxml.aalto.stax.InputFactoryImpl();
-    private final XMLInputFactory woodstox = new com.ctc.wstx.stax.WstxInputFactory();
+    // by name: Woodstox 7's classes carry OSGi annotations that javac warns about when linked
+    private final XMLInputFactory aalto = factory("com.fasterxml.aalto.stax.InputFactoryImpl");
+    private final XMLInputFactory woodstox = factory("com.ctc.wstx.stax.WstxInputFactory");
+
+    private static XMLInputFactory factory(String className) {
+        try {
+            return (XMLInputFactory)
+                    Class.forName(className).getDeclaredConstructor().newInstance();
+        } catch (ReflectiveOperationException e) {
+            throw new IllegalStateException(className, e);
+        }
+    }
 
     private final GpsSpikeFilter spikes = new GpsSpikeFilter();
     private GPXPath bwrPath;

@@ -7,6 +7,9 @@ import io.github.glandais.gpx.data.GPXWaypoint;
 import io.github.glandais.gpx.data.PathType;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.data.ReadLimits;
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.time.Instant;
 import java.util.Arrays;
@@ -86,6 +89,9 @@ final class FastGpxScanner {
         NAME_START['_'] = true;
     }
 
+    private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final long SPACES = 0x2020202020202020L;
+
     private static final int ELE = PropertyKeys.ele.ordinal();
     private static final int TIME = PropertyKeys.time.ordinal();
     private static final int SPEED = PropertyKeys.speed.ordinal();
@@ -147,6 +153,7 @@ final class FastGpxScanner {
     private final String[] prefixUri = new String[MAX_ATTRIBUTES];
     private final int[] prefixKind = new int[MAX_ATTRIBUTES];
     private int prefixCount;
+    private int lastPrefix = -1;
     private int defaultKind;
 
     // text of the current element
@@ -172,7 +179,8 @@ final class FastGpxScanner {
     }
 
     /**
-     * @param bytes the whole document
+     * @param bytes the whole document (when longer than {@code len}, {@code bytes[len]} is
+     *     overwritten)
      * @param len its length in {@code bytes}
      * @param limits the bounds of the read
      * @return the document as {@link GpxParser} reads it (paths not finished: no derived arrays),
@@ -181,6 +189,10 @@ final class FastGpxScanner {
     static GPX scan(byte[] bytes, int len, ReadLimits limits) {
         if (len > limits.maxDocumentBytes()) {
             return null;
+        }
+        if (len < bytes.length) {
+            // past the document, a zero byte: no construct accepts it, so nothing is read past len
+            bytes[len] = 0;
         }
         FastGpxScanner s = new FastGpxScanner(bytes, len, limits);
         try {
@@ -519,15 +531,12 @@ final class FastGpxScanner {
         }
         int s = attrValueStart[attr];
         int n = attrValueLen[attr];
-        char[] t = ensureText(n);
-        for (int i = 0; i < n; i++) {
-            int c = b[s + i];
-            if (c < 0) {
+        for (int i = s; i < s + n; i++) {
+            if (b[i] < 0) {
                 throw fallback(); // not a number anyway
             }
-            t[i] = (char) c;
         }
-        double v = NumberParser.parse(t, 0, n);
+        double v = NumberParser.parse(b, s, n);
         if (!(v >= -limit && v <= limit)) {
             throw fallback(); // NaN too
         }
@@ -595,7 +604,47 @@ final class FastGpxScanner {
         skipElement();
     }
 
+    /**
+     * The text of the current element when it is plain ASCII without a reference or CR, straight
+     * from the bytes, consuming the end tag: its offset in {@link #b}, its length in {@link
+     * #plainLen}; or -1 (nothing consumed) when it is not.
+     */
+    private int plainText() throws Fallback {
+        if (pendingEnd) {
+            pendingEnd = false;
+            depth--;
+            plainLen = 0;
+            return pos;
+        }
+        final byte[] buf = b;
+        int s = pos;
+        int p = s;
+        while (COPY[buf[p] & 0xFF]) {
+            p++;
+        }
+        if (buf[p] != '<' || buf[p + 1] != '/' || p - s > limits.maxTextChars()) {
+            return -1;
+        }
+        plainLen = p - s;
+        pos = p;
+        endTag();
+        return s;
+    }
+
+    private int plainLen;
+
     private double readNumber() throws Fallback {
+        int s = plainText();
+        if (s >= 0) {
+            if (NumberParser.isBlank(b, s, plainLen)) {
+                return Double.NaN;
+            }
+            double v = NumberParser.parse(b, s, plainLen);
+            if (Double.isNaN(v) || Double.isInfinite(v)) {
+                throw fallback();
+            }
+            return v;
+        }
         readText();
         if (NumberParser.isBlank(text, 0, textLen)) {
             return Double.NaN;
@@ -608,12 +657,22 @@ final class FastGpxScanner {
     }
 
     private double readTime(boolean waypoint) throws Fallback {
-        readText();
-        if (NumberParser.isBlank(text, 0, textLen)) {
-            return Double.NaN;
-        }
-        if (!times.parse(text, 0, textLen)) {
-            throw fallback();
+        int s = plainText();
+        if (s >= 0) {
+            if (NumberParser.isBlank(b, s, plainLen)) {
+                return Double.NaN;
+            }
+            if (!times.parse(b, s, plainLen)) {
+                throw fallback();
+            }
+        } else {
+            readText();
+            if (NumberParser.isBlank(text, 0, textLen)) {
+                return Double.NaN;
+            }
+            if (!times.parse(text, 0, textLen)) {
+                throw fallback();
+            }
         }
         if (waypoint) {
             wptTime = Instant.ofEpochSecond(times.epochSecond, times.nanos);
@@ -724,13 +783,6 @@ final class FastGpxScanner {
         return text;
     }
 
-    private char[] ensureText(int n) throws Fallback {
-        if (n > text.length) {
-            growText(n);
-        }
-        return text;
-    }
-
     /** The next start or end tag (skipping text, which is checked); depth kept as the parser's. */
     private int next() throws Fallback {
         if (pendingEnd) {
@@ -750,16 +802,27 @@ final class FastGpxScanner {
     /** Skips character data up to the next {@code <}, checking it. */
     private void skipText() throws Fallback {
         final byte[] buf = b;
+        final int last = end - 8;
         int p = pos;
         while (true) {
             int c = buf[p] & 0xFF;
-            if (SKIP[c]) {
-                p++;
-                continue;
+            if (c == ' ' && p <= last) {
+                // indentation: eight bytes at a time up to the first that is not a space
+                long x = (long) LONGS.get(buf, p) ^ SPACES;
+                if (x == 0) {
+                    p += 8;
+                    continue;
+                }
+                p += Long.numberOfTrailingZeros(x) >>> 3;
+                c = buf[p] & 0xFF;
             }
             if (c == '<') {
                 pos = p;
                 return;
+            }
+            if (SKIP[c]) {
+                p++;
+                continue;
             }
             if (c == '&') {
                 pos = p;
@@ -788,10 +851,8 @@ final class FastGpxScanner {
         int s = stackStart[depth - 1];
         int n = stackLen[depth - 1];
         int p = pos + 2;
-        for (int i = 0; i < n; i++) {
-            if (b[p + i] != b[s + i]) {
-                throw fallback();
-            }
+        if (p + n > end || !sameBytes(s, p, n)) {
+            throw fallback();
         }
         p += n;
         int c = b[p];
@@ -1028,6 +1089,10 @@ final class FastGpxScanner {
     }
 
     private int prefixIndex(int s, int n) {
+        int last = lastPrefix;
+        if (last >= 0 && prefixLen[last] == n && sameBytes(prefixStart[last], s, n)) {
+            return last;
+        }
         for (int i = 0; i < prefixCount; i++) {
             if (prefixLen[i] == n) {
                 int ps = prefixStart[i];
@@ -1036,6 +1101,7 @@ final class FastGpxScanner {
                     k++;
                 }
                 if (k == n) {
+                    lastPrefix = i;
                     return i;
                 }
             }
@@ -1167,6 +1233,11 @@ final class FastGpxScanner {
             }
         }
         return null;
+    }
+
+    /** @return whether {@code b[x, x + n)} and {@code b[y, y + n)} are equal ({@code y + n <= end}) */
+    private boolean sameBytes(int x, int y, int n) {
+        return Arrays.equals(b, x, x + n, b, y, y + n);
     }
 
     /** @return whether the current element's local name is {@code s} (ASCII) */

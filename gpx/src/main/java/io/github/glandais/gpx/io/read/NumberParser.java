@@ -27,8 +27,23 @@ final class NumberParser {
     private NumberParser() {}
 
     /** @return whether {@code c} is XML whitespace (space, tab, CR, LF) */
-    static boolean isXmlWhitespace(char c) {
+    static boolean isXmlWhitespace(int c) {
         return c == ' ' || c == '\n' || c == '\r' || c == '\t';
+    }
+
+    /**
+     * @param c bytes
+     * @param off first index
+     * @param len number of bytes
+     * @return whether the range is empty or XML whitespace only
+     */
+    static boolean isBlank(byte[] c, int off, int len) {
+        for (int i = off; i < off + len; i++) {
+            if (!isXmlWhitespace(c[i])) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**
@@ -138,5 +153,92 @@ final class NumberParser {
     private static double slow(char[] c, int start, int end) {
         // the grammar was checked: Double.parseDouble accepts every such string
         return Double.parseDouble(new String(c, start, end - start));
+    }
+
+    /**
+     * As {@link #parse(char[], int, int)} on ASCII bytes (the same algorithm, so the same value).
+     *
+     * @param c bytes
+     * @param off first index
+     * @param len number of bytes
+     * @return the value, or {@link #INVALID} (NaN) when the trimmed range is not a decimal number
+     */
+    static double parse(byte[] c, int off, int len) {
+        int i = off;
+        int end = off + len;
+        while (i < end && isXmlWhitespace(c[i])) {
+            i++;
+        }
+        while (end > i && isXmlWhitespace(c[end - 1])) {
+            end--;
+        }
+        if (i == end) {
+            return INVALID;
+        }
+        int start = i;
+        boolean negative = false;
+        if (c[i] == '-' || c[i] == '+') {
+            negative = c[i] == '-';
+            i++;
+        }
+        long mantissa = 0;
+        boolean exact = true;
+        int intDigits = 0;
+        while (i < end && c[i] >= '0' && c[i] <= '9') {
+            if (mantissa < ACCUMULATE_LIMIT) {
+                mantissa = mantissa * 10 + (c[i] - '0');
+            } else {
+                exact = false;
+            }
+            intDigits++;
+            i++;
+        }
+        int fracDigits = 0;
+        int fracSeen = 0;
+        if (i < end && c[i] == '.') {
+            i++;
+            while (i < end && c[i] >= '0' && c[i] <= '9') {
+                if (mantissa < ACCUMULATE_LIMIT) {
+                    mantissa = mantissa * 10 + (c[i] - '0');
+                    fracDigits++;
+                } else if (c[i] != '0') {
+                    // a significant digit that does not fit: let the JDK round it
+                    exact = false;
+                }
+                fracSeen++;
+                i++;
+            }
+        }
+        if (intDigits == 0 && fracSeen == 0) {
+            return INVALID;
+        }
+        if (i < end && (c[i] == 'e' || c[i] == 'E')) {
+            i++;
+            if (i < end && (c[i] == '-' || c[i] == '+')) {
+                i++;
+            }
+            int expDigits = 0;
+            while (i < end && c[i] >= '0' && c[i] <= '9') {
+                expDigits++;
+                i++;
+            }
+            if (expDigits == 0 || i != end) {
+                return INVALID;
+            }
+            return slow(c, start, end);
+        }
+        if (i != end) {
+            return INVALID;
+        }
+        if (!exact || mantissa >= MAX_EXACT || fracDigits >= POW10.length) {
+            return slow(c, start, end);
+        }
+        double v = fracDigits == 0 ? (double) mantissa : mantissa / POW10[fracDigits];
+        return negative ? -v : v;
+    }
+
+    private static double slow(byte[] c, int start, int end) {
+        // the grammar was checked: Double.parseDouble accepts every such string
+        return Double.parseDouble(new String(c, start, end - start, java.nio.charset.StandardCharsets.ISO_8859_1));
     }
 }

@@ -236,4 +236,65 @@ class FastPathDifferentialTest {
         assertTrue(
                 GPXFileReader.lenient().withFastPath(false).withFastPath(true).isFastPath());
     }
+
+    /** The byte versions of the number and time parsers the fast path uses agree with the char ones. */
+    @Test
+    void theByteParsersAgreeWithTheCharParsers() {
+        Random random = new Random(7);
+        String[] fixed = {
+            "0",
+            "-0",
+            "+1",
+            "45.1234567",
+            " 190.4 ",
+            "1e3",
+            "1E-3",
+            ".5",
+            "5.",
+            "-",
+            "",
+            " ",
+            "1e",
+            "0x10",
+            "NaN",
+            "Infinity",
+            "1d",
+            "12345678901234567890.5",
+            "0.1234567890123456789012345",
+            "2022-04-30T14:23:46Z",
+            "2022-04-30T14:23:46.123456789+02:00",
+            "2022-02-30T00:00:00Z",
+            "2020-01-01T24:00:00Z",
+            "2020-01-01",
+            "2020-01-01T00:00:00",
+            "2020-01-01T00:00:00.Z",
+            "+2020-01-01T00:00:00Z",
+            "2020-01-01t00:00:00z"
+        };
+        List<String> inputs = new ArrayList<>(List.of(fixed));
+        for (int i = 0; i < 20_000; i++) {
+            inputs.add(
+                    i % 2 == 0
+                            ? Double.toString((random.nextDouble() - 0.5) * Math.pow(10, random.nextInt(12) - 4))
+                            : String.format(java.util.Locale.ROOT, "%.7f", (random.nextDouble() - 0.5) * 360));
+        }
+        IsoTimeParser chars = new IsoTimeParser();
+        IsoTimeParser bytes = new IsoTimeParser();
+        for (String s : inputs) {
+            char[] c = s.toCharArray();
+            byte[] b = s.getBytes(StandardCharsets.ISO_8859_1);
+            assertEquals(
+                    Double.doubleToRawLongBits(NumberParser.parse(c, 0, c.length)),
+                    Double.doubleToRawLongBits(NumberParser.parse(b, 0, b.length)),
+                    s);
+            assertEquals(NumberParser.isBlank(c, 0, c.length), NumberParser.isBlank(b, 0, b.length), s);
+            boolean okc = chars.parse(c, 0, c.length);
+            boolean okb = bytes.parse(b, 0, b.length);
+            assertEquals(okc, okb, s);
+            if (okc) {
+                assertEquals(chars.epochSecond, bytes.epochSecond, s);
+                assertEquals(chars.nanos, bytes.nanos, s);
+            }
+        }
+    }
 }
