@@ -11,8 +11,8 @@ import java.util.Locale;
 
 /**
  * Times {@link GPXFileReader#read(Path)} of one file the way {@code bench/fastgpx.sh} times
- * fastgpx's {@code load}: the best of 10 loads from the page cache (after 30 loads of warm-up for
- * the JIT), one thread. Prints one line: milliseconds, MB/s (10⁶ bytes), points and the channels
+ * fastgpx's {@code load}: the best of 10 loads from the page cache (after 8 s or 400 loads of
+ * warm-up, so that the JIT has compiled the reader), one thread. Prints one line: milliseconds, MB/s (10⁶ bytes), points and the channels
  * read.
  *
  * <pre>
@@ -32,7 +32,8 @@ public final class ReadTimer {
         boolean fast = args.length < 2 || !"full".equals(args[1]);
         GPXFileReader reader = new GPXFileReader().withFastPath(fast);
         GPX gpx = null;
-        for (int i = 0; i < 30; i++) {
+        long warmUntil = System.nanoTime() + 8_000_000_000L;
+        for (int i = 0; i < 400 && System.nanoTime() < warmUntil; i++) {
             gpx = reader.read(file);
         }
         long best = Long.MAX_VALUE;
