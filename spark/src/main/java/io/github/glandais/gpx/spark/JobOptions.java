@@ -5,8 +5,12 @@ import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
+import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.PathStart;
+import io.github.glandais.gpx.virtual.VirtualizeService;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
+import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import java.io.Serializable;
 import java.time.Duration;
 import java.time.Instant;
@@ -103,9 +107,20 @@ import java.util.Set;
  * @param ftpW convert, virtualize: FIT activity threshold power, W ({@code --ftp}), or {@code null}
  * @param excludePowerZeros convert, virtualize: FIT average power over the non-zero values only
  *     ({@code --exclude-power-zeros})
+ * @param riderFile virtualize: a rider profile file ({@code --rider}, readable by every executor), or
+ *     {@code null}
+ * @param airDensityKgM3 virtualize: a fixed air density, kg/m³ ({@code --air-density}), or {@code
+ *     null} (from the points' temperature and elevation)
+ * @param explicitRiderOptions virtualize: the rider options given ({@code --mass}, {@code --cd},
+ *     {@code --area}, {@code --crr}, {@code --efficiency}): with {@code --rider}, only these override
+ *     the profile
  * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
  *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
  *     OutputLimits#maxPathsPerDocument()})
+ * @param pacing virtualize: {@code constant} (the default) or {@code np} ({@code --pacing}: power varied
+ *     with grade at the constant ride's normalized power, {@link PacingPlanner})
+ * @param maxPowerW virtualize: the rider's maximum power for {@code --pacing np}, W ({@code
+ *     --max-power}, in (0, {@value Cyclist#MAX_POWER_W}]), or {@code null} for the planner's default
  */
 public record JobOptions(
         Operation operation,
@@ -162,7 +177,12 @@ public record JobOptions(
         String pathStart,
         int maxPaths,
         Double ftpW,
-        boolean excludePowerZeros)
+        boolean excludePowerZeros,
+        String riderFile,
+        Double airDensityKgM3,
+        List<String> explicitRiderOptions,
+        String pacing,
+        Double maxPowerW)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -188,6 +208,9 @@ public record JobOptions(
     private static final Set<Operation> TILES =
             EnumSet.of(Operation.FIX_ELEVATION, Operation.VIRTUALIZE, Operation.CLIMBS);
     private static final Set<Operation> ALL = EnumSet.allOf(Operation.class);
+
+    /** The rider options that override a {@code --rider} profile when given. */
+    static final List<String> RIDER_OPTIONS = List.of("--mass", "--cd", "--area", "--crr", "--efficiency");
 
     /** The options with a value, and the operations that take them. */
     private static final Map<String, Set<Operation>> VALUED = new LinkedHashMap<>();
@@ -222,6 +245,8 @@ public record JobOptions(
         FLAGS.put("--offline", TILES);
         VALUED.put("--max-tiles", TILES);
         VALUED.put("--path-start", VIRTUALIZE);
+        VALUED.put("--pacing", VIRTUALIZE);
+        VALUED.put("--max-power", VIRTUALIZE);
         VALUED.put("--max-paths", EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE));
         VALUED.put("--tiles-deadline", TILES);
         for (String o : new String[] {
@@ -238,7 +263,9 @@ public record JobOptions(
             "--wind-speed",
             "--wind-direction",
             "--start",
-            "--hr-model"
+            "--hr-model",
+            "--rider",
+            "--air-density"
         }) {
             VALUED.put(o, VIRTUALIZE);
         }
@@ -316,11 +343,27 @@ public record JobOptions(
         if (tilesDeadlineS != null && tilesDeadlineS < 1) {
             throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
         }
+        if (!List.of("constant", "np").contains(pacing)) {
+            throw new IllegalArgumentException("--pacing: constant or np, got '" + pacing + "'");
+        }
+        if (maxPowerW != null && !(maxPowerW > 0 && maxPowerW <= Cyclist.MAX_POWER_W)) {
+            throw new IllegalArgumentException(
+                    "--max-power must be in (0, " + Cyclist.MAX_POWER_W + "] W, got " + maxPowerW);
+        }
+        if (maxPowerW != null && !"np".equals(pacing)) {
+            throw new IllegalArgumentException("--max-power is for --pacing np");
+        }
         if (!List.of("sequential", "same", "daily").contains(pathStart)) {
             throw new IllegalArgumentException("--path-start: sequential, same or daily, got '" + pathStart + "'");
         }
         if (maxPaths < 1 || maxPaths > MAX_PATHS_LIMIT) {
             throw new IllegalArgumentException("--max-paths must be in [1, " + MAX_PATHS_LIMIT + "], got " + maxPaths);
+        }
+        explicitRiderOptions = explicitRiderOptions == null ? List.of() : List.copyOf(explicitRiderOptions);
+        if (airDensityKgM3 != null
+                && !(airDensityKgM3 >= AirDensityRule.MIN_KG_M3 && airDensityKgM3 <= AirDensityRule.MAX_KG_M3)) {
+            throw new IllegalArgumentException("--air-density must be in [" + AirDensityRule.MIN_KG_M3 + ", "
+                    + AirDensityRule.MAX_KG_M3 + "] kg/m³, got " + airDensityKgM3);
         }
         if (maxWaypointsPerDocument < 0) {
             throw new IllegalArgumentException(
@@ -453,7 +496,24 @@ public record JobOptions(
                 values.getOrDefault("--path-start", "sequential").toLowerCase(Locale.ROOT),
                 count(values, "--max-paths", OutputLimits.DEFAULT_MAX_PATHS_PER_DOCUMENT),
                 values.containsKey("--ftp") ? number(values, "--ftp", 0) : null,
-                values.containsKey("--exclude-power-zeros"));
+                values.containsKey("--exclude-power-zeros"),
+                values.get("--rider"),
+                values.containsKey("--air-density") ? number(values, "--air-density", 0) : null,
+                RIDER_OPTIONS.stream().filter(values::containsKey).toList(),
+                values.getOrDefault("--pacing", "constant").toLowerCase(Locale.ROOT),
+                values.containsKey("--max-power") ? number(values, "--max-power", 0) : null);
+    }
+
+    /**
+     * @param profileMaxPowerW the rider profile's maximum power, W, NaN when it has none
+     * @return the pacing planner of {@code --pacing np}, {@code null} for {@code constant}; its maximum
+     *     power is {@link #maxPowerW()}, else the profile's, else the planner's default
+     */
+    public PacingPlanner pacingPlanner(double profileMaxPowerW) {
+        if (!"np".equals(pacing)) {
+            return null;
+        }
+        return new PacingPlanner(new VirtualizeService(), maxPowerW == null ? profileMaxPowerW : maxPowerW);
     }
 
     /** @return {@link #pathStart()} as the enhancer's rule */
@@ -659,6 +719,11 @@ public record JobOptions(
                 pathStart,
                 maxPaths,
                 ftpW,
-                excludePowerZeros);
+                excludePowerZeros,
+                riderFile,
+                airDensityKgM3,
+                explicitRiderOptions,
+                pacing,
+                maxPowerW);
     }
 }

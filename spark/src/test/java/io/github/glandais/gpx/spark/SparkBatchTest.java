@@ -3,6 +3,7 @@ package io.github.glandais.gpx.spark;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -111,10 +112,29 @@ class SparkBatchTest {
     }
 
     @Test
+    void tcxIsReadByContentWhateverItsName() throws Exception {
+        Path in = tmp.resolve("tcx");
+        Files.createDirectories(in);
+        Path tcx = Path.of("../gpx/src/test/resources/tcx/multi-lap.tcx");
+        Files.copy(tcx, in.resolve("run.tcx"));
+        Files.copy(tcx, in.resolve("misnamed.gpx"));
+        Path out = tmp.resolve("tcx-out");
+        SparkBatch.Report report =
+                SparkBatch.run(spark, JobOptions.parse("convert", in.toString(), out.toString(), "--to", "gpx"));
+        assertEquals(2, report.filesOk(), () -> report.results().toString());
+        assertEquals(Set.of("run.gpx", "misnamed.gpx"), SparkTesting.files(out).keySet());
+        for (String name : List.of("run.gpx", "misnamed.gpx")) {
+            GPX gpx = io.github.glandais.gpx.io.TrackFiles.read(out.resolve(name));
+            assertEquals(5, gpx.getPointCount(), name);
+            assertEquals(2, gpx.getPaths().get(0).getSegmentCount(), name);
+        }
+    }
+
+    @Test
     void inputsAreNamedAsTheBatchRunnerNamesThem() throws Exception {
         Path in = tmp.resolve("names");
-        for (String name :
-                List.of("ride.gpx", "ride.fit", "RIDE.Gpx", "x/ride.gpx", "x/y/z.FIT", "notes.txt", ".hidden.gpx")) {
+        for (String name : List.of(
+                "ride.gpx", "ride.fit", "RIDE.Gpx", "x/ride.gpx", "x/y/z.FIT", "run.TCX", "notes.txt", ".hidden.gpx")) {
             Files.createDirectories(in.resolve(name).getParent());
             Files.writeString(in.resolve(name), "x");
         }
@@ -422,6 +442,38 @@ class SparkBatchTest {
                             + " command goes to JobOptions and FileOperations (spark module), or, when it only concerns"
                             + " the terminal, to notForSpark here");
         }
+    }
+
+    @Test
+    void pacingAsTheCommandLine() {
+        assertNull(JobOptions.parse("virtualize", "in", "out").pacingPlanner(Double.NaN));
+        assertNull(JobOptions.parse("virtualize", "in", "out", "--pacing", "constant")
+                .pacingPlanner(Double.NaN));
+        assertTrue(Double.isNaN(JobOptions.parse("virtualize", "in", "out", "--pacing", "np")
+                .pacingPlanner(Double.NaN)
+                .getMaxPowerW()));
+        assertEquals(
+                350,
+                JobOptions.parse("virtualize", "in", "out", "--pacing", "np", "--max-power", "350")
+                        .pacingPlanner(300)
+                        .getMaxPowerW());
+        assertEquals(
+                300,
+                JobOptions.parse("virtualize", "in", "out", "--pacing", "np")
+                        .pacingPlanner(300)
+                        .getMaxPowerW(),
+                "the profile's maximum when --max-power is not given");
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class, () -> JobOptions.parse("virtualize", "in", "out", "--pacing", "fast"));
+        assertEquals("--pacing: constant or np, got 'fast'", e.getMessage());
+        e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("virtualize", "in", "out", "--pacing", "np", "--max-power", "0"));
+        assertTrue(e.getMessage().startsWith("--max-power must be in (0, 2500"), e.getMessage());
+        e = assertThrows(
+                IllegalArgumentException.class,
+                () -> JobOptions.parse("virtualize", "in", "out", "--max-power", "300"));
+        assertEquals("--max-power is for --pacing np", e.getMessage());
     }
 
     @Test
