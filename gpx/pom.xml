@@ -58,6 +58,7 @@
             <configuration>
               <excludes combine.children="append">
                 <exclude>**/JazzerFuzzTest.java</exclude>
+                <exclude>**/FastPathJazzerFuzzTest.java</exclude>
               </excludes>
             </configuration>
           </execution>
@@ -102,7 +103,10 @@
                 <id>jazzer-regression</id>
                 <goals><goal>test</goal></goals>
                 <configuration>
-                  <includes><include>**/JazzerFuzzTest.java</include></includes>
+                  <includes>
+                    <include>**/JazzerFuzzTest.java</include>
+                    <include>**/FastPathJazzerFuzzTest.java</include>
+                  </includes>
                 </configuration>
               </execution>
               <execution>
