@@ -4,6 +4,10 @@
 #
 #   bench/fastgpx.sh [FILE.gpx]      (default: the BWR GPX of ../shared/testdata)
 #
+# Wall time (best of 10) first, then CPU time of the same reads interleaved (fastgpx: best of
+# FASTGPX_CPU_N `time.thread_time()` around `fastgpx.load`; ours: best of FASTGPX_CPU_N × 5
+# ThreadMXBean CPU times of a read from memory), which is what to compare on a loaded machine.
+#
 # Needs bench/target/benchmarks.jar (mvn -q -Pbench -pl bench -am package -DskipTests) and a CPython
 # >= 3.12: python3.12 on the PATH, pyenv's 3.12.x, or uv; fastgpx is installed from PyPI (a binary
 # wheel, no compiler) into bench/target/fastgpx-venv once.
@@ -61,4 +65,21 @@ print(f"fastgpx 0.8.0: {best * 1e3:.1f} ms, {n / best / 1e6:.0f} MB/s, {pts} poi
 PY
 java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" fast
 java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" full
+cpu_n="${FASTGPX_CPU_N:-100}"
+cpu_fastgpx() {
+  "$venv/bin/python" - "$file" "$cpu_n" <<'PY'
+import os, sys, time
+import fastgpx
+f, k = sys.argv[1], int(sys.argv[2])
+best = float("inf")
+for _ in range(k):
+    t = time.thread_time()
+    fastgpx.load(f)
+    best = min(best, time.thread_time() - t)
+print(f"fastgpx 0.8.0 CPU time: {best * 1e3:.1f} ms, {os.path.getsize(f) / best / 1e6:.0f} MB/s")
+PY
+}
+cpu_fastgpx
+java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" fast cpu "$((cpu_n * 5))"
+cpu_fastgpx
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"

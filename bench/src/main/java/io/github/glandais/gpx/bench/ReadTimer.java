@@ -4,7 +4,10 @@ import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.read.GPXFileReader;
+import java.io.ByteArrayInputStream;
 import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
@@ -16,8 +19,13 @@ import java.util.Locale;
  * read.
  *
  * <pre>
- * java -cp bench/target/benchmarks.jar io.github.glandais.gpx.bench.ReadTimer FILE.gpx [fast|full]
+ * java -cp bench/target/benchmarks.jar io.github.glandais.gpx.bench.ReadTimer FILE.gpx [fast|full] [cpu N]
  * </pre>
+ *
+ * <p>With {@code cpu N}, on a loaded machine: the best of N thread CPU times ({@link
+ * ThreadMXBean#getCurrentThreadCpuTime()}) of {@link GPXFileReader#read(java.io.InputStream,
+ * String)} on the file's bytes from memory, which {@code bench/fastgpx.sh} compares with fastgpx's
+ * {@code time.thread_time()}.
  */
 public final class ReadTimer {
 
@@ -36,11 +44,23 @@ public final class ReadTimer {
         for (int i = 0; i < 400 && System.nanoTime() < warmUntil; i++) {
             gpx = reader.read(file);
         }
+        boolean cpu = args.length >= 4 && "cpu".equals(args[2]);
         long best = Long.MAX_VALUE;
-        for (int i = 0; i < 10; i++) {
-            long t = System.nanoTime();
-            gpx = reader.read(file);
-            best = Math.min(best, System.nanoTime() - t);
+        if (cpu) {
+            byte[] bytes = Files.readAllBytes(file);
+            ThreadMXBean mx = ManagementFactory.getThreadMXBean();
+            int n = Integer.parseInt(args[3]);
+            for (int i = 0; i < n; i++) {
+                long t = mx.getCurrentThreadCpuTime();
+                gpx = reader.read(new ByteArrayInputStream(bytes), file.toString());
+                best = Math.min(best, mx.getCurrentThreadCpuTime() - t);
+            }
+        } else {
+            for (int i = 0; i < 10; i++) {
+                long t = System.nanoTime();
+                gpx = reader.read(file);
+                best = Math.min(best, System.nanoTime() - t);
+            }
         }
         long points = 0;
         StringBuilder channels = new StringBuilder();
@@ -65,8 +85,9 @@ public final class ReadTimer {
         double ms = best / 1e6;
         System.out.printf(
                 Locale.ROOT,
-                "gpx2web %s: %.1f ms, %.0f MB/s, %d points (lat,lon,%s)%n",
+                "gpx2web %s%s: %.1f ms, %.0f MB/s, %d points (lat,lon,%s)%n",
                 fast ? "GPXFileReader" : "GPXFileReader (fast path off)",
+                cpu ? " CPU time" : "",
                 ms,
                 Files.size(file) / 1e3 / ms,
                 points,

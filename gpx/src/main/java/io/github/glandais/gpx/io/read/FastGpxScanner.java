@@ -928,26 +928,30 @@ final class FastGpxScanner {
      * @return the colon's offset in the name, or -1
      */
     private int name() throws Fallback {
+        final byte[] buf = b;
+        final boolean[] nameChar = NAME;
         int s = pos;
-        if (!NAME_START[b[pos] & 0xFF]) {
+        int p = s;
+        if (!NAME_START[buf[p] & 0xFF]) {
             throw fallback();
         }
-        pos++;
+        p++;
         int colon = -1;
         while (true) {
-            int c = b[pos] & 0xFF;
-            if (NAME[c]) {
-                pos++;
+            int c = buf[p] & 0xFF;
+            if (nameChar[c]) {
+                p++;
             } else if (c == ':' && colon < 0) {
-                colon = pos - s;
-                pos++;
-                if (!NAME_START[b[pos] & 0xFF]) {
+                colon = p - s;
+                p++;
+                if (!NAME_START[buf[p] & 0xFF]) {
                     throw fallback();
                 }
             } else {
-                if (pos - s > MAX_NAME) {
+                if (p - s > MAX_NAME) {
                     throw fallback();
                 }
+                pos = p;
                 return colon;
             }
         }
@@ -1237,7 +1241,20 @@ final class FastGpxScanner {
 
     /** @return whether {@code b[x, x + n)} and {@code b[y, y + n)} are equal ({@code y + n <= end}) */
     private boolean sameBytes(int x, int y, int n) {
-        return Arrays.equals(b, x, x + n, b, y, y + n);
+        // names are short: a plain loop (eight bytes at a time when it can) beats Arrays.equals' set-up
+        final byte[] buf = b;
+        int i = 0;
+        for (; i + 8 <= n; i += 8) {
+            if ((long) LONGS.get(buf, x + i) != (long) LONGS.get(buf, y + i)) {
+                return false;
+            }
+        }
+        for (; i < n; i++) {
+            if (buf[x + i] != buf[y + i]) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** @return whether the current element's local name is {@code s} (ASCII) */
