@@ -1,5 +1,8 @@
 package io.github.glandais.gpx.io.read;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
 import java.time.DateTimeException;
 import java.time.LocalDateTime;
 import java.time.OffsetDateTime;
@@ -199,6 +202,15 @@ final class IsoTimeParser {
         return slow(new String(c, i, end - i, java.nio.charset.StandardCharsets.ISO_8859_1));
     }
 
+    private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+
+    /** The last valid date {@link #fast(byte[], int, int)} read: its first eight bytes, the next two, its day. */
+    private long lastDateHead;
+
+    private int lastDateDay;
+    private long lastDays;
+    private boolean lastDateValid;
+
     private boolean fast(byte[] c, int s, int end) {
         if (end - s < 19
                 || c[s + 4] != '-'
@@ -208,15 +220,28 @@ final class IsoTimeParser {
                 || c[s + 16] != ':') {
             return false;
         }
-        int year = digits(c, s, 4);
-        int month = digits(c, s + 5, 2);
-        int day = digits(c, s + 8, 2);
+        // consecutive points share their date: its ten bytes, once checked, give the day again
+        long head = (long) LONGS.get(c, s);
+        int dayBytes = (c[s + 8] & 0xFF) | (c[s + 9] & 0xFF) << 8;
+        long days;
+        if (lastDateValid && head == lastDateHead && dayBytes == lastDateDay) {
+            days = lastDays;
+        } else {
+            int year = digits(c, s, 4);
+            int month = digits(c, s + 5, 2);
+            int day = digits(c, s + 8, 2);
+            if (year < 0 || month < 1 || month > 12 || day < 1 || day > monthLength(year, month)) {
+                return false;
+            }
+            days = daysFromCivil(year, month, day);
+            lastDateHead = head;
+            lastDateDay = dayBytes;
+            lastDays = days;
+            lastDateValid = true;
+        }
         int hour = digits(c, s + 11, 2);
         int minute = digits(c, s + 14, 2);
         int second = digits(c, s + 17, 2);
-        if (year < 0 || month < 1 || month > 12 || day < 1 || day > monthLength(year, month)) {
-            return false;
-        }
         if (hour < 0 || hour > 24 || minute < 0 || minute > 59 || second < 0 || second > 59) {
             return false;
         }
@@ -257,7 +282,6 @@ final class IsoTimeParser {
         } else {
             return false;
         }
-        long days = daysFromCivil(year, month, day);
         epochSecond = days * 86_400L + hour * 3600L + minute * 60L + second - offsetSeconds;
         nanos = nano;
         return true;

@@ -74,6 +74,48 @@ class IsoTimeParserTest {
         }
     }
 
+    /**
+     * One parser read many times, as a reader does: the byte version remembers the last valid date,
+     * so a sequence mixing the same date with other dates, other times and invalid texts must give
+     * what a fresh parser gives on each text.
+     */
+    @Test
+    void byteParserReusedAgreesWithFreshCharParser() {
+        SplittableRandom random = new SplittableRandom(11);
+        String[] fixed = {
+            "2022-04-30T14:23:46Z",
+            "2022-04-30T25:00:00Z",
+            "2022-04-31T14:23:46Z",
+            "2022-04-30T14:60:46Z",
+            "2022-04-3xT14:23:46Z",
+            "2022-04-30T24:00:00Z",
+            "2022-04-30t14:23:46.5+02:00",
+            "2021-02-29T00:00:00Z",
+            "2020-02-29T00:00:00Z",
+            "2022-04-30 14:23:46Z",
+            "2022-04-30T14:23:4"
+        };
+        IsoTimeParser reused = new IsoTimeParser();
+        for (int i = 0; i < 50_000; i++) {
+            String text;
+            if (random.nextInt(3) == 0) {
+                text = fixed[random.nextInt(fixed.length)];
+            } else {
+                long s = 1_651_000_000L + random.nextLong(3 * 86_400L);
+                text = Instant.ofEpochSecond(s).toString();
+            }
+            byte[] b = text.getBytes(java.nio.charset.StandardCharsets.ISO_8859_1);
+            IsoTimeParser fresh = new IsoTimeParser();
+            char[] c = text.toCharArray();
+            boolean expected = fresh.parse(c, 0, c.length);
+            assertEquals(expected, reused.parse(b, 0, b.length), text);
+            if (expected) {
+                assertEquals(fresh.epochSecond, reused.epochSecond, text);
+                assertEquals(fresh.nanos, reused.nanos, text);
+            }
+        }
+    }
+
     @Test
     void daysFromCivilMatchesEpochDays() {
         assertEquals(0, IsoTimeParser.daysFromCivil(1970, 1, 1));
