@@ -7,6 +7,7 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.elevation.SmoothService;
 import io.github.glandais.gpx.filter.GPXPerDistance;
 import io.github.glandais.gpx.filter.GPXPerSecond;
+import io.github.glandais.gpx.io.fit.FitFileReader;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -44,7 +45,7 @@ public final class BoundedMemoryMain {
 
     /**
      * @param args the operation ({@code climbs}, {@code perDistance}, {@code perSecond}, {@code
-     *     smooth}, {@code fit}) and the number of points
+     *     smooth}, {@code fit}, {@code fitRead}) and the number of points
      * @throws Exception on failure
      */
     public static void main(String[] args) throws Exception {
@@ -71,6 +72,17 @@ public final class BoundedMemoryMain {
                 try {
                     new FitFileWriter().writeActivity(path, file);
                     result = Files.size(file);
+                } finally {
+                    Files.deleteIfExists(file);
+                }
+            }
+            case "fitRead" -> {
+                // the activity of the ride at the point limit, read back with the ride released
+                Path file = Files.createTempFile("bounded-memory-", ".fit");
+                try {
+                    new FitFileWriter().writeActivity(path, file);
+                    path = null;
+                    result = new FitFileReader().read(file).getPaths().get(0).size();
                 } finally {
                     Files.deleteIfExists(file);
                 }

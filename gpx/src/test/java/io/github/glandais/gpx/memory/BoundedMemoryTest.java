@@ -12,8 +12,8 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
 /**
- * Climbs, resampling, smoothing and FIT writing on a valid timed ride at the point limit (10^6
- * points, 880 km, 9.3 days) fit in a 256 MB heap: each runs in a child JVM with {@code -Xmx256m}.
+ * Climbs, resampling, smoothing, FIT writing and reading (the activity written, read back) on a
+ * valid timed ride at the point limit (10^6 points, 880 km, 9.3 days) fit in a 256 MB heap: each runs in a child JVM with {@code -Xmx256m}.
  */
 class BoundedMemoryTest {
 
@@ -35,7 +35,7 @@ class BoundedMemoryTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = {"climbs", "perDistance", "perSecond", "smooth", "fit"})
+    @ValueSource(strings = {"climbs", "perDistance", "perSecond", "smooth", "fit", "fitRead"})
     void atThePointLimitIn256Mb(String op) throws Exception {
         String out = runChild(BoundedMemoryMain.class.getName(), op, Integer.toString(Limits.DEFAULT_MAX_POINTS));
         assertTrue(out.contains("ok " + op + " " + Limits.DEFAULT_MAX_POINTS), out);

@@ -17,6 +17,7 @@ import java.nio.file.Path;
 import java.time.Instant;
 import java.time.ZoneOffset;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 
@@ -201,7 +202,7 @@ public final class FitFileReader {
                     "byte 0 (the file's size)");
         }
         try (InputStream in = Files.newInputStream(file)) {
-            return readDetailed(in, file.toString());
+            return readDetailed(readFit(in, file.toString(), size), file.toString());
         }
     }
 
@@ -213,15 +214,18 @@ public final class FitFileReader {
      * @throws IOException when it cannot be read
      */
     public FitReadResult readDetailed(InputStream in, String sourceName) throws IOException {
-        return readDetailed(readFit(in, sourceName), sourceName);
+        return readDetailed(readFit(in, sourceName, -1), sourceName);
     }
 
     /**
      * Reads the whole input (at most {@link ReadLimits#maxFitBytes()}), after checking that it starts
      * with a FIT header: a large file that is not FIT (a video, a GPX) is refused after 12 bytes
      * instead of being loaded, a header declaring more data than the limit before its data is read.
+     * A file whose size is known is read into one array of that size (no copies).
+     *
+     * @param knownSize the size of the file, {@code -1} for a stream
      */
-    private byte[] readFit(InputStream in, String sourceName) throws IOException {
+    private byte[] readFit(InputStream in, String sourceName, long knownSize) throws IOException {
         byte[] head = in.readNBytes(FitContainer.MIN_HEADER_SIZE);
         boolean fit = head.length == FitContainer.MIN_HEADER_SIZE
                 && head[8] == '.'
@@ -245,27 +249,45 @@ public final class FitFileReader {
                     "ReadLimits.maxFitBytes",
                     "byte 4");
         }
-        byte[] rest = in.readNBytes((int) Math.min(Integer.MAX_VALUE - 16, max - head.length + 1));
-        if (head.length + (long) rest.length > max) {
+        byte[] start = head;
+        if (knownSize > head.length && knownSize <= max) {
+            start = Arrays.copyOf(head, (int) knownSize);
+            int n = in.readNBytes(start, head.length, start.length - head.length);
+            if (n < start.length - head.length) {
+                return Arrays.copyOf(start, head.length + n); // shorter than its size said
+            }
+            int next = in.read();
+            if (next < 0) {
+                return start;
+            }
+            // the file grew while read: read on, as a stream
+            start = Arrays.copyOf(start, start.length + 1);
+            start[start.length - 1] = (byte) next;
+        }
+        byte[] rest = in.readNBytes((int) Math.min(Integer.MAX_VALUE - 16, Math.max(0, max - start.length + 1)));
+        if (start.length + (long) rest.length > max) {
             throw LimitExceededException.ofRead(
                     sourceName,
                     "bytes in one FIT input",
-                    head.length + (long) rest.length,
+                    start.length + (long) rest.length,
                     true,
                     max,
                     "ReadLimits.maxFitBytes",
                     "byte " + max);
         }
-        byte[] all = new byte[head.length + rest.length];
-        System.arraycopy(head, 0, all, 0, head.length);
-        System.arraycopy(rest, 0, all, head.length, rest.length);
+        byte[] all = Arrays.copyOf(start, start.length + rest.length);
+        System.arraycopy(rest, 0, all, start.length, rest.length);
         return all;
     }
 
-    private FitReadResult readDetailed(byte[] data, String sourceName) throws FitFormatException {
+    private FitReadResult readDetailed(byte[] input, String sourceName) throws FitFormatException {
         List<String> warnings = new ArrayList<>();
         FitDocument.Builder document = keepDocument ? new FitDocument.Builder() : null;
-        List<FitDecodedFile> files = decode(data, sourceName, warnings, document);
+        List<FitDecodedFile> files = decode(input, sourceName, warnings, document);
+        // the input is needed past this point only by the document: released otherwise (a large
+        // file's bytes would stay beside its columns while the paths are built)
+        byte[] data = document == null ? null : input;
+        input = null;
         GPX gpx = new GPX();
         int recordCount = 0;
         int[] counts = new int[2]; // without position, skipped

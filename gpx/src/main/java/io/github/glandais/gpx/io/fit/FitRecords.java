@@ -46,21 +46,18 @@ final class FitRecords {
      */
     int[] segment;
 
-    /** The most records a part reserves before it has read them (about 20 MB of columns). */
-    static final int MAX_INITIAL_CAPACITY = 1 << 18;
-
     /** The most records the columns ever hold: what the read limits allow. */
     private final int maxRecords;
 
     /**
      * @param capacity the records expected (the columns grow by half beyond it); at least {@link
-     *     #MIN_CAPACITY}, at most {@link #MAX_INITIAL_CAPACITY} and {@code maxRecords} are allocated
+     *     #MIN_CAPACITY} and at most {@code maxRecords} are allocated
      * @param maxRecords the most records the columns will hold (the caller refuses more before
      *     {@link #add()}): they never grow past it
      */
     FitRecords(int capacity, int maxRecords) {
         this.maxRecords = Math.max(1, maxRecords);
-        int n = Math.min(this.maxRecords, Math.max(MIN_CAPACITY, Math.min(MAX_INITIAL_CAPACITY, capacity)));
+        int n = Math.min(this.maxRecords, Math.max(MIN_CAPACITY, capacity));
         fitTime = new long[n];
         latSc = new int[n];
         lonSc = new int[n];
@@ -76,9 +73,10 @@ final class FitRecords {
 
     /**
      * The capacity to start with for a part of {@code partBytes} bytes: one record per {@link
-     * #BYTES_PER_RECORD} bytes (a little above what the devices of the corpus write per record, so
-     * that an ordinary ride needs no growth and a file of other messages reserves little), never
-     * more than {@code remaining} (what the read limits still allow).
+     * #BYTES_PER_RECORD} bytes, never more than {@code remaining} (what the read limits still allow).
+     * A ride of the usual 1 s records (32 to 50 bytes each, definitions and other messages
+     * included) then needs no growth, or one at its end; a file of other messages reserves at most
+     * 2.4 bytes of columns per byte of input, which the input itself already holds in memory.
      *
      * @param partBytes the size of the part
      * @param remaining the records the limits still allow
@@ -86,11 +84,14 @@ final class FitRecords {
      */
     static int capacityFor(long partBytes, long remaining) {
         long estimate = partBytes / BYTES_PER_RECORD + 1;
-        return (int) Math.max(1, Math.min(Math.min(estimate, remaining), MAX_INITIAL_CAPACITY));
+        return (int) Math.max(1, Math.min(estimate, Math.min(remaining, Integer.MAX_VALUE - 16)));
     }
 
-    /** Bytes per record of the initial estimate (the BWR ride: 48 bytes of file per record). */
-    static final int BYTES_PER_RECORD = 40;
+    /**
+     * Bytes per record of the initial estimate: the BWR ride has 48 bytes of file per record, the
+     * activities {@link FitFileWriter} writes about 34.
+     */
+    static final int BYTES_PER_RECORD = 32;
 
     /** @return the number of records */
     int size() {
