@@ -24,6 +24,8 @@
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-nop</artifactId><scope>test</scope></dependency>
     <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope></dependency>
+    <!-- CorpusSkipReport (a TestExecutionListener of the test-jar): one console line per corpus test class skipped -->
+    <dependency><groupId>org.junit.platform</groupId><artifactId>junit-platform-launcher</artifactId><scope>test</scope></dependency>
   </dependencies>
 
   <build>
@@ -58,6 +60,7 @@
             <configuration>
               <excludes combine.children="append">
                 <exclude>**/JazzerFuzzTest.java</exclude>
+                <exclude>**/FastPathJazzerFuzzTest.java</exclude>
               </excludes>
             </configuration>
           </execution>
@@ -102,7 +105,10 @@
                 <id>jazzer-regression</id>
                 <goals><goal>test</goal></goals>
                 <configuration>
-                  <includes><include>**/JazzerFuzzTest.java</include></includes>
+                  <includes>
+                    <include>**/JazzerFuzzTest.java</include>
+                    <include>**/FastPathJazzerFuzzTest.java</include>
+                  </includes>
                 </configuration>
               </execution>
               <execution>

@@ -30,8 +30,10 @@ import io.github.glandais.gpx.virtual.QualityCheckException;
 import io.github.glandais.gpx.virtual.QualityReport;
 import io.github.glandais.gpx.virtual.RideDocuments;
 import io.github.glandais.gpx.virtual.RideSummary;
+import io.github.glandais.gpx.virtual.VirtualizeService;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
 import io.github.glandais.gpx.virtual.power.aero.wind.WindProvider;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderConstant;
 import io.github.glandais.gpx.virtual.power.cyclist.PowerProviderFromData;
 import io.github.glandais.gpx.virtual.rider.AirDensityRule;
@@ -147,6 +149,30 @@ final class VirtualizeCommand implements Callable<Integer> {
             names = "--power-from-data",
             description = "ride with the file's recorded power instead of the constant power")
     private boolean powerFromData;
+
+    /** How the rider spends its power. */
+    enum Pacing {
+        /** The course's rider as it is: the constant P* (or the recorded power). */
+        constant,
+        /** Power varied with grade at the constant rider's normalized power ({@link PacingPlanner}). */
+        np
+    }
+
+    @Option(
+            names = "--pacing",
+            paramLabel = "RULE",
+            description = "constant (the optimal power P* with the original's speed band) or np (power varied with"
+                    + " grade, more uphill, less downhill, at the normalized power of the constant ride, bounded by"
+                    + " --max-power and the speed limits); default: ${DEFAULT-VALUE}")
+    private Pacing pacing = Pacing.constant;
+
+    @Option(
+            names = "--max-power",
+            paramLabel = "W",
+            description = "the rider's maximum power for --pacing np, W (default: the --rider profile's maxPowerW, else"
+                    + " 1.5 x --power)")
+    @OptionRange(min = 0, minExclusive = true, max = Cyclist.MAX_POWER_W, unit = "W")
+    private Double maxPower;
 
     @Option(
             names = "--rider",
@@ -288,6 +314,14 @@ final class VirtualizeCommand implements Callable<Integer> {
                 .withStrictQuality(strict)
                 .withPathStart(pathStart.rule)
                 .withOutputLimits(OutputLimits.defaults().withMaxPathsPerDocument(maxPaths));
+        if (maxPower != null && pacing != Pacing.np) {
+            throw new IllegalArgumentException("--max-power is for --pacing np");
+        }
+        if (pacing == Pacing.np) {
+            // --max-power, else the profile's (--rider), else the planner's default (1.5 x --power)
+            double maxW = maxPower != null ? maxPower : profile.maxPowerW();
+            enhancer = enhancer.withPacing(new PacingPlanner(new VirtualizeService(), maxW));
+        }
         Instant startTime = parseStart(start);
         // before any work: times the outputs can hold, for the longest rides the limits allow
         try {
@@ -431,11 +465,18 @@ final class VirtualizeCommand implements Callable<Integer> {
                 GPX doc = RideDocuments.document(gpx, ride);
                 GPXFileWriter gpxWriter = new GPXFileWriter(gpxPower.powerEncoding());
                 outputs.add(gpxOut, o -> gpxWriter.write(doc, o));
-                byte[] fit = new FitFileWriter()
-                        .toBytes(
+                java.io.ByteArrayOutputStream fitBytes = new java.io.ByteArrayOutputStream();
+                // what the FIT writer changes (far waypoints, moved times) is said, one line each
+                for (String w : new FitFileWriter()
+                        .write(
                                 ride,
+                                fitBytes,
                                 fitType == FitType.course ? FitFileType.COURSE : FitFileType.ACTIVITY,
-                                settings.fitOptions().withWaypoints(gpx.getWaypoints()));
+                                settings.fitOptions().withWaypoints(gpx.getWaypoints()))
+                        .warnings()) {
+                    err.println("gpx2web virtualize: " + file + ": " + name + ".fit: " + w);
+                }
+                byte[] fit = fitBytes.toByteArray();
                 outputs.add(fitOut, o -> o.write(fit));
                 RideSummary s = RideSummary.of(ride);
                 Map<String, Object> r = new LinkedHashMap<>();
@@ -449,6 +490,7 @@ final class VirtualizeCommand implements Callable<Integer> {
                 r.put("avgSpeedMs", round(s.avgSpeedMs(), 3));
                 r.put("maxSpeedMs", round(s.maxSpeedMs(), 3));
                 r.put("avgPowerW", round(s.avgPowerW(), 1));
+                r.put("normalizedPowerW", round(s.normalizedPowerW(), 1));
                 r.put("avgHrBpm", round(s.avgHrBpm(), 1));
                 r.put("movingTimeS", round(s.movingTimeS(), 1));
                 r.put("pauses", ride.getGapCount());
@@ -466,7 +508,7 @@ final class VirtualizeCommand implements Callable<Integer> {
                 rides.add(r);
                 lines.add(String.format(
                         Locale.ROOT,
-                        "%s: %.2f km in %s%s, %.1f km/h (max %.1f), %s, %s",
+                        "%s: %.2f km in %s%s, %.1f km/h (max %.1f), %s%s, %s",
                         gpxOut,
                         s.distanceM() / 1000,
                         hms(s.totalTimeS()),
@@ -477,6 +519,9 @@ final class VirtualizeCommand implements Callable<Integer> {
                         s.avgSpeedMs() * 3.6,
                         s.maxSpeedMs() * 3.6,
                         Double.isNaN(s.avgPowerW()) ? "no power" : String.format(Locale.ROOT, "%.0f W", s.avgPowerW()),
+                        Double.isNaN(s.normalizedPowerW())
+                                ? ""
+                                : String.format(Locale.ROOT, " (NP %.0f W)", s.normalizedPowerW()),
                         Double.isNaN(s.avgHrBpm())
                                 ? "no heart rate"
                                 : String.format(Locale.ROOT, "%.0f bpm", s.avgHrBpm())));

@@ -5,7 +5,6 @@ import io.github.glandais.gpx.batch.BatchOutputs;
 import io.github.glandais.gpx.data.GPX;
 import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.OutputLimits;
-import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.GainPreset;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
@@ -24,6 +23,7 @@ import io.github.glandais.gpx.io.fit.FitFileType;
 import io.github.glandais.gpx.io.fit.FitFileWriter;
 import io.github.glandais.gpx.io.fit.FitReadResult;
 import io.github.glandais.gpx.io.fit.FitWriteOptions;
+import io.github.glandais.gpx.io.fit.FitWriteResult;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.io.write.PathCsvWriter;
 import io.github.glandais.gpx.io.write.PathJsonWriter;
@@ -46,6 +46,7 @@ import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import io.github.glandais.gpx.virtual.rider.RiderHeartRate;
 import io.github.glandais.gpx.virtual.rider.RiderProfile;
 import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Path;
@@ -55,6 +56,7 @@ import java.time.ZoneId;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.WeakHashMap;
@@ -113,11 +115,13 @@ public final class FileOperations {
                                         .withDensifyMaxStepM(options.densifyM()))),
                         options.readLimits());
             case VIRTUALIZE:
+                RiderProfile profile = riderProfile(options, conf);
                 GPXEnhancer enhancer = new GPXEnhancer(elevationStep(options), heartRateModel(options, conf))
                         .withKeepSpikes(options.keepSpikes())
                         .withStrictQuality(options.strict())
                         .withPathStart(options.pathStartRule())
-                        .withOutputLimits(options.outputLimits());
+                        .withOutputLimits(options.outputLimits())
+                        .withPacing(options.pacingPlanner(profile.maxPowerW()));
                 // before any file (on the driver, where the services are built first): the times the
                 // outputs can hold, for the longest rides the limits allow, as gpx2web virtualize
                 try {
@@ -138,7 +142,7 @@ public final class FileOperations {
                 }
                 return virtualize(
                         enhancer,
-                        courseFactory(options, conf),
+                        courseFactory(options, profile),
                         options.start(),
                         options.simplify(),
                         powerEncoding(options),
@@ -173,6 +177,22 @@ public final class FileOperations {
                 throw new IllegalArgumentException("--course-speed must be > 0 km/h, got " + o.courseSpeedKmh());
             }
             f = f.withCourseSpeedMs(o.courseSpeedKmh() / 3.6);
+        }
+        if (o.courseTiming() != null) {
+            try {
+                f = f.withCourseTiming(FitWriteOptions.CourseTiming.valueOf(
+                        o.courseTiming().trim().toUpperCase(Locale.ROOT)));
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException(
+                        "--course-timing must be moving, recorded or speed, got " + o.courseTiming(), e);
+            }
+        }
+        if (o.coursePointMaxDistanceM() != null) {
+            if (!(o.coursePointMaxDistanceM() >= 0 && o.coursePointMaxDistanceM() <= 1_000_000)) {
+                throw new IllegalArgumentException(
+                        "--course-point-max-distance must be in [0, 1000000] m, got " + o.coursePointMaxDistanceM());
+            }
+            f = f.withCoursePointMaxDistanceM(o.coursePointMaxDistanceM());
         }
         if (o.pauseThresholdS() != null) {
             if (!(o.pauseThresholdS() > 0)) {
@@ -388,12 +408,38 @@ public final class FileOperations {
                 // one file per path, at most --max-paths, as gpx2web convert
                 outputLimits.checkPaths(
                         "FIT conversion", gpx.getName(), gpx.getPaths().size());
-                // encode every path first: a path FIT cannot hold fails the file before any output
-                FitWriteOptions withWaypoints = fitOptions.withWaypoints(gpx.getWaypoints());
+                // encode every path first: a path FIT cannot hold is logged and left out (the others
+                // are written, as gpx2web convert), the file fails only when none can be written
+                FitWriteOptions withWaypoints =
+                        fitOptions.withWaypoints(gpx.getWaypoints()).withCourseName(outputs.baseName());
                 List<byte[]> files = new ArrayList<>();
-                for (int i = 0; i < gpx.getPaths().size(); i++) {
+                IllegalArgumentException firstFailure = null;
+                int paths = gpx.getPaths().size();
+                for (int i = 0; i < paths; i++) {
                     GPXPath path = gpx.getPaths().get(i);
-                    files.add(fitWriter.toBytes(path, fitType(path), withWaypoints));
+                    String which = paths == 1
+                            ? FitFileWriter.describe(path)
+                            : "path " + (i + 1) + " (" + FitFileWriter.describe(path) + ")";
+                    ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+                    FitWriteResult result;
+                    try {
+                        result = fitWriter.write(path, bytes, fitType(path), withWaypoints);
+                    } catch (IllegalArgumentException e) {
+                        LOG.warn("{}: {} not written: {}", outputs.baseName(), which, e.getMessage());
+                        if (firstFailure == null) {
+                            firstFailure =
+                                    paths == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
+                        }
+                        continue;
+                    }
+                    // nothing moved silently: what the writer changed, logged per path
+                    for (String w : result.warnings()) {
+                        LOG.warn("{}: {}: {}", outputs.baseName(), which, w);
+                    }
+                    files.add(bytes.toByteArray());
+                }
+                if (files.isEmpty()) {
+                    throw firstFailure;
                 }
                 for (int i = 0; i < files.size(); i++) {
                     byte[] bytes = files.get(i);
@@ -408,9 +454,7 @@ public final class FileOperations {
                     case "activity":
                         return FitFileType.ACTIVITY;
                     default:
-                        return path.count(PropertyKeys.time) == path.size() && !path.isEmpty()
-                                ? FitFileType.ACTIVITY
-                                : FitFileType.COURSE;
+                        return FitFileWriter.autoType(path);
                 }
             }
         };
@@ -579,7 +623,7 @@ public final class FileOperations {
      * configuration) or the defaults, the rider options on top (with a profile, only those given),
      * {@code --air-density} fixing the density.
      */
-    private static CourseFactory courseFactory(JobOptions o, Configuration conf) throws IOException {
+    private static CourseFactory courseFactory(JobOptions o, RiderProfile profile) {
         Cyclist cyclist =
                 new Cyclist(o.massKg(), o.powerW(), o.maxBrakeG(), o.cd(), o.areaM2(), o.maxLeanDeg(), o.maxSpeedKmh());
         Bike bike = new Bike(
@@ -592,6 +636,14 @@ public final class FileOperations {
         WindProvider wind = o.windSpeedMs() == 0
                 ? new WindProviderNone()
                 : new WindProviderConstant(o.windSpeedMs(), Math.toRadians(o.windDirectionDeg()));
+        return CourseFactory.of(profile, cyclist, bike, power, wind);
+    }
+
+    /**
+     * The rider profile as gpx2web virtualize builds it: {@code --rider} (read through Hadoop) or the
+     * defaults, the explicit options on top, {@code --air-density} fixing the density.
+     */
+    private static RiderProfile riderProfile(JobOptions o, Configuration conf) throws IOException {
         RiderProfile profile = RiderProfile.defaults();
         boolean fromFile = o.riderFile() != null;
         if (fromFile) {
@@ -618,7 +670,7 @@ public final class FileOperations {
         if (o.airDensityKgM3() != null) {
             profile = profile.withAirDensity(AirDensityRule.fixed(o.airDensityKgM3()), "option --air-density");
         }
-        return CourseFactory.of(profile, cyclist, bike, power, wind);
+        return profile;
     }
 
     private static String source(List<String> given, String option) {

@@ -5,8 +5,11 @@ import io.github.glandais.gpx.data.ReadLimits;
 import io.github.glandais.gpx.elevation.fix.ElevationFixOptions;
 import io.github.glandais.gpx.filter.GPXFilter;
 import io.github.glandais.gpx.virtual.Constants;
+import io.github.glandais.gpx.virtual.Cyclist;
 import io.github.glandais.gpx.virtual.GPXEnhancer;
 import io.github.glandais.gpx.virtual.PathStart;
+import io.github.glandais.gpx.virtual.VirtualizeService;
+import io.github.glandais.gpx.virtual.power.cyclist.PacingPlanner;
 import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import java.io.Serializable;
 import java.time.Duration;
@@ -49,6 +52,10 @@ import java.util.Set;
  * @param strict virtualize: fail a file whose ride is implausible instead of warning
  * @param climbPoints convert, virtualize: FIT course points at the start and summit of every climb
  * @param courseSpeedKmh convert, virtualize: FIT course speed of an untimed route, or {@code null}
+ * @param courseTiming convert, virtualize: how a FIT course of a timed track is timed ({@code
+ *     --course-timing}: {@code moving}, {@code recorded} or {@code speed}), or {@code null} (moving)
+ * @param coursePointMaxDistanceM convert, virtualize: the farthest a waypoint may be from the route
+ *     to be a FIT course point, metres ({@code --course-point-max-distance}), or {@code null} (200 m)
  * @param pauseThresholdS convert, virtualize: FIT activity pause threshold, or {@code null}
  * @param timeZone convert, virtualize: FIT local time zone, or {@code null}
  * @param fitSubSport convert, virtualize: FIT sub-sport, or {@code null}
@@ -114,6 +121,10 @@ import java.util.Set;
  * @param maxPaths virtualize, convert (FIT): the most paths one file may have, in [1, 10 000]
  *     ({@code --max-paths}, default {@value OutputLimits#DEFAULT_MAX_PATHS_PER_DOCUMENT}: {@link
  *     OutputLimits#maxPathsPerDocument()})
+ * @param pacing virtualize: {@code constant} (the default) or {@code np} ({@code --pacing}: power varied
+ *     with grade at the constant ride's normalized power, {@link PacingPlanner})
+ * @param maxPowerW virtualize: the rider's maximum power for {@code --pacing np}, W ({@code
+ *     --max-power}, in (0, {@value Cyclist#MAX_POWER_W}]), or {@code null} for the planner's default
  */
 public record JobOptions(
         Operation operation,
@@ -129,6 +140,8 @@ public record JobOptions(
         boolean strict,
         boolean climbPoints,
         Double courseSpeedKmh,
+        String courseTiming,
+        Double coursePointMaxDistanceM,
         Double pauseThresholdS,
         String timeZone,
         String fitSubSport,
@@ -173,7 +186,9 @@ public record JobOptions(
         boolean excludePowerZeros,
         String riderFile,
         Double airDensityKgM3,
-        List<String> explicitRiderOptions)
+        List<String> explicitRiderOptions,
+        String pacing,
+        Double maxPowerW)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
@@ -222,6 +237,8 @@ public record JobOptions(
         Set<Operation> fitOut = EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE);
         FLAGS.put("--climb-points", fitOut);
         VALUED.put("--course-speed", fitOut);
+        VALUED.put("--course-timing", fitOut);
+        VALUED.put("--course-point-max-distance", fitOut);
         VALUED.put("--pause-threshold", fitOut);
         VALUED.put("--time-zone", fitOut);
         VALUED.put("--fit-sub-sport", fitOut);
@@ -236,6 +253,8 @@ public record JobOptions(
         FLAGS.put("--offline", TILES);
         VALUED.put("--max-tiles", TILES);
         VALUED.put("--path-start", VIRTUALIZE);
+        VALUED.put("--pacing", VIRTUALIZE);
+        VALUED.put("--max-power", VIRTUALIZE);
         VALUED.put("--max-paths", EnumSet.of(Operation.CONVERT, Operation.VIRTUALIZE));
         VALUED.put("--tiles-deadline", TILES);
         for (String o : new String[] {
@@ -331,6 +350,16 @@ public record JobOptions(
         }
         if (tilesDeadlineS != null && tilesDeadlineS < 1) {
             throw new IllegalArgumentException("--tiles-deadline must be at least 1 s, got " + tilesDeadlineS);
+        }
+        if (!List.of("constant", "np").contains(pacing)) {
+            throw new IllegalArgumentException("--pacing: constant or np, got '" + pacing + "'");
+        }
+        if (maxPowerW != null && !(maxPowerW > 0 && maxPowerW <= Cyclist.MAX_POWER_W)) {
+            throw new IllegalArgumentException(
+                    "--max-power must be in (0, " + Cyclist.MAX_POWER_W + "] W, got " + maxPowerW);
+        }
+        if (maxPowerW != null && !"np".equals(pacing)) {
+            throw new IllegalArgumentException("--max-power is for --pacing np");
         }
         if (!List.of("sequential", "same", "daily").contains(pathStart)) {
             throw new IllegalArgumentException("--path-start: sequential, same or daily, got '" + pathStart + "'");
@@ -434,6 +463,10 @@ public record JobOptions(
                 values.containsKey("--strict"),
                 values.containsKey("--climb-points"),
                 values.containsKey("--course-speed") ? number(values, "--course-speed", 0) : null,
+                values.get("--course-timing"),
+                values.containsKey("--course-point-max-distance")
+                        ? number(values, "--course-point-max-distance", 0)
+                        : null,
                 values.containsKey("--pause-threshold") ? number(values, "--pause-threshold", 0) : null,
                 values.get("--time-zone"),
                 values.get("--fit-sub-sport"),
@@ -478,7 +511,21 @@ public record JobOptions(
                 values.containsKey("--exclude-power-zeros"),
                 values.get("--rider"),
                 values.containsKey("--air-density") ? number(values, "--air-density", 0) : null,
-                RIDER_OPTIONS.stream().filter(values::containsKey).toList());
+                RIDER_OPTIONS.stream().filter(values::containsKey).toList(),
+                values.getOrDefault("--pacing", "constant").toLowerCase(Locale.ROOT),
+                values.containsKey("--max-power") ? number(values, "--max-power", 0) : null);
+    }
+
+    /**
+     * @param profileMaxPowerW the rider profile's maximum power, W, NaN when it has none
+     * @return the pacing planner of {@code --pacing np}, {@code null} for {@code constant}; its maximum
+     *     power is {@link #maxPowerW()}, else the profile's, else the planner's default
+     */
+    public PacingPlanner pacingPlanner(double profileMaxPowerW) {
+        if (!"np".equals(pacing)) {
+            return null;
+        }
+        return new PacingPlanner(new VirtualizeService(), maxPowerW == null ? profileMaxPowerW : maxPowerW);
     }
 
     /** @return {@link #pathStart()} as the enhancer's rule */
@@ -643,6 +690,8 @@ public record JobOptions(
                 strict,
                 climbPoints,
                 courseSpeedKmh,
+                courseTiming,
+                coursePointMaxDistanceM,
                 pauseThresholdS,
                 timeZone,
                 fitSubSport,
@@ -687,6 +736,8 @@ public record JobOptions(
                 excludePowerZeros,
                 riderFile,
                 airDensityKgM3,
-                explicitRiderOptions);
+                explicitRiderOptions,
+                pacing,
+                maxPowerW);
     }
 }
