@@ -205,8 +205,8 @@ public final class BatchJob {
                 return;
             }
             List<Path> written = outputs.commit();
-            results[index] =
-                    new BatchFileResult(input.file(), written, points, Duration.ofNanos(System.nanoTime() - t0));
+            results[index] = new BatchFileResult(
+                    input.file(), written, points, Duration.ofNanos(System.nanoTime() - t0), outputs.warnings());
             progress(BatchProgress.Stage.SUCCEEDED, input.file(), null);
         } catch (VirtualMachineError e) {
             if (e instanceof StackOverflowError) {
@@ -271,6 +271,7 @@ public final class BatchJob {
         private final BatchInput input;
         private final AtomicFiles.Group group = AtomicFiles.group();
         private final List<Path> written = new ArrayList<>();
+        private final List<String> warnings = java.util.Collections.synchronizedList(new ArrayList<>());
 
         Outputs(BatchInput input) {
             this.input = input;
@@ -300,6 +301,15 @@ public final class BatchJob {
             written.add(target);
             checkNotCancelled();
             return target;
+        }
+
+        @Override
+        public void warn(String message) {
+            warnings.add(Objects.requireNonNull(message, "message"));
+        }
+
+        List<String> warnings() {
+            return List.copyOf(warnings);
         }
 
         private void checkNotCancelled() {

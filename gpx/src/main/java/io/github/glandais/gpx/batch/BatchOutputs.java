@@ -46,4 +46,15 @@ public interface BatchOutputs {
      * @throws java.util.concurrent.CancellationException when the batch was cancelled
      */
     Path write(String suffix, StreamWriter writer) throws IOException;
+
+    /**
+     * Records a warning about this input: something the operation changed or could not keep (times
+     * moved to keep them ascending, a path not written, a waypoint too far to pin). The batch runner
+     * keeps them in the file's {@link BatchFileResult#warnings()} (and the Spark job in its files
+     * report); operations also log them. The default does nothing, for outputs that have nowhere to
+     * keep them.
+     *
+     * @param message one line, naming what it is about (e.g. the path)
+     */
+    default void warn(String message) {}
 }

@@ -146,6 +146,7 @@ public enum OutputFormat implements BatchOperations.Writer {
             } catch (IllegalArgumentException e) {
                 // one bad path never stops the document's good ones
                 LOG.warn("{}: {} not written: {}", outputs.baseName(), which, e.getMessage());
+                outputs.warn(which + " not written: " + e.getMessage());
                 if (firstFailure == null) {
                     firstFailure =
                             paths.size() == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
@@ -154,6 +155,7 @@ public enum OutputFormat implements BatchOperations.Writer {
             }
             for (String w : result.warnings()) {
                 LOG.warn("{}: {}: {}", outputs.baseName(), which, w);
+                outputs.warn(which + ": " + w);
             }
             encoded.add(bytes.toByteArray());
         }

@@ -94,6 +94,26 @@ class OutputFormatTest {
     }
 
     @Test
+    void whatTheFitWriterMovesIsInTheFileResultsWarnings() throws Exception {
+        // a 21-point log whose clock steps back 12 minutes at point 6
+        GPXPath log = ride("clock", 21);
+        for (int i = 6; i < 21; i++) {
+            log.set(PropertyKeys.time, i, 1_714_550_400.0 + i - 720);
+        }
+        log.computeArrays();
+        Path f = gpxFile("clock.gpx", log);
+        BatchSummary s = run(OutputFormat.FIT_ACTIVITY, f);
+        assertTrue(s.allOk(), s.failures().toString());
+        List<String> warnings = s.results().get(0).warnings();
+        assertTrue(
+                warnings.stream().anyMatch(w -> w.contains("moved forward") && w.contains("15 of 21")),
+                warnings.toString());
+        // a clean file has none
+        BatchSummary clean = run(OutputFormat.FIT_ACTIVITY, gpxFile("clean.gpx", ride("clean", 21)));
+        assertEquals(List.of(), clean.results().get(0).warnings());
+    }
+
+    @Test
     void untimedPathsAreAFailureForAnActivityOnly() throws Exception {
         GPXPath route = new GPXPath("route", PathType.ROUTE);
         route.addPoint(45, 6);

@@ -426,6 +426,7 @@ public final class FileOperations {
                         result = fitWriter.write(path, bytes, fitType(path), withWaypoints);
                     } catch (IllegalArgumentException e) {
                         LOG.warn("{}: {} not written: {}", outputs.baseName(), which, e.getMessage());
+                        outputs.warn(which + " not written: " + e.getMessage());
                         if (firstFailure == null) {
                             firstFailure =
                                     paths == 1 ? e : new IllegalArgumentException(which + ": " + e.getMessage(), e);
@@ -435,6 +436,7 @@ public final class FileOperations {
                     // nothing moved silently: what the writer changed, logged per path
                     for (String w : result.warnings()) {
                         LOG.warn("{}: {}: {}", outputs.baseName(), which, w);
+                        outputs.warn(which + ": " + w);
                     }
                     files.add(bytes.toByteArray());
                 }

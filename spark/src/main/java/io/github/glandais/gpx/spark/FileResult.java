@@ -15,6 +15,7 @@ import java.util.List;
  * @param points the points written (0 for a failed file)
  * @param outputs the files written, qualified Hadoop paths, in writing order
  * @param durationMs the time spent on the file, ms
+ * @param warnings what the operation changed or could not keep (times moved, a path not written…)
  */
 public record FileResult(
         String file,
@@ -24,14 +25,16 @@ public record FileResult(
         String error,
         long points,
         List<String> outputs,
-        long durationMs)
+        long durationMs,
+        List<String> warnings)
         implements Serializable {
 
     private static final long serialVersionUID = 1L;
 
-    /** Copies the list. */
+    /** Copies the lists. */
     public FileResult {
         outputs = List.copyOf(outputs);
+        warnings = List.copyOf(warnings);
     }
 
     /** @return whether the file succeeded */

@@ -39,6 +39,7 @@ final class HadoopOutputs implements BatchOutputs {
     private final String outputBase;
     private final Path attemptDir;
     private final Map<Path, Path> pending = new LinkedHashMap<>();
+    private final List<String> warnings = new ArrayList<>();
 
     /**
      * @param fs the output file system
@@ -79,6 +80,16 @@ final class HadoopOutputs implements BatchOutputs {
             writer.writeTo(out);
         }
         return java.nio.file.Path.of(target.toUri().getPath());
+    }
+
+    @Override
+    public void warn(String message) {
+        warnings.add(Objects.requireNonNull(message, "message"));
+    }
+
+    /** @return the warnings recorded for this file, in order */
+    List<String> warnings() {
+        return List.copyOf(warnings);
     }
 
     /** @return the outputs written so far, not yet committed, in writing order */

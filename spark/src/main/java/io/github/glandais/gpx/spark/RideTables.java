@@ -326,7 +326,8 @@ public final class RideTables {
             }
             long ms = (System.nanoTime() - t0) / 1_000_000;
             return new FileRows(
-                    new FileResult(input.file(), input.outputBase(), null, null, null, rows.size(), List.of(), ms),
+                    new FileResult(
+                            input.file(), input.outputBase(), null, null, null, rows.size(), List.of(), ms, List.of()),
                     rows);
         } catch (Throwable e) {
             if (!FileGuard.isFileFailure(e) && !FileGuard.lastAttempt(maxTaskFailures)) {
@@ -337,7 +338,15 @@ public final class RideTables {
             long ms = (System.nanoTime() - t0) / 1_000_000;
             return new FileRows(
                     new FileResult(
-                            input.file(), input.outputBase(), stage, f.errorType(), f.message(), 0, List.of(), ms),
+                            input.file(),
+                            input.outputBase(),
+                            stage,
+                            f.errorType(),
+                            f.message(),
+                            0,
+                            List.of(),
+                            ms,
+                            List.of()),
                     List.of());
         }
     }

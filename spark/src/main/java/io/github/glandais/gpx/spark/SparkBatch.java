@@ -67,7 +67,8 @@ public final class SparkBatch {
             .add("error", DataTypes.StringType, true)
             .add("points", DataTypes.LongType, false)
             .add("outputs", DataTypes.createArrayType(DataTypes.StringType, false), false)
-            .add("duration_ms", DataTypes.LongType, false);
+            .add("duration_ms", DataTypes.LongType, false)
+            .add("warnings", DataTypes.createArrayType(DataTypes.StringType, false), false);
 
     private static final Logger LOG = LoggerFactory.getLogger(SparkBatch.class);
 
@@ -225,14 +226,31 @@ public final class SparkBatch {
             }
             stage = "commit";
             List<String> written = outputs.commit();
-            return new FileResult(input.file(), input.outputBase(), null, null, null, points, written, millisSince(t0));
+            return new FileResult(
+                    input.file(),
+                    input.outputBase(),
+                    null,
+                    null,
+                    null,
+                    points,
+                    written,
+                    millisSince(t0),
+                    outputs.warnings());
         } catch (Throwable e) {
             if (!FileGuard.isFileFailure(e) && !FileGuard.lastAttempt(maxTaskFailures)) {
                 throw e;
             }
             BatchFailure f = FileGuard.failure(input.file(), e);
             return new FileResult(
-                    input.file(), input.outputBase(), stage, f.errorType(), f.message(), 0, List.of(), millisSince(t0));
+                    input.file(),
+                    input.outputBase(),
+                    stage,
+                    f.errorType(),
+                    f.message(),
+                    0,
+                    List.of(),
+                    millisSince(t0),
+                    outputs.warnings());
         } finally {
             outputs.discard();
         }
@@ -278,7 +296,15 @@ public final class SparkBatch {
                 failures.add(RowFactory.create(f.file(), f.stage(), f.errorType(), f.error()));
             }
             files.add(RowFactory.create(
-                    f.file(), f.outputBase(), f.ok(), f.stage(), f.error(), f.points(), f.outputs(), f.durationMs()));
+                    f.file(),
+                    f.outputBase(),
+                    f.ok(),
+                    f.stage(),
+                    f.error(),
+                    f.points(),
+                    f.outputs(),
+                    f.durationMs(),
+                    f.warnings()));
         }
         spark.createDataFrame(failures, FAILURES_SCHEMA)
                 .coalesce(1)
