@@ -452,8 +452,13 @@ final class VirtualizeCommand implements Callable<Integer> {
             for (int k = 0; k < pathCount; k++) {
                 GPXPath path = gpx.getPaths().get(k);
                 if (path.isEmpty()) {
-                    err.println("gpx2web virtualize: " + file + ": " + GpsSpikeFilter.label(k, path.getName())
-                            + "no point, skipped");
+                    QualityReport left = reportOf.get(k);
+                    // a path left out as unrideable was said above, with its reason
+                    if (left == null
+                            || left.findings().stream().noneMatch(f -> f.check() == QualityReport.Check.UNRIDEABLE)) {
+                        err.println("gpx2web virtualize: " + file + ": " + GpsSpikeFilter.label(k, path.getName())
+                                + "no point, skipped");
+                    }
                     continue;
                 }
                 GPXPath ride = RideDocuments.asTrack(path);

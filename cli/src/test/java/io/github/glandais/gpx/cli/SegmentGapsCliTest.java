@@ -170,5 +170,23 @@ class SegmentGapsCliTest {
         assertEquals(1, v.err().strip().lines().count(), v.err());
         assertTrue(v.err().contains("cannot be ridden: its 500 points cover 0.0 m (all at one position)"), v.err());
         assertFalse(Files.exists(out.resolve("still.fit")));
+
+        // beside a good track, the still one is left out with its reason and the good one is ridden
+        String both = marineLog()
+                .replace(
+                        "</trk></gpx>",
+                        "</trk>" + still.substring(still.indexOf("<trk>"), still.indexOf("</gpx>")) + "</gpx>");
+        Path mixed = write(dir, "mixed.gpx", both);
+        Path mixedOut = dir.resolve("mixed-out");
+        CliRun m = CliRun.of("virtualize", mixed.toString(), "-o", mixedOut.toString(), "--no-elevation-fix");
+        assertEquals(0, m.exitCode(), m.err());
+        assertTrue(
+                m.err().contains("cannot be ridden: its 500 points cover 0.0 m (all at one position), not ridden"),
+                m.err());
+        assertFalse(m.err().contains("no point, skipped"), m.err());
+        assertTrue(Files.exists(mixedOut.resolve("mixed.fit")), m.out());
+        assertFalse(Files.exists(mixedOut.resolve("mixed_1.fit")));
+        assertFalse(Files.exists(mixedOut.resolve("mixed_2.fit")));
+        FitValidator.assertValid(Files.readAllBytes(mixedOut.resolve("mixed.fit")), "the good ride of a mixed file");
     }
 }

@@ -397,7 +397,7 @@ public final class GPXEnhancer {
             q.spikes(spikes);
             if (before >= 2 && gpxPath.size() < 2) {
                 // (0, 0) positions around a single real point: no ride is left, say so
-                throw new IllegalArgumentException(GpsSpikeFilter.label(pathIndex, gpxPath.getName())
+                throw new UnrideablePathException(GpsSpikeFilter.label(pathIndex, gpxPath.getName())
                         + "cannot be ridden: " + gpxPath.size() + " of its " + before
                         + " points left after " + String.join("; ", spikes.describe()));
             }
@@ -475,12 +475,12 @@ public final class GPXEnhancer {
      */
     private static void checkRideable(GPXPath path, int pathIndex) {
         if (path.size() < 2) {
-            throw new IllegalArgumentException(
+            throw new UnrideablePathException(
                     GpsSpikeFilter.label(pathIndex, path.getName()) + "cannot be ridden: it has a single point");
         }
         double distanceM = path.getTotalDistanceM();
         if (!(distanceM > MIN_RIDE_M)) {
-            throw new IllegalArgumentException(String.format(
+            throw new UnrideablePathException(String.format(
                     Locale.ROOT,
                     "%scannot be ridden: its %d points cover %.1f m (all at one position%s)",
                     GpsSpikeFilter.label(pathIndex, path.getName()),
@@ -563,6 +563,7 @@ public final class GPXEnhancer {
         gpx.markRewritten();
         gpx.setTime(start);
         List<QualityReport> reports = new ArrayList<>();
+        UnrideablePathException unrideable = null;
         double points = 0;
         Instant next = start;
         for (int i = 0; i < paths.size(); i++) {
@@ -580,12 +581,27 @@ public final class GPXEnhancer {
             if (course.getPath() != path) {
                 throw new IllegalArgumentException("the course factory must ride the path it is given");
             }
-            reports.add(ride(course, filter, i));
+            try {
+                reports.add(ride(course, filter, i));
+            } catch (UnrideablePathException e) {
+                // one path that cannot be ridden never stops the document's others: said, left empty
+                if (unrideable == null) {
+                    unrideable = e;
+                }
+                path.retain(new boolean[path.size()]);
+                QualityReport.Builder q = new QualityReport.Builder(i, path.getName());
+                q.add(QualityReport.Check.UNRIDEABLE, 1, -1, Double.NaN, e.getMessage() + ", not ridden");
+                reports.add(q.build());
+                continue;
+            }
             ridden.add(course);
             next = path.getEndTime().orElse(next);
             // the rides stay in the document: bound their sum too, not only each path
             points += path.size();
             gpxPerSecond.getLimits().checkPoints("the virtual rides of the document", gpx.getName(), points);
+        }
+        if (unrideable != null && ridden.isEmpty()) {
+            throw unrideable;
         }
         return List.copyOf(reports);
     }

@@ -67,6 +67,11 @@ public final class QualityReport {
          * PowerProviderFromData#dropPauses}).
          */
         PAUSES("pauses", false),
+        /**
+         * A path of a document that cannot be ridden (one point, all at one position), left out while
+         * the document's other paths are ridden (informational).
+         */
+        UNRIDEABLE("unrideable", false),
         /** Recorded power dropouts filled by interpolation (informational). */
         POWER_BRIDGED("power-bridged", false),
         /** Points without recorded power ridden by the fallback rider (informational). */
