@@ -86,11 +86,25 @@ class FitEditCorpusTest {
         return new FitFileReader().keepingDocument().readDetailed(file);
     }
 
+    private static final java.util.Map<String, Set<String>> SOURCE_FAILURES =
+            new java.util.concurrent.ConcurrentHashMap<>();
+
+    private static byte[] sha256(byte[] bytes) {
+        try {
+            return java.security.MessageDigest.getInstance("SHA-256").digest(bytes);
+        } catch (java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
     private static void assertValidAsSource(byte[] source, byte[] written, FitDocument doc, Path file) {
         if (doc.partCount() != 1) {
             return; // the validator checks one file
         }
-        Set<String> before = new HashSet<>(FitValidator.failures(source));
+        // the source's own failures once per source (the validator is the slow part of this class)
+        Set<String> before = SOURCE_FAILURES.computeIfAbsent(
+                java.util.Base64.getEncoder().encodeToString(sha256(source)),
+                k -> new HashSet<>(FitValidator.failures(source)));
         for (String f : FitValidator.failures(written)) {
             assertTrue(before.contains(f), file + ": new SDK validator failure " + f);
         }
