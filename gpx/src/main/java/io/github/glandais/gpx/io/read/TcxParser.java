@@ -12,7 +12,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import javax.xml.stream.Location;
 import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
@@ -559,13 +558,7 @@ final class TcxParser {
     }
 
     private String attribute(String name) {
-        int n = r.getAttributeCount();
-        for (int i = 0; i < n; i++) {
-            if (name.equals(r.getAttributeLocalName(i))) {
-                return r.getAttributeValue(i);
-            }
-        }
-        return null;
+        return StaxEvents.attribute(r, name);
     }
 
     void warn(String message) {
@@ -575,21 +568,14 @@ final class TcxParser {
     }
 
     private GPXParseException error(String reason) {
-        Location loc = r.getLocation();
-        int line = loc == null ? -1 : loc.getLineNumber();
-        int column = loc == null ? -1 : loc.getColumnNumber();
-        return new GPXParseException(source, line, column, reason, null);
+        return StaxEvents.error(r, source, reason);
     }
 
     private LimitExceededException limit(String unit, long count, long max, String name) {
-        Location loc = r.getLocation();
-        String where = loc == null
-                ? null
-                : String.format(Locale.ROOT, "line %d, column %d", loc.getLineNumber(), loc.getColumnNumber());
-        return LimitExceededException.ofRead(source, unit, count, false, max, "ReadLimits." + name, where);
+        return StaxEvents.limit(r, source, unit, count, max, name);
     }
 
     private static String abbreviate(String s) {
-        return s.length() <= 40 ? s : s.substring(0, 37) + "...";
+        return StaxEvents.abbreviate(s);
     }
 }
