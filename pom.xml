@@ -41,6 +41,7 @@
     <imageio-webp.version>3.15.0</imageio-webp.version>
     <caffeine.version>3.2.3</caffeine.version>
     <jackson.version>2.22.4</jackson.version>
+    <aalto.version>1.3.3</aalto.version>
     <smile.version>2.6.0</smile.version>
     <!-- the natives Smile needs to train (optional in hr, bundled in the cli for one platform) -->
     <openblas.version>0.3.10-1.5.4</openblas.version>
@@ -110,6 +111,11 @@
         <groupId>com.github.haifengl</groupId>
         <artifactId>smile-core</artifactId>
         <version>${smile.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.fasterxml</groupId>
+        <artifactId>aalto-xml</artifactId>
+        <version>${aalto.version}</version>
       </dependency>
       <dependency>
         <groupId>org.slf4j</groupId>

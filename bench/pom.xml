@@ -23,7 +23,6 @@
     <jpx.version>3.2.1</jpx.version>
     <jts.version>1.20.0</jts.version>
     <jol.version>0.17</jol.version>
-    <aalto.version>1.3.3</aalto.version>
     <woodstox.version>7.3.0</woodstox.version>
     <maven.deploy.skip>true</maven.deploy.skip>
     <maven.install.skip>true</maven.install.skip>
@@ -51,7 +50,7 @@
     <dependency><groupId>io.jenetics</groupId><artifactId>jpx</artifactId><version>${jpx.version}</version></dependency>
     <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId><version>${jts.version}</version></dependency>
     <!-- bare StAX scans of the other parsers (GpxReadBenchmark.staxScanAalto/staxScanWoodstox) -->
-    <dependency><groupId>com.fasterxml</groupId><artifactId>aalto-xml</artifactId><version>${aalto.version}</version></dependency>
+    <dependency><groupId>com.fasterxml</groupId><artifactId>aalto-xml</artifactId></dependency>
     <dependency><groupId>com.fasterxml.woodstox</groupId><artifactId>woodstox-core</artifactId><version>${woodstox.version}</version></dependency>
     <dependency><groupId>org.openjdk.jol</groupId><artifactId>jol-core</artifactId><version>${jol.version}</version></dependency>
   </dependencies>

@@ -9,11 +9,16 @@ module io.github.glandais.gpx2web.gpx {
     requires transitive java.desktop; // the tile layer returns BufferedImages
     requires java.net.http;
     requires java.xml;
+    // the StAX parser of the GPX and TCX readers; without it they use the JDK's (same results)
+    requires static com.fasterxml.aalto;
     requires com.fasterxml.jackson.core;
     requires com.github.benmanes.caffeine;
     requires com.twelvemonkeys.imageio.webp;
     requires fit;
     requires org.slf4j;
+
+    // binds Aalto's XMLInputFactory on the module path, so that the reader finds it there
+    uses javax.xml.stream.XMLInputFactory;
 
     exports io.github.glandais.gpx.analysis;
     exports io.github.glandais.gpx.batch;

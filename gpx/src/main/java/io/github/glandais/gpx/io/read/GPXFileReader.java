@@ -24,7 +24,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
-import javax.xml.XMLConstants;
 import javax.xml.stream.Location;
 import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamException;
@@ -452,7 +451,9 @@ public final class GPXFileReader {
         } catch (MarkupGuard.LimitRefused e) {
             throw e.toException(source);
         } catch (Utf8Input.MalformedUtf8Exception e) {
-            throw new GPXParseException(source, 1, 1, reason(e.getMessage()), e);
+            // Aalto reads its first buffer when it is created
+            throw new GPXParseException(
+                    source, e.atLine > 0 ? e.atLine : 1, e.atLine > 0 ? e.atColumn : 1, reason(e.getMessage()), e);
         } catch (XMLStreamException e) {
             // the parser reads the prolog when it is created: a failure there is at the start
             throw toParseException(e, source, 1, 1);
@@ -493,28 +494,12 @@ public final class GPXFileReader {
     }
 
     /**
-     * The StAX factory of both XML readers (GPX and TCX): DTDs and external entities refused,
-     * element depth bounded, the parser's reports sent to SLF4J.
+     * The StAX factory of both XML readers (GPX and TCX): Aalto when present, else the JDK's parser
+     * (see {@link XmlParsers}), DTDs and external entities refused, the parser's reports sent to
+     * SLF4J.
      */
     static XMLInputFactory factory(boolean namespaceAware, ReadLimits limits) {
-        XMLInputFactory f = XMLInputFactory.newDefaultFactory();
-        f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, namespaceAware);
-        f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
-        f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
-        f.setProperty(XMLInputFactory.IS_COALESCING, false);
-        f.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
-        f.setProperty("http://www.oracle.com/xml/jaxp/properties/maxElementDepth", limits.maxElementDepth() + 2);
-        // the parser's own warnings and recoverable errors go to SLF4J, never to stderr
-        f.setXMLReporter((message, errorType, info, location) -> Log.LOG.debug(
-                "XML {} at line {}, column {}: {}",
-                errorType,
-                location == null ? -1 : location.getLineNumber(),
-                location == null ? -1 : location.getColumnNumber(),
-                message));
-        f.setXMLResolver((publicId, systemId, baseUri, namespace) -> {
-            throw new XMLStreamException("external entity refused: " + systemId);
-        });
-        return f;
+        return XmlParsers.factory(namespaceAware, limits);
     }
 
     static IOException toParseException(XMLStreamException e, String source) {
@@ -542,7 +527,11 @@ public final class GPXFileReader {
         }
         Location loc = e.getLocation();
         String message = e.getMessage() == null ? e.toString() : e.getMessage();
-        if (nested instanceof Utf8Input.MalformedUtf8Exception) {
+        if (nested instanceof Utf8Input.MalformedUtf8Exception m) {
+            if (m.atLine > 0) {
+                // where the invalid byte is, not where the parser was in its buffer
+                return new GPXParseException(source, m.atLine, m.atColumn, reason(m.getMessage()), e);
+            }
             message = nested.getMessage();
         } else if (nested instanceof CharacterCodingException) {
             message = "a byte sequence invalid in the document's encoding (" + nested + ")";
@@ -550,6 +539,11 @@ public final class GPXFileReader {
         int marker = message.indexOf("Message: ");
         if (marker >= 0) {
             message = message.substring(marker + "Message: ".length());
+        }
+        // Aalto and Woodstox append the position, which the error carries already
+        int at = message.indexOf("\n at [row,col");
+        if (at >= 0) {
+            message = message.substring(0, at);
         }
         message = explainNamespaceError(message.strip());
         return new GPXParseException(
@@ -567,6 +561,18 @@ public final class GPXFileReader {
 
     /** The JDK reports namespace errors as bare message keys ("…#ElementPrefixUnbound?p&p:e"). */
     private static String explainNamespaceError(String message) {
+        // Aalto: "Unbound namespace prefix 'p' (for element name 'p:e')", worded as the JDK's below
+        String aalto = "Unbound namespace prefix '";
+        if (message.startsWith(aalto)) {
+            int q = message.indexOf('\'', aalto.length());
+            String element = " (for element name '";
+            int e = message.indexOf(element);
+            if (q > 0 && e > q && message.endsWith("')")) {
+                return "the prefix \"" + message.substring(aalto.length(), q) + "\" of element <"
+                        + message.substring(e + element.length(), message.length() - 2)
+                        + "> is not bound to a namespace";
+            }
+        }
         String marker = "REC-xml-names-19990114#";
         int k = message.indexOf(marker);
         if (k < 0) {

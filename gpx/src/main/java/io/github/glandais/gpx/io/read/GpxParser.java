@@ -130,6 +130,17 @@ final class GpxParser {
 
     /** Reads the whole document (the paths' derived arrays are not computed here). */
     void parse() throws XMLStreamException, GPXParseException {
+        try {
+            parseDocument();
+        } catch (RuntimeException e) {
+            if (e.getCause() instanceof XMLStreamException x) {
+                throw x; // Aalto: an error found while decoding a text lazily, in getText
+            }
+            throw e;
+        }
+    }
+
+    private void parseDocument() throws XMLStreamException, GPXParseException {
         while (true) {
             int e = next();
             if (e == XMLStreamConstants.START_ELEMENT) {
@@ -640,6 +651,7 @@ final class GpxParser {
      */
     private void readText() throws XMLStreamException, GPXParseException {
         textLen = 0;
+        long chars = 0;
         int inside = depth;
         while (true) {
             int e = next();
@@ -648,18 +660,25 @@ final class GpxParser {
                 case XMLStreamConstants.CDATA:
                 case XMLStreamConstants.SPACE:
                     if (depth == inside) {
-                        if ((long) textLen + r.getTextLength() > limits.maxTextChars()) {
-                            throw limit(
-                                    "characters in the text of one element",
-                                    (long) textLen + r.getTextLength(),
-                                    limits.maxTextChars(),
-                                    "maxTextChars");
+                        // past the cap the text is counted, not kept, to its end tag, where it is refused:
+                        // there every StAX parser stands at the same line and column (they split a text
+                        // into different events)
+                        int len = r.getTextLength();
+                        chars += len;
+                        if (chars <= limits.maxTextChars()) {
+                            append(r.getTextCharacters(), r.getTextStart(), len);
                         }
-                        append(r.getTextCharacters(), r.getTextStart(), r.getTextLength());
                     }
                     break;
                 case XMLStreamConstants.END_ELEMENT:
                     if (depth < inside) {
+                        if (chars > limits.maxTextChars()) {
+                            throw limit(
+                                    "characters in the text of one element",
+                                    chars,
+                                    limits.maxTextChars(),
+                                    "maxTextChars");
+                        }
                         return;
                     }
                     break;
@@ -701,8 +720,7 @@ final class GpxParser {
         try {
             e = r.next();
         } catch (RuntimeException ex) {
-            // the JDK parser is not supposed to throw these, but never let one escape as a crash
-            throw new XMLStreamException("XML parser failure: " + ex, ex);
+            throw StaxEvents.unchecked(ex);
         }
         if (e == XMLStreamConstants.START_ELEMENT) {
             if (++depth > limits.maxElementDepth()) {

@@ -73,6 +73,25 @@ final class MarkupGuard {
 
     private long total;
 
+    /** Characters (UTF-8: bytes but continuation bytes) of the current text run, outside markup. */
+    private long textRun;
+    /** The bound of one text run: {@value #TEXT_RUN_FACTOR} × the text limit. */
+    private final long textRunLimit;
+    /** Where the current text run starts. */
+    private int textLine = 1;
+
+    private int textColumn = 1;
+
+    /**
+     * A text run (the characters between two markups) past this many times {@link
+     * ReadLimits#maxTextChars()} is refused wherever it is: the reader's own cap counts the decoded
+     * characters of the text it keeps (references count one), but a StAX parser may buffer a whole
+     * text before handing it over (Aalto does), so the run must be bounded before the parser sees
+     * it. Twice, so that the reader's exact cap, not this one, refuses the text of an element unless
+     * more than half of it is references.
+     */
+    static final int TEXT_RUN_FACTOR = 2;
+
     /** A refused DOCTYPE, with where it starts. */
     static final class DoctypeRefused extends Utf8Input.MalformedUtf8Exception {
         private static final long serialVersionUID = 1L;
@@ -141,6 +160,17 @@ final class MarkupGuard {
         this.limits = limits;
         this.utf8 = utf8;
         this.unit = utf8 ? "bytes" : "characters";
+        this.textRunLimit = (long) TEXT_RUN_FACTOR * limits.maxTextChars();
+    }
+
+    /** @return the line of the next byte (or character) */
+    int line() {
+        return line;
+    }
+
+    /** @return the column (in characters) of the next byte (or character) */
+    int column() {
+        return column;
     }
 
     /**
@@ -179,6 +209,7 @@ final class MarkupGuard {
         int i = off;
         while (i < end) {
             if (state == OUT) {
+                long t = textRun;
                 while (i < end) {
                     int c = b[i];
                     if (c == '<') {
@@ -187,11 +218,18 @@ final class MarkupGuard {
                     if (c == '\n') {
                         line++;
                         column = 1;
+                        t++;
                     } else if (c >= -64) { // not a continuation byte (0x80-0xBF)
                         column++;
+                        t++;
+                    }
+                    if (t > textRunLimit) {
+                        textRun = t;
+                        throw textTooLong();
                     }
                     i++;
                 }
+                textRun = t;
             } else if (state == TAG || state == TAG_QUOTED) {
                 int stop = state == TAG ? -1 : quote;
                 long limit = runLimit;
@@ -242,6 +280,8 @@ final class MarkupGuard {
                 markupColumn = atColumn;
                 run = 1;
                 runLimit = Long.MAX_VALUE;
+            } else if ((!utf8 || (c & 0xC0) != 0x80) && ++textRun > textRunLimit) {
+                throw textTooLong();
             }
             return;
         }
@@ -283,9 +323,9 @@ final class MarkupGuard {
             }
             case COMMENT -> state = c == '-' ? COMMENT_DASH : COMMENT;
             case COMMENT_DASH -> state = c == '-' ? COMMENT_DASH_DASH : COMMENT;
-            case COMMENT_DASH_DASH -> state = c == '>' ? OUT : c == '-' ? COMMENT_DASH_DASH : COMMENT;
+            case COMMENT_DASH_DASH -> state = c == '>' ? out() : c == '-' ? COMMENT_DASH_DASH : COMMENT;
             case PI -> state = c == '?' ? PI_QUESTION : PI;
-            case PI_QUESTION -> state = c == '>' ? OUT : c == '?' ? PI_QUESTION : PI;
+            case PI_QUESTION -> state = c == '>' ? out() : c == '?' ? PI_QUESTION : PI;
             case DOC -> {
                 if (c != DOCTYPE.charAt(matched)) {
                     enter(TAG, limits.maxAttributeBytes());
@@ -302,10 +342,10 @@ final class MarkupGuard {
             }
             case CDATA -> state = c == ']' ? CDATA_BRACKET : CDATA;
             case CDATA_BRACKET -> state = c == ']' ? CDATA_BRACKET_BRACKET : CDATA;
-            case CDATA_BRACKET_BRACKET -> state = c == '>' ? OUT : c == ']' ? CDATA_BRACKET_BRACKET : CDATA;
+            case CDATA_BRACKET_BRACKET -> state = c == '>' ? out() : c == ']' ? CDATA_BRACKET_BRACKET : CDATA;
             case TAG -> {
                 if (c == '>') {
-                    state = OUT;
+                    state = out();
                 } else if (c == '"' || c == '\'') {
                     state = TAG_QUOTED;
                     quote = c;
@@ -318,6 +358,24 @@ final class MarkupGuard {
             }
             default -> throw new IllegalStateException("state " + state);
         }
+    }
+
+    /** @return {@link #OUT}, a text run starting here (just after a markup's {@code >}) */
+    private int out() {
+        textRun = 0;
+        textLine = line;
+        textColumn = column;
+        return OUT;
+    }
+
+    private LimitRefused textTooLong() {
+        return new LimitRefused(
+                unit + " of text between two markups (at most " + TEXT_RUN_FACTOR + " × ReadLimits.maxTextChars)",
+                textRun,
+                textRunLimit,
+                "ReadLimits.maxTextChars",
+                textLine,
+                textColumn);
     }
 
     private void enter(int newState, long limit) throws LimitRefused {

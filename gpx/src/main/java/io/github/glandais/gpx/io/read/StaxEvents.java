@@ -2,7 +2,7 @@ package io.github.glandais.gpx.io.read;
 
 import io.github.glandais.gpx.data.LimitExceededException;
 import java.util.Locale;
-import javax.xml.stream.Location;
+import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 
 /** What the GPX and TCX parsers say about the StAX event they stand on. Stateless. */
@@ -32,10 +32,8 @@ final class StaxEvents {
      * @return the error at the reader's line and column
      */
     static GPXParseException error(XMLStreamReader r, String source, String reason) {
-        Location loc = r.getLocation();
-        int line = loc == null ? -1 : loc.getLineNumber();
-        int column = loc == null ? -1 : loc.getColumnNumber();
-        return new GPXParseException(source, line, column, reason, null);
+        int[] at = XmlParsers.position(r);
+        return new GPXParseException(source, at[0], at[1], reason, null);
     }
 
     /**
@@ -51,11 +49,25 @@ final class StaxEvents {
      */
     static LimitExceededException limit(
             XMLStreamReader r, String source, String unit, long count, long max, String name) {
-        Location loc = r.getLocation();
-        String where = loc == null
-                ? null
-                : String.format(Locale.ROOT, "line %d, column %d", loc.getLineNumber(), loc.getColumnNumber());
+        int[] at = XmlParsers.position(r);
+        String where = String.format(Locale.ROOT, "line %d, column %d", at[0], at[1]);
         return LimitExceededException.ofRead(source, unit, count, false, max, "ReadLimits." + name, where);
+    }
+
+    /**
+     * A runtime exception out of the StAX parser, as the checked one the readers handle: Aalto
+     * reports errors it finds while decoding a text lazily (in {@code getText}, not in {@code next})
+     * as an unchecked exception around the {@link XMLStreamException}; anything else a parser is
+     * not supposed to throw becomes a parser failure, never a crash.
+     *
+     * @param e what the parser threw
+     * @return the exception to throw
+     */
+    static XMLStreamException unchecked(RuntimeException e) {
+        if (e.getCause() instanceof XMLStreamException x) {
+            return x;
+        }
+        return new XMLStreamException("XML parser failure: " + e, e);
     }
 
     /** @param s a text @return at most 40 characters of it */

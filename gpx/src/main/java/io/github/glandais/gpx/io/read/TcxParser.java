@@ -77,6 +77,17 @@ final class TcxParser {
 
     /** Reads the whole document (the paths' derived arrays are not computed here). */
     void parse() throws XMLStreamException, GPXParseException {
+        try {
+            parseDocument();
+        } catch (RuntimeException e) {
+            if (e.getCause() instanceof XMLStreamException x) {
+                throw x; // Aalto: an error found while decoding a text lazily, in getText
+            }
+            throw e;
+        }
+    }
+
+    private void parseDocument() throws XMLStreamException, GPXParseException {
         while (true) {
             int e = next();
             if (e == XMLStreamConstants.START_ELEMENT) {
@@ -461,24 +472,32 @@ final class TcxParser {
     /** The character data directly inside the current element, up to and including its end tag. */
     private void readText() throws XMLStreamException, GPXParseException {
         textLen = 0;
+        long chars = 0;
         int inside = depth;
         while (true) {
             int e = next();
             switch (e) {
                 case XMLStreamConstants.CHARACTERS, XMLStreamConstants.CDATA, XMLStreamConstants.SPACE -> {
                     if (depth == inside) {
-                        if ((long) textLen + r.getTextLength() > limits.maxTextChars()) {
-                            throw limit(
-                                    "characters in the text of one element",
-                                    (long) textLen + r.getTextLength(),
-                                    limits.maxTextChars(),
-                                    "maxTextChars");
+                        // past the cap the text is counted, not kept, to its end tag, where it is refused:
+                        // there every StAX parser stands at the same line and column (they split a text
+                        // into different events)
+                        int len = r.getTextLength();
+                        chars += len;
+                        if (chars <= limits.maxTextChars()) {
+                            append(r.getTextCharacters(), r.getTextStart(), len);
                         }
-                        append(r.getTextCharacters(), r.getTextStart(), r.getTextLength());
                     }
                 }
                 case XMLStreamConstants.END_ELEMENT -> {
                     if (depth < inside) {
+                        if (chars > limits.maxTextChars()) {
+                            throw limit(
+                                    "characters in the text of one element",
+                                    chars,
+                                    limits.maxTextChars(),
+                                    "maxTextChars");
+                        }
                         return;
                     }
                 }
@@ -524,8 +543,7 @@ final class TcxParser {
         try {
             e = r.next();
         } catch (RuntimeException ex) {
-            // a StAX parser is not supposed to throw these, but never let one escape as a crash
-            throw new XMLStreamException("XML parser failure: " + ex, ex);
+            throw StaxEvents.unchecked(ex);
         }
         if (e == XMLStreamConstants.START_ELEMENT) {
             if (++depth > limits.maxElementDepth()) {

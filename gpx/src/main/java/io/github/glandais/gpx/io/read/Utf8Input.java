@@ -41,15 +41,25 @@ final class Utf8Input {
         // rethrowing it, but passes other I/O errors through silently
         private static final long serialVersionUID = 1L;
 
+        /** The line and column (in characters) of the invalid byte, -1 when not known. */
+        final int atLine;
+
+        /** The column. */
+        final int atColumn;
+
         MalformedUtf8Exception(String message) {
             super(message);
+            atLine = -1;
+            atColumn = -1;
         }
 
-        MalformedUtf8Exception(long offset, int b) {
+        MalformedUtf8Exception(long offset, int b, int line, int column) {
             super(
                     b < 0
                             ? "invalid UTF-8: the document ends inside a multi-byte character (byte " + offset + ")"
                             : String.format(Locale.ROOT, "invalid UTF-8 byte 0x%02X at byte %d", b, offset));
+            atLine = line;
+            atColumn = column;
         }
     }
 
@@ -202,15 +212,24 @@ final class Utf8Input {
                 checkEnd();
                 return n;
             }
-            guard.acceptAll(buf, off, n);
-            for (int i = off, end = off + n; i < end; i++) {
-                byte b = buf[i];
-                if (b >= 0 && pending == 0) {
-                    offset++;
-                } else {
-                    check(b & 0xFF);
+            int i = off;
+            try {
+                for (int end = off + n; i < end; i++) {
+                    byte b = buf[i];
+                    if (b >= 0 && pending == 0) {
+                        offset++;
+                    } else {
+                        check(b & 0xFF);
+                    }
                 }
+            } catch (MalformedUtf8Exception e) {
+                // the bytes before the invalid one go through the guard (which may refuse them
+                // first), so that the error names the invalid byte's line and column, whatever
+                // part of its buffer the parser had read
+                guard.acceptAll(buf, off, i - off);
+                throw new MalformedUtf8Exception(offset, buf[i] & 0xFF, guard.line(), guard.column());
             }
+            guard.acceptAll(buf, off, n);
             return n;
         }
 
@@ -230,7 +249,7 @@ final class Utf8Input {
         private void check(int b) throws MalformedUtf8Exception {
             if (pending > 0) {
                 if (b < lo || b > hi) {
-                    throw new MalformedUtf8Exception(offset, b);
+                    throw new MalformedUtf8Exception(offset, b, guard.line(), guard.column());
                 }
                 pending--;
                 lo = 0x80;
@@ -252,14 +271,14 @@ final class Utf8Input {
                     hi = 0x8F; // nothing above U+10FFFF
                 }
             } else if (b >= 0x80) {
-                throw new MalformedUtf8Exception(offset, b);
+                throw new MalformedUtf8Exception(offset, b, guard.line(), guard.column());
             }
             offset++;
         }
 
         private void checkEnd() throws MalformedUtf8Exception {
             if (pending > 0) {
-                throw new MalformedUtf8Exception(offset, -1);
+                throw new MalformedUtf8Exception(offset, -1, guard.line(), guard.column());
             }
         }
     }
