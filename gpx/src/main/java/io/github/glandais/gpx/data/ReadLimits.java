@@ -43,7 +43,8 @@ import io.github.glandais.gpx.util.Checks;
  *       instruction (the XML declaration included) from {@code <?} to {@code ?>}</td><td>under 100
  *       bytes</td></tr>
  *   <tr><td>{@link #maxTextChars()}</td><td>1 MiB</td><td>the text of one element the reader keeps
- *       (a name, a description, a number), characters; and one CDATA section, bytes</td><td>a long
+ *       (a name, a description, a number), characters; and one CDATA section, bytes; any run of
+ *       text between two markups, kept or not, is bounded at twice this (UTF-8: bytes)</td><td>a long
  *       description is a few KB</td></tr>
  *   <tr><td>{@link #maxElementDepth()}</td><td>1 000</td><td>XML element nesting</td><td>8 in a
  *       point's extensions</td></tr>
