@@ -59,6 +59,14 @@
               </transformers>
               <filters>
                 <filter>
+                  <!-- the readers create Aalto's factory by its class name; without its StAX service
+                       registration, XMLInputFactory.newFactory() in this jar stays the JDK's -->
+                  <artifact>com.fasterxml:aalto-xml</artifact>
+                  <excludes>
+                    <exclude>META-INF/services/javax.xml.stream.*</exclude>
+                  </excludes>
+                </filter>
+                <filter>
                   <artifact>*:*</artifact>
                   <excludes>
                     <exclude>META-INF/*.SF</exclude>

@@ -13,7 +13,6 @@ import java.io.CharConversionException;
 import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.SequenceInputStream;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
@@ -445,7 +444,7 @@ public final class GPXFileReader {
             return charset.equals(StandardCharsets.UTF_8)
                     ? factory.createXMLStreamReader(Utf8Input.validating(marked, limits))
                     : factory.createXMLStreamReader(
-                            MarkupGuard.guard(new InputStreamReader(marked, Utf8Input.strictDecoder(charset)), limits));
+                            MarkupGuard.guard(new DecodingReader(marked, Utf8Input.strictDecoder(charset)), limits));
         } catch (MarkupGuard.DoctypeRefused e) {
             throw new GPXParseException(source, e.line, e.column, MarkupGuard.MESSAGE, e);
         } catch (MarkupGuard.LimitRefused e) {

@@ -95,6 +95,9 @@ final class GpxParser {
     private static final int SPEED = PropertyKeys.speed.ordinal();
 
     private final XMLStreamReader r;
+    /** Whether the parser is not the JDK's: names are then bounded as the JDK's parser bounds them. */
+    private final boolean checkNames;
+
     private final String source;
     private final boolean lenient;
     private final boolean namespaceAware;
@@ -122,6 +125,7 @@ final class GpxParser {
 
     GpxParser(XMLStreamReader r, String source, boolean lenient, boolean namespaceAware, ReadLimits limits) {
         this.r = r;
+        this.checkNames = XmlParsers.checksNames(r);
         this.limits = limits;
         this.source = source;
         this.lenient = lenient;
@@ -726,8 +730,13 @@ final class GpxParser {
             if (++depth > limits.maxElementDepth()) {
                 throw limit("levels of element nesting", depth, limits.maxElementDepth(), "maxElementDepth");
             }
+            if (checkNames) {
+                StaxEvents.checkNameLengths(r);
+            }
         } else if (e == XMLStreamConstants.END_ELEMENT) {
             depth--;
+        } else if (e == XMLStreamConstants.PROCESSING_INSTRUCTION && checkNames) {
+            StaxEvents.checkNameLengths(r);
         }
         return e;
     }

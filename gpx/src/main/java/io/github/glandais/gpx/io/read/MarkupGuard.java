@@ -5,6 +5,7 @@ import io.github.glandais.gpx.data.ReadLimits;
 import java.io.FilterReader;
 import java.io.IOException;
 import java.io.Reader;
+import java.nio.charset.CharacterCodingException;
 import java.util.Locale;
 
 /**
@@ -435,7 +436,19 @@ final class MarkupGuard {
 
             @Override
             public int read(char[] buf, int off, int len) throws IOException {
-                int n = in.read(buf, off, len);
+                int n;
+                try {
+                    n = in.read(buf, off, len);
+                } catch (CharacterCodingException e) {
+                    // at the guard's position (the characters delivered so far), whatever part of
+                    // its buffer the parser had read (Aalto reads its first one when created)
+                    Utf8Input.MalformedUtf8Exception m = new Utf8Input.MalformedUtf8Exception(
+                            "a byte sequence invalid in the document's encoding (" + e + ")",
+                            guard.line(),
+                            guard.column());
+                    m.initCause(e);
+                    throw m;
+                }
                 for (int i = off; i < off + n; i++) {
                     guard.accept(buf[i]);
                 }

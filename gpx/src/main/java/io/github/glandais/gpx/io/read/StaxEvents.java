@@ -2,6 +2,7 @@ package io.github.glandais.gpx.io.read;
 
 import io.github.glandais.gpx.data.LimitExceededException;
 import java.util.Locale;
+import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 
@@ -68,6 +69,65 @@ final class StaxEvents {
             return x;
         }
         return new XMLStreamException("XML parser failure: " + e, e);
+    }
+
+    /** The longest name the JDK's parser accepts (its secure processing limit). */
+    static final int MAX_NAME_CHARS = 1000;
+
+    /**
+     * Refuses, on a parser other than the JDK's, the names the JDK's parser refuses (longer than
+     * {@value #MAX_NAME_CHARS} characters: element, attribute, namespace prefix, processing
+     * instruction target), so that a document is not read by one parser and refused by the other.
+     *
+     * @param r the reader, on a start element or a processing instruction
+     * @throws XMLStreamException when a name is too long
+     */
+    static void checkNameLengths(XMLStreamReader r) throws XMLStreamException {
+        if (r.getEventType() == XMLStreamConstants.PROCESSING_INSTRUCTION) {
+            checkName(r, r.getPITarget());
+            return;
+        }
+        checkName(r, r.getLocalName());
+        checkName(r, r.getPrefix());
+        for (int i = 0, n = r.getAttributeCount(); i < n; i++) {
+            checkName(r, r.getAttributeLocalName(i));
+            checkName(r, r.getAttributePrefix(i));
+        }
+        for (int i = 0, n = r.getNamespaceCount(); i < n; i++) {
+            checkName(r, r.getNamespacePrefix(i));
+        }
+    }
+
+    private static void checkName(XMLStreamReader r, String name) throws XMLStreamException {
+        if (name != null && name.length() > MAX_NAME_CHARS) {
+            int[] at = XmlParsers.position(r);
+            throw new XMLStreamException(
+                    String.format(
+                            Locale.ROOT,
+                            "a name of %d characters (%s), longer than the %d of the JDK's parser",
+                            name.length(),
+                            abbreviate(name),
+                            MAX_NAME_CHARS),
+                    new FixedLocation(at[0], at[1]));
+        }
+    }
+
+    /** A line and column. */
+    private record FixedLocation(int getLineNumber, int getColumnNumber) implements javax.xml.stream.Location {
+        @Override
+        public int getCharacterOffset() {
+            return -1;
+        }
+
+        @Override
+        public String getPublicId() {
+            return null;
+        }
+
+        @Override
+        public String getSystemId() {
+            return null;
+        }
     }
 
     /** @param s a text @return at most 40 characters of it */

@@ -45,6 +45,9 @@ final class TcxParser {
     private static final int CADENCE = PropertyKeys.cadence.ordinal();
 
     private final XMLStreamReader r;
+    /** Whether the parser is not the JDK's: names are then bounded as the JDK's parser bounds them. */
+    private final boolean checkNames;
+
     private final String source;
     private final boolean lenient;
     private final ReadLimits limits;
@@ -70,6 +73,7 @@ final class TcxParser {
 
     TcxParser(XMLStreamReader r, String source, boolean lenient, ReadLimits limits) {
         this.r = r;
+        this.checkNames = XmlParsers.checksNames(r);
         this.source = source;
         this.lenient = lenient;
         this.limits = limits;
@@ -549,8 +553,13 @@ final class TcxParser {
             if (++depth > limits.maxElementDepth()) {
                 throw limit("levels of element nesting", depth, limits.maxElementDepth(), "maxElementDepth");
             }
+            if (checkNames) {
+                StaxEvents.checkNameLengths(r);
+            }
         } else if (e == XMLStreamConstants.END_ELEMENT) {
             depth--;
+        } else if (e == XMLStreamConstants.PROCESSING_INSTRUCTION && checkNames) {
+            StaxEvents.checkNameLengths(r);
         }
         return e;
     }

@@ -53,6 +53,12 @@ final class Utf8Input {
             atColumn = -1;
         }
 
+        MalformedUtf8Exception(String message, int line, int column) {
+            super(message);
+            atLine = line;
+            atColumn = column;
+        }
+
         MalformedUtf8Exception(long offset, int b, int line, int column) {
             super(
                     b < 0

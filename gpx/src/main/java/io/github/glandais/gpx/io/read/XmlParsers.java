@@ -179,6 +179,15 @@ final class XmlParsers {
         return loc == null ? new int[] {-1, -1} : new int[] {loc.getLineNumber(), loc.getColumnNumber()};
     }
 
+    /**
+     * @param r a reader
+     * @return whether it is not the JDK's parser (Aalto, Woodstox), whose limits on names are not
+     *     the JDK's: see {@link StaxEvents#checkNameLengths}
+     */
+    static boolean checksNames(XMLStreamReader r) {
+        return Stax2.present && Stax2.is(r);
+    }
+
     /** The Stax2 API, referenced only when it is on the class path (it comes with Aalto). */
     private static final class Stax2 {
         static final boolean present = present("org.codehaus.stax2.XMLStreamReader2");

@@ -141,6 +141,25 @@ class XmlParserDifferentialTest {
             "windows-1252",
             latin.replace("ISO-8859-1", "windows-1252").replace("è", "€").getBytes(Charset.forName("windows-1252"))
         });
+        byte[] cp = latin.replace("ISO-8859-1", "windows-1252").getBytes(StandardCharsets.ISO_8859_1);
+        cp[cp.length - 40] = (byte) 0x81; // undefined in windows-1252
+        docs.add(new Object[] {"windows-1252 undefined byte", cp});
+        add(docs, "long text in a skipped element", HEAD + "<trk><foo>" + "x".repeat(3 << 20) + "</foo></trk></gpx>");
+        add(
+                docs,
+                "long text split by comments",
+                HEAD + "<trk><name>" + ("x".repeat(1 << 19) + "<!---->").repeat(3) + "</name></trk></gpx>");
+        add(docs, "long text of references", HEAD + "<trk><name>" + "&amp;".repeat(1 << 19) + "</name></trk></gpx>");
+        String longName = "e".repeat(StaxEvents.MAX_NAME_CHARS + 1);
+        add(docs, "long element name", HEAD + "<trk><" + longName + "/></trk></gpx>");
+        add(docs, "long attribute name", HEAD + "<trk " + longName + "=\"1\"/></gpx>");
+        add(docs, "long prefix", HEAD + "<trk><" + longName + ":x xmlns:" + longName + "=\"urn:x\"/></trk></gpx>");
+        add(docs, "long processing instruction target", HEAD + "<?" + longName + " x?></gpx>");
+        add(
+                docs,
+                "names at the limit",
+                HEAD + "<trk><extensions><" + longName.substring(1) + " " + longName.substring(1)
+                        + "=\"1\"/></extensions></trk></gpx>");
         String tcx =
                 "<?xml version=\"1.0\"?>\n<TrainingCenterDatabase xmlns=\"http://www.garmin.com/xmlschemas/TrainingCenterDatabase/v2\">"
                         + "<Activities><Activity Sport=\"Biking\"><Id>2024-05-01T10:00:00Z</Id><Lap StartTime=\"2024-05-01T10:00:00Z\"><Track>\n"
@@ -288,7 +307,7 @@ class XmlParserDifferentialTest {
      */
     static String normalised(String outcome) {
         return outcome.replaceAll(
-                "(line \\d+), column \\d+: malformed XML: [^\\]\\n]*?(?=( \\((reading|document re-read)|]|\\n|$))",
+                "(line \\d+), column \\d+: malformed XML: [^\\n]*?(?=( \\((reading stopped|document re-read)|]\\n|]$|\\n|$))",
                 "$1: malformed XML");
     }
 }
