@@ -106,15 +106,22 @@ final class HrCalibrateCommand implements Callable<Integer> {
         }
         String source = "hr calibrate on " + name;
         RiderProfile profile = base.withHeartRateModel(model.toJsonNode());
+        PersonalHRModel.Calibration c = model.calibration();
         double offset = PersonalHRCalibrator.populationOffsetBpm(HRModel.defaultModel(), ride);
-        if (Double.isFinite(offset) && Math.abs(offset) <= RiderProfile.MAX_HR_OFFSET_BPM) {
+        boolean offsetKept = false;
+        if (!c.populationFallback() && Double.isFinite(offset) && Math.abs(offset) <= RiderProfile.MAX_HR_OFFSET_BPM) {
             profile = profile.withHrOffsetBpm(
                     Math.round(offset * 10) / 10.0, source + " (population model, minutes 5-20)");
+        } else if (c.populationFallback()) {
+            offsetKept = true;
         }
         profile.write(output);
-        PersonalHRModel.Calibration c = model.calibration();
         for (String w : c.warnings()) {
             err.println("gpx2web hr calibrate: " + input + ": warning: " + w);
+        }
+        if (offsetKept) {
+            err.println("gpx2web hr calibrate: " + input + ": warning: the heart-rate offset is not measured on an"
+                    + " untrusted window (hrOffsetBpm left at " + base.hrOffsetBpm() + ")");
         }
         if (json) {
             out.print(model.toJson());
@@ -128,7 +135,7 @@ final class HrCalibrateCommand implements Callable<Integer> {
                     c.samples(),
                     model.restBpm(),
                     model.bpmPerW(),
-                    c.slopeFixed() ? " (fixed)" : "",
+                    c.populationFallback() ? " (population fallback)" : c.slopeFixed() ? " (fixed)" : "",
                     model.tauUpS(),
                     model.tauDownS(),
                     model.slowWeight(),

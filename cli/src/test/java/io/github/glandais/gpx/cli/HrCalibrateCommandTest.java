@@ -1,6 +1,7 @@
 package io.github.glandais.gpx.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -73,6 +74,34 @@ class HrCalibrateCommandTest {
         assertEquals(66, profile.massKg(), 1e-9);
         PersonalHRModel m = RiderHeartRate.personalModel(profile, "rider.json").orElseThrow();
         assertEquals(2400, m.calibration().windowS(), 1.5);
+    }
+
+    @Test
+    void aStrapThatDoesNotFollowThePowerFallsBackToThePopulationAndSaysSo(@TempDir Path dir) throws IOException {
+        GPXPath path = HrFixtures.ride("r", 3600, 5, 100, true, true);
+        double[] hr = path.values(PropertyKeys.heartRate);
+        java.util.Random random = new java.util.Random(4);
+        for (int i = 150; i < 1200; i++) {
+            hr[i] = Math.round(100 + 10 * Math.sin(i / 97.0) + 3 * random.nextGaussian());
+        }
+        path.setValues(PropertyKeys.heartRate, hr);
+        Path ride = HrFixtures.write(dir.resolve("strap.gpx"), path);
+        Path rider = dir.resolve("rider.json");
+        CliRun run = CliRun.of("hr", "calibrate", ride.toString(), "-o", rider.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().contains("(population fallback)"), run.out());
+        assertTrue(
+                run.err()
+                                .contains(
+                                        "strap.gpx: warning: the heart rate of the calibration window does not follow its power")
+                        && run.err().contains("the heart-rate offset is not measured on an untrusted window"),
+                run.err());
+        RiderProfile profile = RiderProfile.read(rider);
+        PersonalHRModel m = RiderHeartRate.personalModel(profile, "rider.json").orElseThrow();
+        assertTrue(m.calibration().populationFallback());
+        assertEquals(0, profile.hrOffsetBpm(), 1e-9);
+        assertFalse(
+                profile.sources().containsKey("hrOffsetBpm"), profile.sources().toString());
     }
 
     @Test

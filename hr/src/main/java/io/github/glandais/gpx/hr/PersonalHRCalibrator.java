@@ -54,6 +54,24 @@ public final class PersonalHRCalibrator {
     /** A calibration's own mean absolute error above this is a warning, bpm. */
     public static final double WARN_ERROR_BPM = 4.5;
 
+    /**
+     * A calibration's own mean absolute error above this (twice {@link #WARN_ERROR_BPM}), or above
+     * {@link #WARN_ERROR_BPM} with the slope not identifiable (fixed) or on its lower bound (the heart
+     * rate does not respond to the power), means the window's heart rate does not
+     * follow its power: the window is not trusted and {@link #populationFallback} replaces the fit,
+     * bpm.
+     */
+    public static final double UNTRUSTED_ERROR_BPM = 9.0;
+
+    /** The median rise time constant of the corpus riders' 20-minute fits, s. */
+    public static final double POPULATION_TAU_UP_S = 37;
+
+    /** The median fall time constant of the corpus riders' 20-minute fits, s. */
+    public static final double POPULATION_TAU_DOWN_S = 50;
+
+    /** The median slow weight of the corpus riders' 20-minute fits (rounded up from 0.05). */
+    public static final double POPULATION_SLOW_WEIGHT = 0.1;
+
     /** A ride longer than this is a warning (the model has no drift), s. */
     public static final double WARN_RIDE_S = 4 * 3600.0;
 
@@ -132,14 +150,14 @@ public final class PersonalHRCalibrator {
                     MIN_COVERAGE_S / 60));
         }
         Problem pb = new Problem(s, n, windowEnd);
-        double[] u = pb.bestOfStarts(null);
+        double[] u = pb.bestOfStarts(null, null);
         Double se = pb.slopeStandardError(u);
         boolean fixed = se == null || se > MAX_SLOPE_STANDARD_ERROR_BPM_PER_W;
         List<String> warnings = new ArrayList<>();
         if (fixed) {
             double[] fixedU = new double[P];
             fixedU[B] = scale(B, POPULATION_BPM_PER_W);
-            u = pb.bestOfStarts(fixedU);
+            u = pb.bestOfStarts(fixedU, slopeOnly());
             warnings.add(String.format(
                     Locale.ROOT,
                     "slope poorly determined (standard error %s bpm/W > %.2f): fixed at the population median"
@@ -150,6 +168,10 @@ public final class PersonalHRCalibrator {
         }
         double[] theta = unscale(u);
         ErrorMetrics err = pb.errors(u);
+        boolean noSlope = fixed || u[B] <= 1e-3;
+        if (err.maeBpm() > UNTRUSTED_ERROR_BPM || (noSlope && err.maeBpm() > WARN_ERROR_BPM)) {
+            return untrusted(s, pb, label, window, windowEnd, n, err, se, fixed, theta, warnings);
+        }
         if (err.maeBpm() > WARN_ERROR_BPM) {
             warnings.add(String.format(
                     Locale.ROOT,
@@ -182,6 +204,135 @@ public final class PersonalHRCalibrator {
         PersonalHRModel.Calibration cal =
                 new PersonalHRModel.Calibration(label, window, windowEnd, s.lastS, n, err, se, fixed, warnings);
         return new PersonalHRModel(theta[0], theta[1], theta[2], theta[3], theta[4], cal);
+    }
+
+    /**
+     * Fits the parameters on the samples up to {@code windowEndS} with some held.
+     *
+     * @param s the ride
+     * @param windowEndS the last elapsed time fitted, s
+     * @param fixedTheta the values of the held parameters (others ignored), null when none is held
+     * @param held which parameters are held, null when none
+     * @return the parameters (a, b, τ↑, τ↓, w), null when there are fewer than 10 samples
+     */
+    static double[] fitTheta(RideSeries s, double windowEndS, double[] fixedTheta, boolean[] held) {
+        int n = 0;
+        while (n < s.sampleS.length && s.sampleS[n] <= windowEndS) {
+            n++;
+        }
+        if (n < 10) {
+            return null;
+        }
+        Problem pb = new Problem(s, n, windowEndS);
+        double[] fixedU = null;
+        if (held != null) {
+            fixedU = new double[P];
+            for (int j = 0; j < P; j++) {
+                fixedU[j] = held[j] ? scale(j, fixedTheta[j]) : 0;
+            }
+        }
+        return unscale(pb.bestOfStarts(fixedU, held));
+    }
+
+    /**
+     * The window's heart rate does not follow its power: the population's parameters replace the fit.
+     */
+    private static PersonalHRModel untrusted(
+            RideSeries s,
+            Problem pb,
+            String label,
+            double window,
+            double windowEnd,
+            int n,
+            ErrorMetrics fitError,
+            Double se,
+            boolean fixed,
+            double[] fitted,
+            List<String> warnings) {
+        PersonalHRModel pop = populationFallback(HRModel.defaultModel());
+        double[] theta = {pop.restBpm(), pop.bpmPerW(), pop.tauUpS(), pop.tauDownS(), pop.slowWeight()};
+        double[] u = new double[P];
+        for (int j = 0; j < P; j++) {
+            u[j] = scale(j, theta[j]);
+        }
+        ErrorMetrics err = pb.errors(u);
+        warnings.add(String.format(
+                Locale.ROOT,
+                "the heart rate of the calibration window does not follow its power (the best fit misses it"
+                        + " by %.1f bpm on average%s; a fit: a %.0f, b %.3f, tau up %.0f s, tau down %.0f s, w"
+                        + " %.2f): the window is not trusted (a strap with poor contact, dropouts?), the model"
+                        + " is the population's level and slope (a %.1f bpm, b %.3f bpm/W) with the corpus"
+                        + " riders' median dynamics, %.1f bpm from the window's heart rate; calibrate on"
+                        + " another ride",
+                fitError.maeBpm(),
+                fixed
+                        ? ", with the slope fixed"
+                                + (se == null ? "" : String.format(Locale.ROOT, ", its standard error %.3f bpm/W", se))
+                        : "",
+                fitted[0],
+                fitted[1],
+                fitted[2],
+                fitted[3],
+                fitted[4],
+                theta[0],
+                theta[1],
+                err.maeBpm()));
+        if (s.lastS > WARN_RIDE_S) {
+            warnings.add(String.format(
+                    Locale.ROOT,
+                    "the ride lasts %.1f h (more than %.0f h): the model has no cardiac drift, late errors grow",
+                    s.lastS / 3600,
+                    WARN_RIDE_S / 3600));
+        }
+        PersonalHRModel.Calibration cal =
+                new PersonalHRModel.Calibration(label, window, windowEnd, s.lastS, n, err, se, fixed, warnings, true);
+        return new PersonalHRModel(theta[0], theta[1], theta[2], theta[3], theta[4], cal);
+    }
+
+    /**
+     * The personal model a rider gets when there is nothing trustworthy to calibrate on: the
+     * population model's steady state (its intercept and the sum of its power coefficients; with
+     * heart-rate features, the fixed point {@code (c₀ + Σc_p·P) / (1 − Σc_hr)}; an elapsed-time term
+     * is left out) as {@code restBpm} and {@code bpmPerW}, clamped to their bounds, with the median
+     * dynamics of the corpus riders' fits ({@value #POPULATION_TAU_UP_S} s, {@value
+     * #POPULATION_TAU_DOWN_S} s, w {@value #POPULATION_SLOW_WEIGHT}).
+     *
+     * @param population the population model (e.g. {@link HRModel#defaultModel()})
+     * @return the model, without calibration
+     * @throws IllegalArgumentException if the population model's heart-rate coefficients sum to 1 or
+     *     more (no steady state)
+     */
+    public static PersonalHRModel populationFallback(HRModel population) {
+        double hrSum = 0;
+        double powerSum = 0;
+        double[] c = population.coefficients();
+        List<Field> f = population.features();
+        for (int i = 0; i < f.size(); i++) {
+            if (f.get(i).propertyKey() == PropertyKeys.heartRate) {
+                hrSum += c[i];
+            } else if (f.get(i).propertyKey() == PropertyKeys.power) {
+                powerSum += c[i];
+            }
+        }
+        if (!(hrSum < 1)) {
+            throw new IllegalArgumentException("the population model " + population.name()
+                    + " has no steady state (heart-rate coefficients sum to " + hrSum + ")");
+        }
+        double a = population.intercept() / (1 - hrSum);
+        double b = powerSum / (1 - hrSum);
+        return new PersonalHRModel(
+                Math.max(LO[0], Math.min(HI[0], a)),
+                Math.max(LO[1], Math.min(HI[1], b)),
+                POPULATION_TAU_UP_S,
+                POPULATION_TAU_DOWN_S,
+                POPULATION_SLOW_WEIGHT,
+                null);
+    }
+
+    private static boolean[] slopeOnly() {
+        boolean[] held = new boolean[P];
+        held[B] = true;
+        return held;
     }
 
     private static String fmt(double v) {
@@ -251,8 +402,13 @@ public final class PersonalHRCalibrator {
             return a.result();
         }
 
-        /** Starts: one from a straight line of heart rate on the last minute's power, three fixed. */
-        double[] bestOfStarts(double[] fixedU) {
+        /**
+         * Starts: one from a straight line of heart rate on the last minute's power, three fixed.
+         *
+         * @param fixedU the scaled values of the held parameters (others ignored), null when none
+         * @param held which parameters are held at {@code fixedU}, null when none
+         */
+        double[] bestOfStarts(double[] fixedU, boolean[] held) {
             List<double[]> starts = new ArrayList<>();
             double[] line = lineStart();
             if (line != null) {
@@ -268,10 +424,14 @@ public final class PersonalHRCalibrator {
                 for (int j = 0; j < P; j++) {
                     u[j] = Math.max(0, Math.min(1, scale(j, st[j])));
                 }
-                if (fixedU != null) {
-                    u[B] = fixedU[B];
+                if (held != null) {
+                    for (int j = 0; j < P; j++) {
+                        if (held[j]) {
+                            u[j] = fixedU[j];
+                        }
+                    }
                 }
-                double[] res = levenbergMarquardt(u, fixedU != null);
+                double[] res = levenbergMarquardt(u, held);
                 double[] r = new double[idx.length];
                 residuals(res, r);
                 double l = loss(r);
@@ -316,7 +476,7 @@ public final class PersonalHRCalibrator {
         }
 
         /** Projected Levenberg–Marquardt on the robust loss (IRLS weights), parameters scaled to [0, 1]. */
-        double[] levenbergMarquardt(double[] u0, boolean slopeFixed) {
+        double[] levenbergMarquardt(double[] u0, boolean[] heldParams) {
             int n = idx.length;
             double[] u = u0.clone();
             double[] r = new double[n];
@@ -331,7 +491,7 @@ public final class PersonalHRCalibrator {
                 for (int i = 0; i < n; i++) {
                     wgt[i] = 1 / Math.sqrt(1 + r[i] * r[i] / s2);
                 }
-                jacobian(u, jac, r, slopeFixed);
+                jacobian(u, jac, r, heldParams);
                 double[] g = new double[P];
                 double[][] h = new double[P][P];
                 for (int a = 0; a < P; a++) {
@@ -350,7 +510,8 @@ public final class PersonalHRCalibrator {
                 boolean[] free = new boolean[P];
                 int nf = 0;
                 for (int j = 0; j < P; j++) {
-                    boolean held = (slopeFixed && j == B) || (u[j] <= 0 && g[j] > 0) || (u[j] >= 1 && g[j] < 0);
+                    boolean held =
+                            (heldParams != null && heldParams[j]) || (u[j] <= 0 && g[j] > 0) || (u[j] >= 1 && g[j] < 0);
                     free[j] = !held && h[j][j] > 0;
                     if (free[j]) {
                         nf++;
@@ -399,13 +560,13 @@ public final class PersonalHRCalibrator {
         }
 
         /** Central differences inside [0, 1], one-sided at the bounds; held parameters get 0. */
-        private void jacobian(double[] u, double[][] jac, double[] r, boolean slopeFixed) {
+        private void jacobian(double[] u, double[][] jac, double[] r, boolean[] heldParams) {
             int n = idx.length;
             double[] up = new double[n];
             double[] dn = new double[n];
             double[] v = u.clone();
             for (int j = 0; j < P; j++) {
-                if (slopeFixed && j == B) {
+                if (heldParams != null && heldParams[j]) {
                     Arrays.fill(jac[j], 0);
                     continue;
                 }
@@ -436,7 +597,7 @@ public final class PersonalHRCalibrator {
             double[] r = new double[n];
             residuals(u, r);
             double[][] jac = new double[P][n];
-            jacobian(u, jac, r, false);
+            jacobian(u, jac, r, null);
             double[][] h = new double[P][P];
             for (int a = 0; a < P; a++) {
                 for (int b = 0; b < P; b++) {

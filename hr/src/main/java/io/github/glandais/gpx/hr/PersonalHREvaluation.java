@@ -251,7 +251,9 @@ public final class PersonalHREvaluation {
                                     m.tauUpS(),
                                     m.tauDownS(),
                                     m.slowWeight(),
-                                    m.calibration().slopeFixed() ? " (slope fixed)" : "")));
+                                    m.calibration().populationFallback()
+                                            ? " (window not trusted: population fallback)"
+                                            : m.calibration().slopeFixed() ? " (slope fixed)" : "")));
         }
         sb.append(String.format(
                 java.util.Locale.ROOT,

@@ -157,7 +157,11 @@ public record PersonalHRModel(
      * @param slopeFixed whether the slope was poorly determined and fixed at {@link
      *     PersonalHRCalibrator#POPULATION_BPM_PER_W}
      * @param warnings what the user should know about the fit (error above 4.5 bpm, a parameter on a
-     *     bound, a ride over 4 h, a fixed slope), may be empty
+     *     bound, a ride over 4 h, a fixed slope, an untrusted window), may be empty
+     * @param populationFallback whether the window's heart rate did not follow its power (see {@link
+     *     PersonalHRCalibrator#UNTRUSTED_ERROR_BPM}) and the parameters are the population's ({@link
+     *     PersonalHRCalibrator#populationFallback}) instead of a fit; {@code error} is then the
+     *     fallback's error on the window. Absent (false) in files written before it existed.
      */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record Calibration(
@@ -169,15 +173,58 @@ public record PersonalHRModel(
             ErrorMetrics error,
             Double slopeStandardErrorBpmPerW,
             boolean slopeFixed,
-            List<String> warnings) {
-        /** @throws IllegalArgumentException if a count or duration is negative */
+            List<String> warnings,
+            @JsonInclude(JsonInclude.Include.NON_DEFAULT) Boolean populationFallback) {
+        /**
+         * A {@code null} {@code populationFallback} (absent from the JSON) is false.
+         *
+         * @throws IllegalArgumentException if a count or duration is negative
+         */
         public Calibration {
+            populationFallback = Boolean.TRUE.equals(populationFallback);
             Objects.requireNonNull(ride, "ride");
             Checks.nonNegative("windowS", windowS);
             Checks.nonNegative("windowEndS", windowEndS);
             Checks.nonNegative("rideDurationS", rideDurationS);
             Checks.atLeast("samples", samples, 0);
             warnings = warnings == null ? List.of() : List.copyOf(warnings);
+        }
+
+        /**
+         * A fitted calibration (not a population fallback).
+         *
+         * @param ride the calibration ride
+         * @param windowS the window, s of recorded time
+         * @param windowEndS the elapsed time at which it ends, s
+         * @param rideDurationS the ride's elapsed duration, s
+         * @param samples the number of samples fitted
+         * @param error the fit's own errors, bpm
+         * @param slopeStandardErrorBpmPerW the slope's standard error, bpm/W, may be {@code null}
+         * @param slopeFixed whether the slope was fixed
+         * @param warnings the warnings, may be {@code null}
+         * @throws IllegalArgumentException if a count or duration is negative
+         */
+        public Calibration(
+                String ride,
+                double windowS,
+                double windowEndS,
+                double rideDurationS,
+                int samples,
+                ErrorMetrics error,
+                Double slopeStandardErrorBpmPerW,
+                boolean slopeFixed,
+                List<String> warnings) {
+            this(
+                    ride,
+                    windowS,
+                    windowEndS,
+                    rideDurationS,
+                    samples,
+                    error,
+                    slopeStandardErrorBpmPerW,
+                    slopeFixed,
+                    warnings,
+                    false);
         }
     }
 

@@ -39,8 +39,14 @@ class PersonalHRCorpusTest {
                     r.personalMaeBpm() <= r.offsetMaeBpm() + 1.5,
                     r.ride() + ": personal worse than population + offset by more than 1.5 bpm\n" + table);
             boolean urban = r.ride().startsWith("gc_UrbanBiker");
+            // only the Urban Biker's window (a strap reading 92-115 bpm at 60-430 W) is not trusted
+            assertEquals(urban, r.personal().calibration().populationFallback(), r.ride() + "\n" + table);
             if (r.durationS() <= 3 * 3600 && !urban) {
                 assertTrue(r.personalMaeBpm() <= 8.0, r.ride() + "\n" + table);
+            }
+            if (urban) {
+                // the population's level and slope: better than the population model itself (12.5)
+                assertTrue(r.personalMaeBpm() < 12.0, r.ride() + "\n" + table);
             }
         }
         PersonalHREvaluation.RideErrors g = rep.rides().stream()
@@ -48,9 +54,9 @@ class PersonalHRCorpusTest {
                 .findFirst()
                 .orElseThrow();
         assertTrue(g.previousMaeBpm() <= 5.0, "from the earlier ride: " + g.previousMaeBpm() + "\n" + table);
-        // not reached, documented: the mean, because of the Urban Biker ride (a strap reading 95-110 bpm
-        // at 250 W for its first 20 minutes, 150 after) and the 10 h BWR (cardiac drift)
+        // not reached, documented: the mean (6.65), because of the Urban Biker ride (nothing to calibrate
+        // on: the population fallback, 11.4) and the 10 h BWR (11.5)
         double mean = rep.mean(PersonalHREvaluation.RideErrors::personalMaeBpm);
-        assertTrue(mean > 6.0 && mean < 10.0, "mean " + mean + ": update docs/hr.md\n" + table);
+        assertTrue(mean > 6.0 && mean < 6.8, "mean " + mean + ": update docs/hr.md\n" + table);
     }
 }

@@ -98,6 +98,48 @@ class PersonalHRModelTest {
     }
 
     @Test
+    void aWindowWhoseHeartRateDoesNotFollowThePowerFallsBackToThePopulation() throws Exception {
+        PersonalHRModel truth = new PersonalHRModel(80, 0.3, 30, 50, 0.1, null);
+        GPXPath ride = rideOf(truth, 3600, 5, 1);
+        double[] hr = ride.values(PropertyKeys.heartRate);
+        Random r = new Random(9);
+        for (int i = 150; i < 1200; i++) {
+            // a strap with poor contact: a low level wandering on its own, whatever the power
+            hr[i] = Math.round(100 + 10 * Math.sin(i / 97.0) + 3 * r.nextGaussian());
+        }
+        ride.setValues(PropertyKeys.heartRate, hr);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "strap.fit", 1200);
+        assertTrue(fit.calibration().populationFallback(), fit.calibration().toString());
+        PersonalHRModel pop = PersonalHRCalibrator.populationFallback(HRModel.defaultModel());
+        assertEquals(pop.restBpm(), fit.restBpm(), 1e-9);
+        assertEquals(pop.bpmPerW(), fit.bpmPerW(), 1e-9);
+        assertEquals(PersonalHRCalibrator.POPULATION_TAU_UP_S, fit.tauUpS(), 1e-9);
+        assertTrue(
+                fit.calibration().warnings().stream()
+                        .anyMatch(w -> w.startsWith("the heart rate of the calibration window does not follow its"
+                                + " power (the best fit misses it by")),
+                fit.calibration().warnings().toString());
+        // the shipped model's steady state: intercept and the sum of its power coefficients
+        assertEquals(HRModel.defaultModel().intercept(), pop.restBpm(), 1e-9);
+        assertEquals(0.148, pop.bpmPerW(), 0.001);
+        // the flag is in the JSON and reads back; a file without it is a fitted model
+        String json = fit.toJson();
+        assertTrue(json.contains("\"populationFallback\" : true"), json);
+        PersonalHRModel back =
+                PersonalHRModel.read(new ByteArrayInputStream(json.getBytes(StandardCharsets.UTF_8)), "m");
+        assertEquals(fit, back);
+        String old = json.replaceFirst(",\\s*\"populationFallback\" : true", "");
+        assertFalse(old.contains("populationFallback"), old);
+        assertFalse(PersonalHRModel.read(new ByteArrayInputStream(old.getBytes(StandardCharsets.UTF_8)), "old")
+                .calibration()
+                .populationFallback());
+        // a good strap on the same power is fitted as usual
+        PersonalHRModel good = new PersonalHRCalibrator().calibrate(rideOf(truth, 3600, 5, 1), "good.fit", 1200);
+        assertFalse(good.calibration().populationFallback());
+        assertFalse(good.toJson().contains("populationFallback"));
+    }
+
+    @Test
     void shortWindowsAndThinDataAreRefusedWithOneLine() {
         PersonalHRModel truth = new PersonalHRModel(72, 0.33, 28, 55, 0.35, null);
         PersonalHRCalibrator c = new PersonalHRCalibrator();
