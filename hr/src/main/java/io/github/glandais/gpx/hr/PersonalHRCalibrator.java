@@ -27,7 +27,10 @@ import java.util.Locale;
  * #MAX_SLOPE_STANDARD_ERROR_BPM_PER_W} bpm/W, the slope is fixed at the population median {@value
  * #POPULATION_BPM_PER_W} bpm/W and the four others are refitted. The model's calibration warns when
  * its own mean absolute error exceeds {@value #WARN_ERROR_BPM} bpm, a parameter ends on a bound, the
- * slope was fixed, or the ride lasts more than {@value #WARN_RIDE_S} s.
+ * slope was fixed, or the ride lasts more than {@value #WARN_RIDE_S} s. When the window's heart rate
+ * does not follow its power (own error above {@value #UNTRUSTED_ERROR_BPM} bpm, or above {@value
+ * #WARN_ERROR_BPM} bpm with the slope fixed or on its lower bound), the fit is not trusted and the
+ * model is the {@link #populationFallback population's}, flagged in its calibration and warned.
  *
  * <p>Deterministic and thread-safe (stateless).
  */
