@@ -66,6 +66,12 @@ public final class PersonalHRCalibrator {
      */
     public static final double UNTRUSTED_ERROR_BPM = 9.0;
 
+    /** Where the trustworthy part of an untrusted window may start, s of recorded time. */
+    private static final double[] LATE_PART_STARTS_S = {300, 600};
+
+    /** Least time of samples in the trustworthy part of an untrusted window, s. */
+    public static final double MIN_LATE_PART_S = 10 * 60.0;
+
     /** The median rise time constant of the corpus riders' 20-minute fits, s. */
     public static final double POPULATION_TAU_UP_S = 37;
 
@@ -173,6 +179,10 @@ public final class PersonalHRCalibrator {
         ErrorMetrics err = pb.errors(u);
         boolean noSlope = fixed || u[B] <= 1e-3;
         if (err.maeBpm() > UNTRUSTED_ERROR_BPM || (noSlope && err.maeBpm() > WARN_ERROR_BPM)) {
+            PersonalHRModel late = latePart(s, label, window, windowEnd, n, err);
+            if (late != null) {
+                return late;
+            }
             return untrusted(s, pb, label, window, windowEnd, n, err, se, fixed, theta, warnings);
         }
         if (err.maeBpm() > WARN_ERROR_BPM) {
@@ -235,6 +245,73 @@ public final class PersonalHRCalibrator {
             }
         }
         return unscale(pb.bestOfStarts(fixedU, held));
+    }
+
+    /**
+     * The window is not trusted as a whole: the fit on its part after minute 5, else 10, of recorded
+     * time when that part is trustworthy (own error at most {@link #WARN_ERROR_BPM}, a slope standard
+     * error at most {@link #MAX_SLOPE_STANDARD_ERROR_BPM_PER_W}, the slope off its lower bound, at
+     * least {@value #MIN_LATE_PART_S} s of samples), else {@code null}.
+     */
+    private static PersonalHRModel latePart(
+            RideSeries s, String label, double window, double windowEnd, int n, ErrorMetrics wholeError) {
+        for (double fromRecorded : LATE_PART_STARTS_S) {
+            double from = s.elapsedAtRecorded(fromRecorded);
+            int first = 0;
+            while (first < n && s.sampleS[first] < from) {
+                first++;
+            }
+            if ((n - first) * Samples.STEP_S < MIN_LATE_PART_S) {
+                continue;
+            }
+            Problem pb = new Problem(s, first, n, windowEnd);
+            double[] u = pb.bestOfStarts(null, null);
+            Double se = pb.slopeStandardError(u);
+            ErrorMetrics err = pb.errors(u);
+            if (se == null
+                    || se > MAX_SLOPE_STANDARD_ERROR_BPM_PER_W
+                    || u[B] <= 1e-3
+                    || err.maeBpm() > WARN_ERROR_BPM) {
+                continue;
+            }
+            double[] theta = unscale(u);
+            List<String> warnings = new ArrayList<>();
+            warnings.add(String.format(
+                    Locale.ROOT,
+                    "the heart rate of the first %.0f min of the calibration window does not follow its power"
+                            + " (a fit of the whole window misses it by %.1f bpm on average): calibrated on"
+                            + " minutes %.0f-%.0f only (%d samples, from the heart rate recorded at minute"
+                            + " %.0f)",
+                    fromRecorded / 60,
+                    wholeError.maeBpm(),
+                    fromRecorded / 60,
+                    window / 60,
+                    n - first,
+                    fromRecorded / 60));
+            for (int j = 0; j < P; j++) {
+                if (u[j] <= 1e-3 || u[j] >= 1 - 1e-3) {
+                    warnings.add(String.format(
+                            Locale.ROOT,
+                            "%s ended on its bound (%s, range %s to %s)",
+                            NAMES[j],
+                            fmt(theta[j]),
+                            fmt(LO[j]),
+                            fmt(HI[j])));
+                }
+            }
+            if (s.lastS > WARN_RIDE_S) {
+                warnings.add(String.format(
+                        Locale.ROOT,
+                        "the ride lasts %.1f h (more than %.0f h): the model has no cardiac drift, late errors"
+                                + " grow",
+                        s.lastS / 3600,
+                        WARN_RIDE_S / 3600));
+            }
+            PersonalHRModel.Calibration cal = new PersonalHRModel.Calibration(
+                    label, window, windowEnd, s.lastS, n - first, err, se, false, warnings, false);
+            return new PersonalHRModel(theta[0], theta[1], theta[2], theta[3], theta[4], cal);
+        }
+        return null;
     }
 
     /**
@@ -365,16 +442,25 @@ public final class PersonalHRCalibrator {
         private final double[] grid;
 
         Problem(RideSeries s, int n, double window) {
+            this(s, 0, n, window);
+        }
+
+        /**
+         * The samples {@code [first, n)}; from the first heart rate when {@code first} is 0, else from
+         * the recorded heart rate of sample {@code first} at its time (the slow power mean still runs
+         * from elapsed 0).
+         */
+        Problem(RideSeries s, int first, int n, double window) {
             this.steps = Math.min(s.power1s.length, (int) Math.ceil(window) + 1);
             this.power = s.power1s;
-            this.idx = new int[n];
-            this.y = new double[n];
-            for (int i = 0; i < n; i++) {
-                idx[i] = Math.min(steps - 1, (int) Math.round(s.sampleS[i]));
-                y[i] = s.sampleHr[i];
+            this.idx = new int[n - first];
+            this.y = new double[n - first];
+            for (int i = first; i < n; i++) {
+                idx[i - first] = Math.min(steps - 1, (int) Math.round(s.sampleS[i]));
+                y[i - first] = s.sampleHr[i];
             }
-            this.startHr = s.firstHr;
-            this.start = PersonalHRModel.startIndex(s.firstHrS);
+            this.startHr = first == 0 ? s.firstHr : s.sampleHr[first];
+            this.start = PersonalHRModel.startIndex(first == 0 ? s.firstHrS : s.sampleS[first]);
             this.grid = new double[steps];
         }
 

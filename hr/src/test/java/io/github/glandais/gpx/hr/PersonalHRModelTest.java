@@ -140,6 +140,45 @@ class PersonalHRModelTest {
     }
 
     @Test
+    void aStrapThatReadsLowForTheFirstMinutesIsCalibratedOnTheRestOfTheWindow() {
+        PersonalHRModel truth = new PersonalHRModel(80, 0.3, 30, 50, 0.1, null);
+        GPXPath ride = rideOf(truth, 3600, 5, 1);
+        double[] hr = ride.values(PropertyKeys.heartRate);
+        Random r = new Random(9);
+        for (int i = 30; i < 480; i++) {
+            hr[i] = Math.round(hr[i] * 0.6 + 3 * r.nextGaussian()); // poor contact for 8 minutes
+        }
+        ride.setValues(PropertyKeys.heartRate, hr);
+        PersonalHRModel fit = new PersonalHRCalibrator().calibrate(ride, "step.fit", 1200);
+        PersonalHRModel.Calibration c = fit.calibration();
+        assertFalse(c.populationFallback(), c.toString());
+        assertTrue(
+                c.warnings()
+                        .get(0)
+                        .startsWith("the heart rate of the first 10 min of the calibration window does"
+                                + " not follow its power (a fit of the whole window misses it by"),
+                c.warnings().toString());
+        assertEquals(121, c.samples());
+        assertTrue(c.error().maeBpm() < 1.5, c.toString());
+        assertEquals(80, fit.restBpm(), 3);
+        assertEquals(0.3, fit.bpmPerW(), 0.03);
+        assertEquals(30, fit.tauUpS(), 5);
+        // four minutes of poor contact: calibrated from minute 5
+        GPXPath shorter = rideOf(truth, 3600, 5, 1);
+        double[] h2 = shorter.values(PropertyKeys.heartRate);
+        for (int i = 30; i < 240; i++) {
+            h2[i] = Math.round(h2[i] * 0.6);
+        }
+        shorter.setValues(PropertyKeys.heartRate, h2);
+        PersonalHRModel.Calibration c2 =
+                new PersonalHRCalibrator().calibrate(shorter, "s.fit", 1200).calibration();
+        assertTrue(
+                c2.warnings().get(0).startsWith("the heart rate of the first 5 min"),
+                c2.warnings().toString());
+        assertEquals(181, c2.samples());
+    }
+
+    @Test
     void shortWindowsAndThinDataAreRefusedWithOneLine() {
         PersonalHRModel truth = new PersonalHRModel(72, 0.33, 28, 55, 0.35, null);
         PersonalHRCalibrator c = new PersonalHRCalibrator();
