@@ -28,9 +28,11 @@ import java.util.Locale;
  * #POPULATION_BPM_PER_W} bpm/W and the four others are refitted. The model's calibration warns when
  * its own mean absolute error exceeds {@value #WARN_ERROR_BPM} bpm, a parameter ends on a bound, the
  * slope was fixed, or the ride lasts more than {@value #WARN_RIDE_S} s. When the window's heart rate
- * does not follow its power (own error above {@value #UNTRUSTED_ERROR_BPM} bpm, or above {@value
- * #WARN_ERROR_BPM} bpm with the slope fixed or on its lower bound), the fit is not trusted and the
- * model is the {@link #populationFallback population's}, flagged in its calibration and warned.
+ * does not follow its power (own error above {@value #UNTRUSTED_ERROR_BPM} bpm on a window of at
+ * most an hour, or above {@value #WARN_ERROR_BPM} bpm with the slope fixed or on its lower bound), its
+ * trustworthy part is fitted instead (minutes 5–20, else 10–20, when that fit is good); without one,
+ * a heart rate that does not respond to the power (the second case) gives the {@link
+ * #populationFallback population's} model, flagged in its calibration and warned.
  *
  * <p>Deterministic and thread-safe (stateless).
  */
@@ -58,13 +60,16 @@ public final class PersonalHRCalibrator {
     public static final double WARN_ERROR_BPM = 4.5;
 
     /**
-     * A calibration's own mean absolute error above this (twice {@link #WARN_ERROR_BPM}), or above
-     * {@link #WARN_ERROR_BPM} with the slope not identifiable (fixed) or on its lower bound (the heart
-     * rate does not respond to the power), means the window's heart rate does not
-     * follow its power: the window is not trusted and {@link #populationFallback} replaces the fit,
-     * bpm.
+     * A calibration's own mean absolute error above this (twice {@link #WARN_ERROR_BPM}) on a window of
+     * at most {@link #MAX_LATE_PART_WINDOW_S}, or above {@link #WARN_ERROR_BPM} with the slope not
+     * identifiable (fixed) or on its lower bound, makes the calibration try the window's trustworthy
+     * part (minutes 5–20, else 10–20); when there is none and the heart rate does not respond to the
+     * power (the second case), {@link #populationFallback} replaces the fit, bpm.
      */
     public static final double UNTRUSTED_ERROR_BPM = 9.0;
+
+    /** The longest window whose trustworthy part is looked for, s. */
+    public static final double MAX_LATE_PART_WINDOW_S = 3600;
 
     /** Where the trustworthy part of an untrusted window may start, s of recorded time. */
     private static final double[] LATE_PART_STARTS_S = {300, 600};
@@ -177,12 +182,14 @@ public final class PersonalHRCalibrator {
         }
         double[] theta = unscale(u);
         ErrorMetrics err = pb.errors(u);
-        boolean noSlope = fixed || u[B] <= 1e-3;
-        if (err.maeBpm() > UNTRUSTED_ERROR_BPM || (noSlope && err.maeBpm() > WARN_ERROR_BPM)) {
+        boolean noResponse = (fixed || u[B] <= 1e-3) && err.maeBpm() > WARN_ERROR_BPM;
+        if ((noResponse || err.maeBpm() > UNTRUSTED_ERROR_BPM) && window <= MAX_LATE_PART_WINDOW_S) {
             PersonalHRModel late = latePart(s, label, window, windowEnd, n, err);
             if (late != null) {
                 return late;
             }
+        }
+        if (noResponse) {
             return untrusted(s, pb, label, window, windowEnd, n, err, se, fixed, theta, warnings);
         }
         if (err.maeBpm() > WARN_ERROR_BPM) {

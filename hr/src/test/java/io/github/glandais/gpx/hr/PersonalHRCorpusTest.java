@@ -54,6 +54,19 @@ class PersonalHRCorpusTest {
                 .findFirst()
                 .orElseThrow();
         assertTrue(g.previousMaeBpm() <= 5.0, "from the earlier ride: " + g.previousMaeBpm() + "\n" + table);
+        // a whole 10 h ride misses itself by 9.5 bpm (no drift in the model), but its heart rate follows
+        // its power: it is fitted, not replaced by the population (which misses it by 18.7)
+        HRModelTrainer.Ride bwr = rides.stream()
+                .filter(r -> r.label().startsWith("bwr_"))
+                .findFirst()
+                .orElseThrow();
+        PersonalHRModel whole = new PersonalHRCalibrator().calibrate(bwr.path(), bwr.label(), Double.POSITIVE_INFINITY);
+        assertTrue(
+                !whole.calibration().populationFallback(), whole.calibration().toString());
+        assertTrue(
+                whole.calibration().error().maeBpm() > 9
+                        && whole.calibration().error().maeBpm() < 11,
+                whole.calibration().toString());
         // not reached, documented: the mean (6.65), because of the Urban Biker ride (nothing to calibrate
         // on: the population fallback, 11.4) and the 10 h BWR (11.5)
         double mean = rep.mean(PersonalHREvaluation.RideErrors::personalMaeBpm);
