@@ -107,19 +107,18 @@ final class HrCalibrateCommand implements Callable<Integer> {
         String source = "hr calibrate on " + name;
         RiderProfile profile = base.withHeartRateModel(model.toJsonNode());
         PersonalHRModel.Calibration c = model.calibration();
-        double offset = PersonalHRCalibrator.populationOffsetBpm(HRModel.defaultModel(), ride);
-        boolean offsetKept = false;
-        if (!c.populationFallback() && Double.isFinite(offset) && Math.abs(offset) <= RiderProfile.MAX_HR_OFFSET_BPM) {
+        // the minutes 5-20 offset of an untrusted window would be measured on the same heart rate
+        boolean untrusted = c.populationFallback();
+        double offset = untrusted ? Double.NaN : PersonalHRCalibrator.populationOffsetBpm(HRModel.defaultModel(), ride);
+        if (Double.isFinite(offset) && Math.abs(offset) <= RiderProfile.MAX_HR_OFFSET_BPM) {
             profile = profile.withHrOffsetBpm(
                     Math.round(offset * 10) / 10.0, source + " (population model, minutes 5-20)");
-        } else if (c.populationFallback()) {
-            offsetKept = true;
         }
         profile.write(output);
         for (String w : c.warnings()) {
             err.println("gpx2web hr calibrate: " + input + ": warning: " + w);
         }
-        if (offsetKept) {
+        if (untrusted) {
             err.println("gpx2web hr calibrate: " + input + ": warning: the heart-rate offset is not measured on an"
                     + " untrusted window (hrOffsetBpm left at " + base.hrOffsetBpm() + ")");
         }
