@@ -6,6 +6,7 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.virtual.MovingTime;
+import io.github.glandais.gpx.virtual.RideSummary;
 import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import io.github.glandais.gpx.virtual.rider.RiderCalibration;
 import io.github.glandais.gpx.virtual.rider.RiderProfile;
@@ -111,8 +112,9 @@ public final class ReplayReport {
             names.add(name);
         }
         out.printf(Locale.ROOT, "%nmedian |error| (ρ from file): %.1f %%%n%n", median(errors));
-        out.println("| ride | calibrated on | factor | other half, default rider | other half, calibrated |");
-        out.println("|---|---|---|---|---|");
+        out.println("| ride | calibrated on | factor | other half, default rider | other half, calibrated |"
+                + " (output scored by MovingTime) | other half's power dropouts |");
+        out.println("|---|---|---|---|---|---|---|");
         Path dir = Files.createTempDirectory("replay-report");
         List<Double> halfErrors = new ArrayList<>();
         int within = 0;
@@ -132,19 +134,26 @@ public final class ReplayReport {
                 GPXPath other = half[1 - h];
                 double real = MovingTime.movingTimeS(other);
                 double before = 100 * (calibration.replayMovingTimeS(other, RiderProfile.defaults()) - real) / real;
-                double after = 100 * (calibration.replayMovingTimeS(other, p) - real) / real;
+                GPXPath virtual = calibration.replay(other, p);
+                double after = 100 * (RideSummary.of(virtual).movingTimeS() - real) / real;
+                // the same output scored by the definition of the real moving time
+                double scored = 100 * (MovingTime.movingTimeS(virtual) - real) / real;
+                RiderCalibration.PowerDropouts dropouts = RiderCalibration.dropouts(other);
                 halfErrors.add(Math.abs(after));
                 if (Math.abs(after) <= 5) {
                     within++;
                 }
                 out.printf(
                         Locale.ROOT,
-                        "| %s | half %d | %.3f | %+.1f %% | %+.1f %% |%n",
+                        "| %s | half %d | %.3f | %+.1f %% | %+.1f %% | %+.1f %% | %d (%.0f s) |%n",
                         names.get(r),
                         h + 1,
                         p.resistanceFactor(),
                         before,
-                        after);
+                        after,
+                        scored,
+                        dropouts.runs(),
+                        dropouts.seconds());
             }
         }
         out.printf(

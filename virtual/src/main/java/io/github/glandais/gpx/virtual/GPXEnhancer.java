@@ -411,7 +411,12 @@ public final class GPXEnhancer {
                 // recorded stops and gaps are pauses, not riding
                 q.pauses(PowerProviderFromData.dropPauses(gpxPath));
             }
-            q.power(fromData.bridgeDropouts(gpxPath), fromData.getMaxBridgeS());
+            // recorded 0 W while the recorded motion needs pedalling: a dropout, filled like a missing value
+            q.zeroDropouts(PowerProviderFromData.markZeroDropouts(gpxPath));
+            q.power(
+                    fromData.bridgeDropouts(gpxPath),
+                    fromData.getMaxBridgeS(),
+                    gpxPath.getStartTime().isPresent());
         }
         gpxPerDistance.computeOnePointPerDistance(gpxPath, STEP_M);
         q.pointSpacing(gpxPath, STEP_M);

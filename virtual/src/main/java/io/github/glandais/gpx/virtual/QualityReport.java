@@ -74,8 +74,16 @@ public final class QualityReport {
         UNRIDEABLE("unrideable", false),
         /** Recorded power dropouts filled by interpolation (informational). */
         POWER_BRIDGED("power-bridged", false),
-        /** Points without recorded power ridden by the fallback rider (informational). */
+        /**
+         * Points without recorded power, ridden at the recorded speed on a timed path, else by the
+         * fallback rider (informational).
+         */
         POWER_FALLBACK("power-fallback", false),
+        /**
+         * Runs of recorded 0 W while the recorded motion needs pedalling, treated as missing power
+         * (informational, {@link PowerProviderFromData#markZeroDropouts}).
+         */
+        POWER_DROPOUTS("power-dropouts", false),
         /** A step longer than the resampling step after step 1. */
         POINT_SPACING("point-spacing", true),
         /** An elevation outside the physical bounds after step 2. */
@@ -294,7 +302,25 @@ public final class QualityReport {
             }
         }
 
-        void power(PowerProviderFromData.Dropouts d, double maxBridgeS) {
+        void zeroDropouts(PowerProviderFromData.ZeroDropouts z) {
+            if (z.runs() > 0) {
+                add(
+                        Check.POWER_DROPOUTS,
+                        z.runs(),
+                        z.firstIndex(),
+                        z.seconds(),
+                        String.format(
+                                Locale.ROOT,
+                                "%d run%s of recorded 0 W (%.0f s, first at point %d) while the recorded motion needs"
+                                        + " pedalling: power dropouts, treated as missing",
+                                z.runs(),
+                                z.runs() == 1 ? "" : "s",
+                                z.seconds(),
+                                z.firstIndex()));
+            }
+        }
+
+        void power(PowerProviderFromData.Dropouts d, double maxBridgeS, boolean timed) {
             if (d.bridged() > 0) {
                 add(
                         Check.POWER_BRIDGED,
@@ -317,11 +343,11 @@ public final class QualityReport {
                         Double.NaN,
                         String.format(
                                 Locale.ROOT,
-                                "%d point%s without recorded power (first at point %d) ridden by the configured"
-                                        + " rider",
+                                "%d point%s without recorded power (first at point %d) ridden %s",
                                 d.fallbackPoints(),
                                 d.fallbackPoints() == 1 ? "" : "s",
-                                d.firstFallbackIndex()));
+                                d.firstFallbackIndex(),
+                                timed ? "at the recorded speed" : "by the configured rider"));
             }
         }
 

@@ -64,6 +64,12 @@ public final class RiderCalibration {
     /** A virtual elevation further than this from the recorded one (RMSE) is doubtful, metres. */
     public static final double MAX_VE_RMSE_M = 5;
 
+    /**
+     * Power dropouts over this share of the moving time make a warning (they are ridden at the
+     * recorded speed and do not inform the factor).
+     */
+    public static final double MAX_DROPOUT_SHARE = 0.05;
+
     /** The least moving time a calibration needs, seconds. */
     public static final double MIN_MOVING_S = 600;
 
@@ -172,6 +178,18 @@ public final class RiderCalibration {
      * @return the virtual moving time, seconds
      */
     public double replayMovingTimeS(GPXPath ride, RiderProfile profile) {
+        return RideSummary.of(replay(ride, profile)).movingTimeS();
+    }
+
+    /**
+     * The ride replayed by a profile with its own power (the engine run of the time match, as {@code
+     * virtualize --power-from-data --no-elevation-fix --rider}).
+     *
+     * @param ride the recorded ride, not changed
+     * @param profile the rider
+     * @return the virtual ride (a new path)
+     */
+    public GPXPath replay(GPXPath ride, RiderProfile profile) {
         GPXPath copy = ride.copy();
         Course course = CourseFactory.of(
                         profile,
@@ -181,7 +199,7 @@ public final class RiderCalibration {
                         new WindProviderNone())
                 .create(copy, START);
         enhancer.virtualizeWithReport(course, false);
-        return RideSummary.of(copy).movingTimeS();
+        return copy;
     }
 
     private RiderProfile timeMatch(GPXPath ride, String name, RiderProfile base) {
@@ -279,9 +297,63 @@ public final class RiderCalibration {
         figures.put("timeAtFactor1S", round(real + g0, 1));
         figures.put("resistanceFactor", round(f, 4));
         figures.put("engineRuns", (double) runs);
+        PowerDropouts dropouts = dropouts(ride);
+        figures.put("powerDropouts", (double) dropouts.runs());
+        figures.put("powerDropoutS", round(dropouts.seconds(), 1));
+        if (dropouts.seconds() > MAX_DROPOUT_SHARE * real) {
+            warnings.add(String.format(
+                    Locale.ROOT,
+                    "the power has %d dropouts while riding (%.0f s, %.0f %% of the moving time), ridden at the"
+                            + " recorded speed: the factor rests on the rest of the ride",
+                    dropouts.runs(),
+                    dropouts.seconds(),
+                    100 * dropouts.seconds() / real));
+        }
         String source = "calibrate timematch on " + name;
         return base.withResistanceFactor(f, source)
                 .withCalibration(new RiderProfile.Calibration(Method.TIMEMATCH.id(), name, figures, warnings));
+    }
+
+    /**
+     * The power dropouts of a ride while it moves.
+     *
+     * @param runs runs of riding intervals without power
+     * @param seconds their recorded duration, seconds
+     */
+    public record PowerDropouts(int runs, double seconds) {}
+
+    /**
+     * The power dropouts of a ride while it moves ({@link MovingTime}): missing power, and the
+     * recorded 0 W that {@link PowerProviderFromData#markZeroDropouts} finds to be dropouts (the
+     * replay rides both at the recorded speed when they are longer than the bridge).
+     *
+     * @param ride a recorded ride with derived columns, not changed
+     * @return its dropouts (none on an untimed ride or one without power)
+     */
+    public static PowerDropouts dropouts(GPXPath ride) {
+        GPXPath copy = ride.copy();
+        PowerProviderFromData.markZeroDropouts(copy);
+        double[] time = copy.rawColumn(PropertyKeys.time);
+        PropertyKeys key = copy.has(PropertyKeys.powerRecorded) ? PropertyKeys.powerRecorded : PropertyKeys.power;
+        double[] power = copy.rawColumn(key);
+        if (time == null || power == null) {
+            return new PowerDropouts(0, 0);
+        }
+        boolean[] moving = MovingTime.movingIntervals(copy);
+        int runs = 0;
+        double seconds = 0;
+        boolean in = false;
+        for (int i = 1; i < moving.length; i++) {
+            boolean missing = moving[i] && Double.isNaN(power[i - 1]);
+            if (missing) {
+                seconds += time[i] - time[i - 1];
+                if (!in) {
+                    runs++;
+                }
+            }
+            in = missing;
+        }
+        return new PowerDropouts(runs, seconds);
     }
 
     // ---- virtual elevation ----------------------------------------------------------------------

@@ -11,6 +11,7 @@ import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.testsupport.TestData;
 import io.github.glandais.gpx.virtual.MovingTime;
+import io.github.glandais.gpx.virtual.RideSummary;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -63,8 +64,16 @@ class CalibrationCorpusTest {
                         half[h], "half " + (h + 1), RiderProfile.defaults(), RiderCalibration.Method.TIMEMATCH);
                 GPXPath other = half[1 - h];
                 double real = MovingTime.movingTimeS(other);
-                double virtual = calibration.replayMovingTimeS(other, p);
+                GPXPath ridden = calibration.replay(other, p);
+                double virtual = RideSummary.of(ridden).movingTimeS();
                 double err = 100 * (virtual - real) / real;
+                // the output scored by the real moving time's own definition gives the same figure
+                double scored = 100 * (MovingTime.movingTimeS(ridden) - real) / real;
+                assertEquals(err, scored, 1.0, ride + " half " + (h + 1));
+                if (ride.contains("osynce")) {
+                    // 19 dropouts in its first half (576 s): ridden at the recorded speed, -6.2 % before
+                    assertTrue(Math.abs(err) <= 3.5, ride + " half " + (h + 1) + ": " + err);
+                }
                 double before = 100 * (calibration.replayMovingTimeS(other, RiderProfile.defaults()) - real) / real;
                 total++;
                 if (Math.abs(err) <= 5) {
@@ -85,11 +94,12 @@ class CalibrationCorpusTest {
         }
         lines.forEach(System.out::println);
         System.out.println(within + " of " + total + " halves within 5 %");
-        // measured: 7 of the 10 halves (docs/virtual.md, "Calibration"); the others are 4.6-6.9 % off
-        assertTrue(within >= 7, within + " of " + total + ": " + lines);
+        // measured: 8 of the 10 halves (docs/virtual.md, "Calibration"); the Waffle Ride's halves are
+        // -5.5 and +6.2 % off (its dirt sectors are not evenly spread)
+        assertTrue(within >= 8, within + " of " + total + ": " + lines);
         for (String l : lines) {
             double err = Double.parseDouble(l.replaceAll(".*other half ([-+][0-9.]+) %.*", "$1"));
-            assertTrue(Math.abs(err) <= 10, l);
+            assertTrue(Math.abs(err) <= 7, l);
         }
     }
 

@@ -4,6 +4,7 @@ import io.github.glandais.gpx.data.GPXPath;
 import io.github.glandais.gpx.data.Point;
 import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.util.Checks;
+import io.github.glandais.gpx.virtual.Constants;
 import io.github.glandais.gpx.virtual.Course;
 import io.github.glandais.gpx.virtual.MovingTime;
 import io.github.glandais.gpx.virtual.power.PowerProvider;
@@ -18,16 +19,24 @@ import java.util.Objects;
  * which the pipeline ({@link io.github.glandais.gpx.virtual.GPXEnhancer}) runs on the recorded path
  * before resampling, fills a dropout of at most {@link #getMaxBridgeS()} seconds ({@value
  * #DEFAULT_MAX_BRIDGE_S} s by default; {@value #DEFAULT_MAX_BRIDGE_M} m on untimed paths) by linear
- * interpolation between the values around it. Where power is still missing (longer dropouts, before
- * the first and after the last recorded value, a path without power), this provider gives what the
- * fallback gives: by default {@link PowerProviderConstant}, the configured rider. Both are counted
- * ({@link Dropouts}) and reported by the pipeline.
+ * interpolation between the values around it. A recorded 0 W is a dropout too when the recorded
+ * motion needs pedalling ({@link #markZeroDropouts}: at least {@value #ZERO_DROPOUT_MIN_S} s, not a
+ * descent, at least {@value #ZERO_DROPOUT_W} W needed): it is made missing first. Where power is
+ * still missing (longer dropouts, before the first and after the last recorded value), the virtual
+ * rider holds the recorded speed ({@link #holdRecordedSpeedW}: the course's resistances at the
+ * recorded speed), so a dropout neither speeds up nor slows down the replay whatever the rider; on
+ * an untimed path (no recorded speed) or a path without power it gets what the fallback gives: by
+ * default {@link PowerProviderConstant}, the configured rider. All are counted ({@link Dropouts},
+ * {@link ZeroDropouts}) and reported by the pipeline.
  *
  * <p><b>A replay without artefacts.</b> The pipeline first turns the recording's stops and gaps into
  * pauses ({@link #dropPauses}): the virtual ride pauses there for the recorded time and never rides
  * them. And where the recording coasts, a virtual rider who arrived much slower does not crawl
  * through the coast at the 2 km/h floor: it takes the power the recording has at the end of the
- * coast (the lag rule, {@link #getPowerW}; {@code docs/virtual.md}, "Your own rider").
+ * coast (the lag rule, {@link #getPowerW}; {@code docs/virtual.md}, "Your own rider"). Nor does it
+ * crawl anywhere the recording rode: below {@value MovingTime#MIN_SPEED_MS} m/s it gets at least the
+ * power that holds the recorded speed there (a power meter reading a few watts on a climb the
+ * rider rode at 12 km/h).
  */
 public final class PowerProviderFromData implements PowerProvider {
 
@@ -46,6 +55,16 @@ public final class PowerProviderFromData implements PowerProvider {
      * @param firstFallbackIndex the first of them, {@code -1} when none
      */
     public record Dropouts(int bridged, int bridgedPoints, int fallbackPoints, int firstFallbackIndex) {}
+
+    /**
+     * What {@link #markZeroDropouts} found.
+     *
+     * @param runs runs of recorded 0 W marked as missing power
+     * @param points the points marked
+     * @param seconds their recorded duration, seconds
+     * @param firstIndex the first run's first point, {@code -1} when none
+     */
+    public record ZeroDropouts(int runs, int points, double seconds, int firstIndex) {}
 
     /**
      * What {@link #dropPauses} did.
@@ -82,6 +101,12 @@ public final class PowerProviderFromData implements PowerProvider {
     /** How far ahead in recording time the lag rule looks for the end of a coast, seconds. */
     public static final double LOOK_AHEAD_S = 60;
 
+    /**
+     * Where power is missing on a timed path, the virtual rider is brought to the recorded speed in
+     * about this time, seconds ({@link #holdRecordedSpeedW}).
+     */
+    public static final double HOLD_TAU_S = 5;
+
     private final PowerProvider fallback;
     private final double maxBridgeS;
 
@@ -114,7 +139,7 @@ public final class PowerProviderFromData implements PowerProvider {
     public double getPowerW(Course course, Point location) {
         double p = recorded(location);
         if (Double.isNaN(p)) {
-            return fallback.getPowerW(course, location);
+            return missing(course, location);
         }
         if (p < COAST_W) {
             // the lag rule: a late rider does not crawl through the recording's coasting
@@ -124,9 +149,88 @@ public final class PowerProviderFromData implements PowerProvider {
             }
         }
         if (!(p > 0) || p == Double.POSITIVE_INFINITY) {
-            return 0.0;
+            p = 0.0;
         }
-        return p * course.getBike().getEfficiency();
+        double w = p * course.getBike().getEfficiency();
+        if (location.getSpeed() < MovingTime.MIN_SPEED_MS) {
+            // never a crawl where the recording rode: at least the power of the recorded speed
+            double hold = holdRecordedSpeedW(course, location);
+            if (hold > w) {
+                return hold;
+            }
+        }
+        return w;
+    }
+
+    /**
+     * Where the recording has no power (a dropout longer than the bridge) or the lag rule finds none:
+     * on a timed path, the power that holds the recording's speed here ({@link #holdRecordedSpeedW});
+     * otherwise the fallback's.
+     */
+    private double missing(Course course, Point location) {
+        double w = holdRecordedSpeedW(course, location);
+        return Double.isNaN(w) ? fallback.getPowerW(course, location) : w;
+    }
+
+    /**
+     * The power at the wheel that holds the recording's speed at a location: the course's
+     * resistances (every {@link Course#getPowerProviders() power provider}: rolling, bearings,
+     * gravity, drag) at the recorded speed, plus what brings the virtual speed to it in {@value
+     * #HOLD_TAU_S} s ({@code m·v·(v_rec − v)/τ}), at least 0 and at most the fallback's maximum. The
+     * recorded speed is the recorded distance over ±{@value MovingTime#HALF_WINDOW_S} s of recorded
+     * time around the location, inside its segment.
+     *
+     * @param course the course, its path the recorded one (timed)
+     * @param location the virtual rider's location and speed (left as it is)
+     * @return watts at the wheel, NaN on an untimed path or off its ends
+     */
+    public double holdRecordedSpeedW(Course course, Point location) {
+        double vRec = recordedSpeedMs(course.getPath(), location.getDist());
+        if (Double.isNaN(vRec)) {
+            return Double.NaN;
+        }
+        double v = location.getSpeed();
+        location.setSpeed(vRec);
+        double resistances = 0;
+        try {
+            for (PowerProvider r : course.getPowerProviders()) {
+                resistances += r.getPowerW(course, location);
+            }
+        } finally {
+            location.setSpeed(v);
+        }
+        double w = -resistances + course.getCyclist().getMKg() * Math.max(v, 0) * (vRec - v) / HOLD_TAU_S;
+        return Math.max(
+                0, Math.min(w, fallback.getMaxPowerW(course) * course.getBike().getEfficiency()));
+    }
+
+    /** The recorded speed at distance x: over ±5 s of recorded time in x's segment; NaN untimed. */
+    static double recordedSpeedMs(GPXPath path, double x) {
+        double[] time = path.rawColumn(PropertyKeys.time);
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        int n = path.size();
+        if (time == null || dist == null || n < 2 || !(x >= dist[0]) || !(x <= dist[n - 1])) {
+            return Double.NaN;
+        }
+        int at = floor(dist, n, x);
+        int seg = path.getSegment(at);
+        double t = time[at];
+        if (Double.isNaN(t)) {
+            return Double.NaN;
+        }
+        int lo = at;
+        while (lo > 0 && path.getSegment(lo - 1) == seg && time[lo - 1] >= t - MovingTime.HALF_WINDOW_S) {
+            lo--;
+        }
+        int hi = at;
+        while (hi + 1 < n && path.getSegment(hi + 1) == seg && time[hi + 1] <= t + MovingTime.HALF_WINDOW_S) {
+            hi++;
+        }
+        if (hi == lo && hi + 1 < n && path.getSegment(hi + 1) == seg) {
+            hi++;
+        }
+        double dt = time[hi] - time[lo];
+        return dt > 0 ? (dist[hi] - dist[lo]) / dt : Double.NaN;
     }
 
     private static double recorded(Point location) {
@@ -299,6 +403,115 @@ public final class PowerProviderFromData implements PowerProvider {
         path.retain(keep);
         path.computeArrays();
         return new Pauses(stops, gaps, pausedS, pausedM, dropped, firstIndex);
+    }
+
+    /** A run of recorded 0 W shorter than this is never a dropout, seconds. */
+    public static final double ZERO_DROPOUT_MIN_S = 10;
+
+    /**
+     * A run of recorded 0 W on which the recorded motion needs at least this mean power at the
+     * wheel is a dropout, watts ({@link #markZeroDropouts}).
+     */
+    public static final double ZERO_DROPOUT_W = 150;
+
+    /** A run of recorded 0 W whose mean grade is below this is a descent: never a dropout. */
+    public static final double ZERO_DROPOUT_MIN_GRADE = -0.01;
+
+    /** The light rider the dropout test assumes: total mass, kg. */
+    static final double DROPOUT_MASS_KG = 75;
+
+    /** The light rider the dropout test assumes: ½·ρ·CdA, kg/m (1.2 kg/m³ × 0.25 m²). */
+    static final double DROPOUT_DRAG_KG_M = 0.5 * 1.2 * 0.25;
+
+    /** The light rider the dropout test assumes: Crr. */
+    static final double DROPOUT_CRR = 0.003;
+
+    /**
+     * Marks the recorded 0 W that are power dropouts as missing (NaN), in place, so that {@link
+     * #bridgeDropouts} fills them: a run of consecutive points below {@link #COAST_W} (the interval
+     * after each riding, by {@link MovingTime}) lasting at least {@value #ZERO_DROPOUT_MIN_S} s, not
+     * a descent (mean grade at least {@value #ZERO_DROPOUT_MIN_GRADE}), on which the recorded motion
+     * needs a mean power of at least {@value #ZERO_DROPOUT_W} W even for a light rider ({@value
+     * #DROPOUT_MASS_KG} kg, CdA 0.25 m², Crr {@value #DROPOUT_CRR}): {@code (Δ(½·m·v²) + m·g·Δh +
+     * Σ(Crr·m·g·v + ½·ρ·CdA·v³)·dt) / T}, speeds from the recorded distance, Δh from the recorded
+     * elevations (0 without them). A coast slows down; a sensor that dropped to 0 W while the rider
+     * kept going does not. A timed path only.
+     *
+     * @param path the recorded path (derived columns up to date), changed in place
+     * @return what was marked
+     */
+    public static ZeroDropouts markZeroDropouts(GPXPath path) {
+        int n = path.size();
+        PropertyKeys key = path.has(PropertyKeys.powerRecorded) ? PropertyKeys.powerRecorded : PropertyKeys.power;
+        double[] p = path.rawColumn(key);
+        double[] time = path.rawColumn(PropertyKeys.time);
+        double[] dist = path.rawColumn(PropertyKeys.dist);
+        double[] ele = path.rawColumn(PropertyKeys.ele);
+        if (p == null || time == null || dist == null || n < 3) {
+            return new ZeroDropouts(0, 0, 0, -1);
+        }
+        boolean[] moving = MovingTime.movingIntervals(path);
+        int runs = 0;
+        int points = 0;
+        double seconds = 0;
+        int first = -1;
+        int i = 1;
+        while (i < n) {
+            if (!(p[i - 1] < COAST_W) || !moving[i]) {
+                i++;
+                continue;
+            }
+            int s = i - 1;
+            if (path.getSegment(i) != path.getSegment(s)) {
+                i++; // a segment break: no run across it
+                continue;
+            }
+            while (i < n && moving[i] && p[i - 1] < COAST_W && path.getSegment(i) == path.getSegment(s)) {
+                i++;
+            }
+            int e = i - 1; // the run's intervals are s+1..e, with points s..e-1 at 0 W
+            double duration = time[e] - time[s];
+            double length = dist[e] - dist[s];
+            if (!(duration >= ZERO_DROPOUT_MIN_S) || !(length > 0)) {
+                continue;
+            }
+            double dh = ele == null || Double.isNaN(ele[s]) || Double.isNaN(ele[e]) ? 0 : ele[e] - ele[s];
+            if (dh / length < ZERO_DROPOUT_MIN_GRADE) {
+                continue;
+            }
+            double resist = 0;
+            for (int k = s + 1; k <= e; k++) {
+                double dt = time[k] - time[k - 1];
+                if (dt > 0) {
+                    double v = (dist[k] - dist[k - 1]) / dt;
+                    resist += (DROPOUT_CRR * DROPOUT_MASS_KG * Constants.G * v + DROPOUT_DRAG_KG_M * v * v * v) * dt;
+                }
+            }
+            double v0 = edgeSpeed(time, dist, s, Math.min(e, s + 3));
+            double v1 = edgeSpeed(time, dist, Math.max(s, e - 3), e);
+            double needed = (0.5 * DROPOUT_MASS_KG * (v1 * v1 - v0 * v0) + DROPOUT_MASS_KG * Constants.G * dh + resist)
+                    / duration;
+            if (needed >= ZERO_DROPOUT_W) {
+                for (int k = s; k < e; k++) {
+                    p[k] = Double.NaN;
+                }
+                runs++;
+                points += e - s;
+                seconds += duration;
+                if (first < 0) {
+                    first = s;
+                }
+            }
+        }
+        if (runs > 0) {
+            path.replaceValues(key, p);
+        }
+        return new ZeroDropouts(runs, points, seconds, first);
+    }
+
+    private static double edgeSpeed(double[] time, double[] dist, int a, int b) {
+        double dt = time[b] - time[a];
+        return dt > 0 ? (dist[b] - dist[a]) / dt : 0;
     }
 
     /**
