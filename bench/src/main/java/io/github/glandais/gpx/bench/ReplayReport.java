@@ -29,7 +29,10 @@ import java.util.stream.Stream;
  *       MovingTime}), with the air density fixed at 1.225 kg/m³ and from the file;
  *   <li>each ride cut in two halves written as GPX (time, elevation, power, temperature, as a user
  *       would cut it) and read back; calibrated ({@code calibrate --method timematch}) on one, the
- *       other replayed with the profile, both ways.
+ *       other replayed with the profile, both ways. The virtual moving time is {@link RideSummary}'s
+ *       (time inside segments, what {@code virtualize --json} prints); the next column scores the
+ *       same output by {@link MovingTime}, the real moving time's own definition, and the last gives
+ *       the other half's power dropouts while riding ({@link RiderCalibration#dropouts}).
  * </ol>
  *
  * Rides with power on fewer than half of their points, without positions or with less than 10

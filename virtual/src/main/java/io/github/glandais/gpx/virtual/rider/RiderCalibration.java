@@ -41,7 +41,9 @@ import java.util.Objects;
  * <p>Mass and Crr are inputs (ordinary rides cannot identify them). The profile carries the figures
  * and warnings in its {@link RiderProfile.Calibration}: halves whose CdA differ by more than {@value
  *     #MAX_HALF_SPREAD_M2} m², a virtual-elevation RMSE over {@value #MAX_VE_RMSE_M} m, a value on a
- * bound, a replay that cannot reach the real time. Stateless and thread-safe.
+ * bound, a replay that cannot reach the real time, power dropouts over {@value #MAX_DROPOUT_SHARE}
+ * of the moving time ({@link #dropouts}; the replay rides them at the recorded speed, so they do not
+ * move the factor). Stateless and thread-safe.
  */
 public final class RiderCalibration {
 

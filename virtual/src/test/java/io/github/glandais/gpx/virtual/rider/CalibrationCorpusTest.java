@@ -70,6 +70,14 @@ class CalibrationCorpusTest {
                 // the output scored by the real moving time's own definition gives the same figure
                 double scored = 100 * (MovingTime.movingTimeS(ridden) - real) / real;
                 assertEquals(err, scored, 1.0, ride + " half " + (h + 1));
+                if (ride.contains("osynce") && h == 0) {
+                    // the calibration says where its evidence is missing
+                    assertEquals(19, p.calibration().figures().get("powerDropouts"), 1e-9);
+                    assertEquals(576, p.calibration().figures().get("powerDropoutS"), 1);
+                    assertTrue(
+                            p.calibration().warnings().stream().anyMatch(w -> w.contains("19 dropouts")),
+                            p.calibration().warnings().toString());
+                }
                 if (ride.contains("osynce")) {
                     // 19 dropouts in its first half (576 s): ridden at the recorded speed, -6.2 % before
                     assertTrue(Math.abs(err) <= 3.5, ride + " half " + (h + 1) + ": " + err);
