@@ -570,13 +570,6 @@ public final class GPXPath {
         double[] bearing = ensureColumn(PropertyKeys.bearing);
         double[] ele = columns[PropertyKeys.ele.ordinal()];
         double[] time = columns[PropertyKeys.time.ordinal()];
-        double d = 0;
-        for (int i = 0; i < n; i++) {
-            if (i > 0 && segments[i] == segments[i - 1]) {
-                d += Geo.distanceM(lat[i - 1], lon[i - 1], lat[i], lon[i]);
-            }
-            dist[i] = d;
-        }
         if (time != null) {
             double[] elapsed = ensureColumn(PropertyKeys.elapsed);
             double t0 = Double.NaN;
@@ -592,10 +585,10 @@ public final class GPXPath {
         }
         boolean speedIsNew = time != null && (isDerived(PropertyKeys.speed) || !has(PropertyKeys.speed));
         double[] speed = time == null ? null : ensureColumn(PropertyKeys.speed);
+        double d = 0;
         for (int a = 0; a < n; ) {
             int b = segmentEnd(a);
-            fillGrades(a, b, dist, ele, grade);
-            fillBearingsAndSpeeds(a, b, lat, lon, dist, time, bearing, speed);
+            d = fillSegment(a, b, d, lat, lon, ele, time, dist, grade, bearing, speed);
             a = b;
         }
         derived |= bit(PropertyKeys.dist) | bit(PropertyKeys.grade) | bit(PropertyKeys.bearing);
@@ -617,40 +610,86 @@ public final class GPXPath {
         return b;
     }
 
-    /** Bearing and missing speeds of the points a..b-1 (one segment), towards the next farther point. */
-    private static void fillBearingsAndSpeeds(
-            int a, int b, double[] lat, double[] lon, double[] dist, double[] time, double[] bearing, double[] speed) {
-        int next = -1;
-        for (int i = b - 2; i >= a; i--) {
-            if (dist[i + 1] > dist[i]) {
-                next = i + 1;
-            }
-            if (next < 0) {
+    /**
+     * The derived columns of the points a..b-1 (one segment) in one forward pass, the travel distance
+     * starting at {@code d0}: each point's sine and cosine of latitude are computed once and serve
+     * both its legs. A point waits until the first later point with a larger distance (its "next")
+     * and then gets its grade ({@link #fillGrades}'s rule), bearing and missing speed towards it;
+     * the points with no farther point copy the last computed values. Bit for bit the values of
+     * {@link Geo#distanceM(double, double, double, double)} and {@link Geo#bearingRad(double, double,
+     * double, double)} (the same operations in the same order).
+     *
+     * @return the distance at the segment's last point
+     */
+    private static double fillSegment(
+            int a,
+            int b,
+            double d0,
+            double[] lat,
+            double[] lon,
+            double[] ele,
+            double[] time,
+            double[] dist,
+            double[] grade,
+            double[] bearing,
+            double[] speed) {
+        double d = d0;
+        dist[a] = d;
+        double latR = Math.toRadians(lat[a]);
+        double cosLat = Math.cos(latR);
+        double sinLat = Math.sin(latR);
+        int pending = a; // the first point still waiting for its next
+        for (int i = a + 1; i < b; i++) {
+            double latPrevR = latR;
+            double cosPrev = cosLat;
+            double sinPrev = sinLat;
+            latR = Math.toRadians(lat[i]);
+            cosLat = Math.cos(latR);
+            sinLat = Math.sin(latR);
+            double dLon = Math.toRadians(lon[i] - lon[i - 1]);
+            d += Geo.distanceM(latPrevR, cosPrev, latR, cosLat, dLon);
+            dist[i] = d;
+            if (!(dist[i] > dist[i - 1])) {
                 continue;
             }
-            double run = dist[next] - dist[i];
-            bearing[i] = Geo.bearingRad(lat[i], lon[i], lat[next], lon[next]);
-            if (speed != null && Double.isNaN(speed[i])) {
-                double dt = time[next] - time[i];
-                if (dt > 0) {
-                    speed[i] = run / dt;
+            // point i is the next of every waiting point pending..i-1
+            for (int k = pending; k < i; k++) {
+                double run = dist[i] - dist[k];
+                grade[k] = ele == null ? Double.NaN : (ele[i] - ele[k]) / run;
+                if (k == i - 1) {
+                    bearing[k] = Geo.bearingRad(sinPrev, cosPrev, sinLat, cosLat, dLon);
+                } else {
+                    double latK = Math.toRadians(lat[k]);
+                    bearing[k] = Geo.bearingRad(
+                            Math.sin(latK), Math.cos(latK), sinLat, cosLat, Math.toRadians(lon[i] - lon[k]));
+                }
+                if (speed != null && Double.isNaN(speed[k])) {
+                    double dt = time[i] - time[k];
+                    if (dt > 0) {
+                        speed[k] = run / dt;
+                    }
                 }
             }
+            pending = i;
         }
-        // points with no further point farther away: copy the last computed values
+        // points with no further point farther away: copy the last computed values (the rule of
+        // fillGrades, written on the distances as stored, so that a NaN position behaves the same)
         int lastComputed = -1;
         for (int i = a; i < b; i++) {
             if (i < b - 1 && dist[b - 1] > dist[i]) {
                 lastComputed = i;
             } else if (lastComputed >= 0) {
+                grade[i] = grade[lastComputed];
                 bearing[i] = bearing[lastComputed];
                 if (speed != null && Double.isNaN(speed[i]) && i > a) {
                     speed[i] = speed[i - 1];
                 }
             } else {
+                grade[i] = ele == null ? Double.NaN : 0.0;
                 bearing[i] = 0.0;
             }
         }
+        return d;
     }
 
     /**
