@@ -4,13 +4,15 @@
 #
 #   bench/fastgpx.sh [FILE.gpx]      (default: the BWR GPX of ../shared/testdata)
 #
-# Wall time (best of 10) first, then CPU time of the same reads interleaved (fastgpx: best of
-# FASTGPX_CPU_N `time.thread_time()` around `fastgpx.load`; ours: best of FASTGPX_CPU_N × 5
-# ThreadMXBean CPU times of a read from memory), which is what to compare on a loaded machine.
+# fastgpx alone (best of 10) and our reader with its fast path off first; then FASTGPX_ROUNDS (6)
+# interleaved rounds in one JVM warmed up until its JIT is quiet: per round our best of FASTGPX_N (20)
+# reads of the file (wall, with that read's CPU time) and from memory (thread CPU time), then one run
+# of fastgpx's best of FASTGPX_N loads (wall: perf_counter, CPU: thread_time), one line per round and
+# the best of all rounds at the end. On a loaded machine compare the CPU pairs of the same round.
 #
 # Needs bench/target/benchmarks.jar (mvn -q -Pbench -pl bench -am package -DskipTests) and a CPython
 # >= 3.12: python3.12 on the PATH, pyenv's 3.12.x, or uv; fastgpx is installed from PyPI (a binary
-# wheel, no compiler) into bench/target/fastgpx-venv once.
+# wheel, no compiler) into bench/target/fastgpx-venv once (or FASTGPX_VENV names a venv that has it).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -27,7 +29,7 @@ fi
 jar="$here/target/benchmarks.jar"
 [[ -f "$jar" ]] || { echo "fastgpx.sh: build $jar first (mvn -q -Pbench -pl bench -am package -DskipTests)" >&2; exit 2; }
 
-venv="$here/target/fastgpx-venv"
+venv="${FASTGPX_VENV:-$here/target/fastgpx-venv}"
 if [[ ! -x "$venv/bin/python" ]]; then
   py=""
   for c in python3.13 python3.12; do
@@ -50,36 +52,33 @@ if [[ ! -x "$venv/bin/python" ]]; then
   "$venv/bin/python" -m pip install -q --only-binary :all: fastgpx==0.8.0
 fi
 
-"$venv/bin/python" - "$file" <<'PY'
-import os, sys, time
-import fastgpx
-f = sys.argv[1]
-n = os.path.getsize(f)
-best = float("inf")
-for _ in range(10):
-    t = time.perf_counter()
-    g = fastgpx.load(f)
-    best = min(best, time.perf_counter() - t)
-pts = sum(len(s.points) for t in g.tracks for s in t.segments)
-print(f"fastgpx 0.8.0: {best * 1e3:.1f} ms, {n / best / 1e6:.0f} MB/s, {pts} points (lat,lon,ele,time)")
-PY
-java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" fast
-java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" full
-cpu_n="${FASTGPX_CPU_N:-100}"
-cpu_fastgpx() {
-  "$venv/bin/python" - "$file" "$cpu_n" <<'PY'
+peer="$here/target/fastgpx-peer.py"
+cat > "$peer" <<'PY'
+# One round of fastgpx 0.8.0 on the file: best wall time (perf_counter) and best thread CPU time
+# (thread_time) of N loads each, printed as "wall X ms" and "cpu Y ms" for ReadTimer's rounds.
 import os, sys, time
 import fastgpx
 f, k = sys.argv[1], int(sys.argv[2])
-best = float("inf")
+n = os.path.getsize(f)
+g = fastgpx.load(f)
+wall = cpu = float("inf")
+for _ in range(k):
+    t = time.perf_counter()
+    fastgpx.load(f)
+    wall = min(wall, time.perf_counter() - t)
 for _ in range(k):
     t = time.thread_time()
     fastgpx.load(f)
-    best = min(best, time.thread_time() - t)
-print(f"fastgpx 0.8.0 CPU time: {best * 1e3:.1f} ms, {os.path.getsize(f) / best / 1e6:.0f} MB/s")
+    cpu = min(cpu, time.thread_time() - t)
+pts = sum(len(s.points) for t in g.tracks for s in t.segments)
+print(f"fastgpx 0.8.0: wall {wall * 1e3:.1f} ms, cpu {cpu * 1e3:.1f} ms, {n / wall / 1e6:.0f} MB/s, {pts} points (lat,lon,ele,time)")
 PY
-}
-cpu_fastgpx
-java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" fast cpu "$((cpu_n * 5))"
-cpu_fastgpx
-echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+rounds="${FASTGPX_ROUNDS:-6}"
+per_round="${FASTGPX_N:-20}"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), load average $(cut -d' ' -f1-3 /proc/loadavg)"
+"$venv/bin/python" "$peer" "$file" 10
+java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" full
+# interleaved rounds in the same minutes: per round the best of $per_round reads each (wall and CPU)
+java -Xmx1g -cp "$jar" io.github.glandais.gpx.bench.ReadTimer "$file" fast rounds "$rounds" "$per_round" \
+  "$venv/bin/python" "$peer" "$file" "$per_round"
+echo "machine: load average $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -474,6 +474,31 @@ public final class GPXPath {
     }
 
     /**
+     * Reserves room for at least {@code points} points in every column, allocated now or later, so
+     * that a reader that can estimate how many points come (from the length of its input) grows the
+     * columns once instead of by half their size each time they fill up; {@link #trimToSize()}
+     * releases what was not used. Nothing changes when the path already has that room.
+     *
+     * @param points how many points to make room for, {@code >= 0}
+     * @throws IllegalArgumentException when {@code points} is negative
+     */
+    public void ensureCapacity(int points) {
+        Checks.atLeast("points", points, 0);
+        if (points <= segments.length) {
+            return;
+        }
+        for (int k = 0; k < columns.length; k++) {
+            double[] c = columns[k];
+            if (c != null) {
+                double[] g = Arrays.copyOf(c, points);
+                Arrays.fill(g, c.length, points, Double.NaN);
+                columns[k] = g;
+            }
+        }
+        segments = Arrays.copyOf(segments, points);
+    }
+
+    /**
      * Releases the spare capacity of the columns (a path grows by half its size when it fills up, so
      * up to a third of a large path read point by point is spare). The readers call it on every path
      * they return.

@@ -338,15 +338,26 @@ public final class GpsSpikeFilter {
      * @return how many were cleared, the first index and its value
      */
     public static SpikeReport.Finding clearImplausibleElevations(GPXPath path) {
-        double[] ele = path.rawColumn(PropertyKeys.ele);
-        if (ele == null) {
+        if (!path.hasColumn(PropertyKeys.ele)) {
             return SpikeReport.Finding.NONE;
         }
         int n = path.size();
+        int from = 0; // the common case, every elevation plausible, copies nothing
+        while (from < n) {
+            double e = path.get(PropertyKeys.ele, from);
+            if (!isPlausibleElevation(e) && !Double.isNaN(e)) {
+                break;
+            }
+            from++;
+        }
+        if (from == n) {
+            return SpikeReport.Finding.NONE;
+        }
+        double[] ele = path.rawColumn(PropertyKeys.ele);
         int count = 0;
         int first = -1;
         double firstValue = Double.NaN;
-        for (int i = 0; i < n; i++) {
+        for (int i = from; i < n; i++) {
             double e = ele[i];
             if (!isPlausibleElevation(e) && !Double.isNaN(e)) {
                 if (count++ == 0) {

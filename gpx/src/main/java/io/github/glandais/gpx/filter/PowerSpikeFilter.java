@@ -28,7 +28,8 @@ import java.util.Objects;
  * <p>{@link #detect} only reports; {@link #drop} clears the power of the flagged points (sets it to
  * {@code NaN}: the point, its position and its other values stay). The summaries the FIT writer
  * computes leave flagged values out of averages, maxima, normalized power and work whether or not
- * they were dropped. One pass, O(n), no allocation beyond the columns read when nothing is found.
+ * they were dropped. One pass, O(n), no allocation when no power is above the lower of the two
+ * limits.
  *
  * <p>Immutable and thread-safe.
  *
@@ -195,16 +196,25 @@ public final class PowerSpikeFilter {
     private Report scan(GPXPath path, boolean drop) {
         Objects.requireNonNull(path, "path");
         int n = path.size();
-        double[] power = path.rawColumn(PropertyKeys.power);
-        if (power == null) {
+        if (!path.hasColumn(PropertyKeys.power)) {
             return new Report(path.getName(), n, SpikeReport.Finding.NONE, Double.NaN, drop);
         }
+        // the common case, no power above the lower limit, copies nothing
+        double below = Math.min(options.maxLowCadencePowerW(), options.maxPowerW());
+        int from = 0;
+        while (from < n && !(path.get(PropertyKeys.power, from) > below)) {
+            from++;
+        }
+        if (from == n) {
+            return new Report(path.getName(), n, SpikeReport.Finding.NONE, Double.NaN, drop);
+        }
+        double[] power = path.rawColumn(PropertyKeys.power);
         double[] cad = path.rawColumn(PropertyKeys.cadence);
         int count = 0;
         int first = -1;
         double firstW = Double.NaN;
         double firstCad = Double.NaN;
-        for (int i = 0; i < n; i++) {
+        for (int i = from; i < n; i++) {
             if (isSpike(power, cad, i)) {
                 if (count++ == 0) {
                     first = i;

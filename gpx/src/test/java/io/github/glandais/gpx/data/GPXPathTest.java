@@ -63,4 +63,37 @@ class GPXPathTest {
         path.set(PropertyKeys.heartRate, 1, 40);
         assertEquals(25.0, path.getAverage(0, 10, PropertyKeys.heartRate), 1e-12);
     }
+
+    @Test
+    void ensureCapacityKeepsTheValuesAndMissingStaysNaN() {
+        GPXPath reserved = new GPXPath("r", PathType.TRACK);
+        GPXPath grown = new GPXPath("g", PathType.TRACK);
+        reserved.addPoint(1, 2);
+        reserved.set(PropertyKeys.ele, 0, 10);
+        grown.addPoint(1, 2);
+        grown.set(PropertyKeys.ele, 0, 10);
+        reserved.ensureCapacity(5_000);
+        reserved.ensureCapacity(10); // already has the room: nothing changes
+        for (int i = 1; i < 4_000; i++) {
+            for (GPXPath p : new GPXPath[] {reserved, grown}) {
+                int k = p.addPoint(1 + i * 1e-5, 2);
+                if (i % 3 == 0) {
+                    p.set(PropertyKeys.heartRate, k, 100 + i % 50);
+                }
+                p.setSegment(k, i / 1000);
+            }
+        }
+        reserved.trimToSize();
+        reserved.computeArrays();
+        grown.computeArrays();
+        assertEquals(grown.size(), reserved.size());
+        for (PropertyKeys key : PropertyKeys.all()) {
+            assertEquals(grown.hasColumn(key), reserved.hasColumn(key), "" + key);
+            assertTrue(java.util.Arrays.equals(grown.values(key), reserved.values(key)), "" + key);
+        }
+        assertTrue(Double.isNaN(reserved.get(PropertyKeys.ele, 3_999)));
+        assertEquals(4, reserved.getSegmentCount());
+        org.junit.jupiter.api.Assertions.assertThrows(
+                IllegalArgumentException.class, () -> reserved.ensureCapacity(-1));
+    }
 }

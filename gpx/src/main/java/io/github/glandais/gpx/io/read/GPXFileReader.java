@@ -10,6 +10,7 @@ import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
 import java.io.CharConversionException;
+import java.io.FileInputStream;
 import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -18,6 +19,7 @@ import java.io.SequenceInputStream;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -236,8 +238,12 @@ public final class GPXFileReader {
         if (fastPath) {
             long size = Files.size(file);
             if (size <= FAST_PATH_MAX_BYTES && size <= limits.maxDocumentBytes()) {
-                byte[] bytes = Files.readAllBytes(file);
-                return readBytes(bytes, bytes.length, name);
+                byte[] bytes = new byte[(int) size + 1];
+                int n = readFully(file, bytes);
+                if (n <= size) {
+                    return readBytes(bytes, n, name);
+                }
+                // the file grew while it was read: the full parser streams it (and bounds it)
             }
         }
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file), BUFFER_SIZE)) {
@@ -263,8 +269,7 @@ public final class GPXFileReader {
             byte[] head = new byte[(int) Math.min(max + 1, Math.max(in.available(), 0) + 1L + BUFFER_SIZE)];
             int n = 0;
             while (true) {
-                int r = in.readNBytes(head, n, head.length - n);
-                n += r;
+                n = readChunks(in, head, n);
                 if (n < head.length) {
                     return readBytes(head, n, sourceName); // the whole stream, within the bound
                 }
@@ -281,6 +286,39 @@ public final class GPXFileReader {
         }
         Replay replay = new Replay(in, REPLAY_BYTES);
         return readLenient(new BufferedInputStream(replay, BUFFER_SIZE), sourceName, replay::again);
+    }
+
+    /** The chunk of one {@code read} call: large enough to keep the calls few, small enough to stay in cache. */
+    private static final int READ_CHUNK = 1 << 17;
+
+    /**
+     * Reads a file into {@code into} straight from a {@link FileInputStream}, in chunks of {@value
+     * #READ_CHUNK} bytes: one copy from the page cache into the array, with a native buffer that
+     * stays in the processor's cache (a single read of the whole file, as {@link
+     * Files#readAllBytes} does, goes through a native buffer the size of the file: twice the
+     * memory traffic; measured 2.4 against 4.6 ms of CPU for the 10.8 MB BWR file). A file of
+     * another file system (a zip, an in-memory one) is read through {@link Files#newInputStream}.
+     *
+     * @return the number of bytes read: the file's length, or {@code into.length} when it is longer
+     */
+    private static int readFully(Path file, byte[] into) throws IOException {
+        boolean local = file.getFileSystem() == FileSystems.getDefault();
+        try (InputStream in = local ? new FileInputStream(file.toFile()) : Files.newInputStream(file)) {
+            return readChunks(in, into, 0);
+        }
+    }
+
+    /** Reads from {@code in} into {@code into[from..]} in chunks until it is full or the stream ends. */
+    private static int readChunks(InputStream in, byte[] into, int from) throws IOException {
+        int n = from;
+        while (n < into.length) {
+            int r = in.read(into, n, Math.min(READ_CHUNK, into.length - n));
+            if (r < 0) {
+                break;
+            }
+            n += r;
+        }
+        return n;
     }
 
     /** The fast path on a whole document, then, when it cannot, the full parser on the same bytes. */
