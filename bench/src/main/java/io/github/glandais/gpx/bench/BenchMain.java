@@ -12,13 +12,14 @@ import java.util.List;
  */
 public final class BenchMain {
 
-    /** Benchmarks that read the BWR file of the shared corpus (JMH include/exclude regexps). */
+    /** Benchmarks that read the BWR file or the whole shared corpus (JMH include/exclude regexps). */
     static final List<String> CORPUS_BENCHMARKS = List.of(
             "GpxReadBenchmark",
             "GpxWriteBenchmark",
             "DouglasPeuckerBenchmark\\.bwr",
             "ResampleBenchmark",
-            "FitBenchmark");
+            "FitBenchmark",
+            "CorpusReadBenchmark");
 
     /** Benchmarks that generate WebP tiles with cwebp. */
     static final List<String> WEBP_BENCHMARKS =

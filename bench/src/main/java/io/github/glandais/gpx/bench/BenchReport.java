@@ -34,6 +34,8 @@ public final class BenchReport {
         MS_FROM_THRPT("ms", false),
         /** the {@code points} counter or the primary ops/s, in M points/s; higher is better */
         MPOINTS_S("M points/s", true),
+        /** the {@code files} counter, files/s; higher is better */
+        FILES_S("files/s", true),
         /** the {@code bytesPerPoint} counter; lower is better */
         BYTES_PER_POINT("B/point", false);
 
@@ -57,11 +59,60 @@ public final class BenchReport {
                     "jpx 3.2.1",
                     "≥ 100 MB/s"),
             new Row(
-                    "Read BWR GPX: against a bare JDK StAX scan (the ceiling)",
+                    "Read BWR GPX: against a bare JDK StAX scan",
                     Metric.MB_S,
                     "GpxReadBenchmark.ours",
                     "GpxReadBenchmark.staxScanJdk",
-                    "StAX scan, no work",
+                    "JDK StAX scan, no work",
+                    "≥ 1.8 × (issue 22)"),
+            new Row(
+                    "Read BWR GPX: against a bare Aalto scan",
+                    Metric.MB_S,
+                    "GpxReadBenchmark.ours",
+                    "GpxReadBenchmark.staxScanAalto",
+                    "Aalto 1.3 scan, no work",
+                    ""),
+            new Row(
+                    "Read BWR GPX: against a bare Woodstox scan",
+                    Metric.MB_S,
+                    "GpxReadBenchmark.ours",
+                    "GpxReadBenchmark.staxScanWoodstox",
+                    "Woodstox 7 scan, no work",
+                    ""),
+            new Row(
+                    "Read BWR GPX, fast path off (the full StAX parser)",
+                    Metric.MB_S,
+                    "GpxReadBenchmark.oursFullParser",
+                    "GpxReadBenchmark.staxScanJdk",
+                    "JDK StAX scan, no work",
+                    ""),
+            new Row(
+                    "Read the whole corpus (GPX, FIT, TCX), 1 thread",
+                    Metric.MB_S,
+                    "CorpusReadBenchmark.corpusOneThread",
+                    null,
+                    null,
+                    ""),
+            new Row(
+                    "Read the whole corpus, 1 thread, files",
+                    Metric.FILES_S,
+                    "CorpusReadBenchmark.corpusOneThread",
+                    null,
+                    null,
+                    ""),
+            new Row(
+                    "Read the whole corpus, 2 threads",
+                    Metric.MB_S,
+                    "CorpusReadBenchmark.corpusTwoThreads",
+                    null,
+                    null,
+                    ""),
+            new Row(
+                    "Read the whole corpus, 2 threads, files",
+                    Metric.FILES_S,
+                    "CorpusReadBenchmark.corpusTwoThreads",
+                    null,
+                    null,
                     ""),
             new Row(
                     "GPS spike filter on the BWR path read (GpsSpikeFilter.detect), same bytes",
@@ -156,8 +207,8 @@ public final class BenchReport {
                     Metric.MB_S,
                     "FitBenchmark.readOurs",
                     "FitBenchmark.decodeGarminSdk",
-                    "Garmin SDK decode (floor)",
-                    ""),
+                    "Garmin SDK decode (the ceiling)",
+                    "≥ 0.9 × (issue 22)"),
             new Row("Write BWR FIT activity", Metric.MS_FROM_THRPT, "FitBenchmark.writeActivity", null, null, ""),
             new Row("Write BWR FIT course", Metric.MS_FROM_THRPT, "FitBenchmark.writeCourse", null, null, ""),
             new Row("Heart-rate simulation, 10 h ride", Metric.MS, "HrBenchmark.simulate10h", null, null, "≤ 50 ms"),
@@ -241,7 +292,7 @@ public final class BenchReport {
             } else if (peer != null
                     && peer > 0
                     && ours > 0
-                    && (row.peerName().contains("scan") || row.peerName().contains("floor"))) {
+                    && (row.peerName().contains("scan") || row.peerName().contains("ceiling"))) {
                 // a ceiling, not a competitor: how close ours comes to it
                 ratio = String.format(Locale.ROOT, "ours at %.0f %% of it", 100 * ours / peer);
             } else if (peer != null && peer > 0 && ours > 0) {
@@ -308,6 +359,8 @@ public final class BenchReport {
                 return 1000.0 / score;
             case MPOINTS_S:
                 return (sec.has("points") ? sec.get("points").get("score").asDouble() : score) / 1e6;
+            case FILES_S:
+                return sec.has("files") ? sec.get("files").get("score").asDouble() : null;
             case BYTES_PER_POINT:
                 return sec.has("bytesPerPoint")
                         ? sec.get("bytesPerPoint").get("score").asDouble()
