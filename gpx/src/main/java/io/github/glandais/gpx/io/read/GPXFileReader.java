@@ -10,6 +10,7 @@ import io.github.glandais.gpx.filter.SpikeReport;
 import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
 import java.io.CharConversionException;
+import java.io.FileInputStream;
 import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -18,13 +19,13 @@ import java.io.SequenceInputStream;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
-import javax.xml.XMLConstants;
 import javax.xml.stream.Location;
 import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamException;
@@ -236,8 +237,12 @@ public final class GPXFileReader {
         if (fastPath) {
             long size = Files.size(file);
             if (size <= FAST_PATH_MAX_BYTES && size <= limits.maxDocumentBytes()) {
-                byte[] bytes = Files.readAllBytes(file);
-                return readBytes(bytes, bytes.length, name);
+                byte[] bytes = new byte[(int) size + 1];
+                int n = readFully(file, bytes);
+                if (n <= size) {
+                    return readBytes(bytes, n, name);
+                }
+                // the file grew while it was read: the full parser streams it (and bounds it)
             }
         }
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file), BUFFER_SIZE)) {
@@ -263,8 +268,7 @@ public final class GPXFileReader {
             byte[] head = new byte[(int) Math.min(max + 1, Math.max(in.available(), 0) + 1L + BUFFER_SIZE)];
             int n = 0;
             while (true) {
-                int r = in.readNBytes(head, n, head.length - n);
-                n += r;
+                n = readChunks(in, head, n);
                 if (n < head.length) {
                     return readBytes(head, n, sourceName); // the whole stream, within the bound
                 }
@@ -281,6 +285,39 @@ public final class GPXFileReader {
         }
         Replay replay = new Replay(in, REPLAY_BYTES);
         return readLenient(new BufferedInputStream(replay, BUFFER_SIZE), sourceName, replay::again);
+    }
+
+    /** The chunk of one {@code read} call: large enough to keep the calls few, small enough to stay in cache. */
+    private static final int READ_CHUNK = 1 << 17;
+
+    /**
+     * Reads a file into {@code into} straight from a {@link FileInputStream}, in chunks of {@value
+     * #READ_CHUNK} bytes: one copy from the page cache into the array, with a native buffer that
+     * stays in the processor's cache (a single read of the whole file, as {@link
+     * Files#readAllBytes} does, goes through a native buffer the size of the file: twice the
+     * memory traffic; measured 2.4 against 4.6 ms of CPU for the 10.8 MB BWR file). A file of
+     * another file system (a zip, an in-memory one) is read through {@link Files#newInputStream}.
+     *
+     * @return the number of bytes read: the file's length, or {@code into.length} when it is longer
+     */
+    private static int readFully(Path file, byte[] into) throws IOException {
+        boolean local = file.getFileSystem() == FileSystems.getDefault();
+        try (InputStream in = local ? new FileInputStream(file.toFile()) : Files.newInputStream(file)) {
+            return readChunks(in, into, 0);
+        }
+    }
+
+    /** Reads from {@code in} into {@code into[from..]} in chunks until it is full or the stream ends. */
+    private static int readChunks(InputStream in, byte[] into, int from) throws IOException {
+        int n = from;
+        while (n < into.length) {
+            int r = in.read(into, n, Math.min(READ_CHUNK, into.length - n));
+            if (r < 0) {
+                break;
+            }
+            n += r;
+        }
+        return n;
     }
 
     /** The fast path on a whole document, then, when it cannot, the full parser on the same bytes. */
@@ -452,7 +489,9 @@ public final class GPXFileReader {
         } catch (MarkupGuard.LimitRefused e) {
             throw e.toException(source);
         } catch (Utf8Input.MalformedUtf8Exception e) {
-            throw new GPXParseException(source, 1, 1, reason(e.getMessage()), e);
+            // Aalto reads its first buffer when it is created
+            throw new GPXParseException(
+                    source, e.atLine > 0 ? e.atLine : 1, e.atLine > 0 ? e.atColumn : 1, reason(e.getMessage()), e);
         } catch (XMLStreamException e) {
             // the parser reads the prolog when it is created: a failure there is at the start
             throw toParseException(e, source, 1, 1);
@@ -493,28 +532,12 @@ public final class GPXFileReader {
     }
 
     /**
-     * The StAX factory of both XML readers (GPX and TCX): DTDs and external entities refused,
-     * element depth bounded, the parser's reports sent to SLF4J.
+     * The StAX factory of both XML readers (GPX and TCX): Aalto when present, else the JDK's parser
+     * (see {@link XmlParsers}), DTDs and external entities refused, the parser's reports sent to
+     * SLF4J.
      */
     static XMLInputFactory factory(boolean namespaceAware, ReadLimits limits) {
-        XMLInputFactory f = XMLInputFactory.newDefaultFactory();
-        f.setProperty(XMLInputFactory.IS_NAMESPACE_AWARE, namespaceAware);
-        f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
-        f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
-        f.setProperty(XMLInputFactory.IS_COALESCING, false);
-        f.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
-        f.setProperty("http://www.oracle.com/xml/jaxp/properties/maxElementDepth", limits.maxElementDepth() + 2);
-        // the parser's own warnings and recoverable errors go to SLF4J, never to stderr
-        f.setXMLReporter((message, errorType, info, location) -> Log.LOG.debug(
-                "XML {} at line {}, column {}: {}",
-                errorType,
-                location == null ? -1 : location.getLineNumber(),
-                location == null ? -1 : location.getColumnNumber(),
-                message));
-        f.setXMLResolver((publicId, systemId, baseUri, namespace) -> {
-            throw new XMLStreamException("external entity refused: " + systemId);
-        });
-        return f;
+        return XmlParsers.factory(namespaceAware, limits);
     }
 
     static IOException toParseException(XMLStreamException e, String source) {
@@ -542,7 +565,11 @@ public final class GPXFileReader {
         }
         Location loc = e.getLocation();
         String message = e.getMessage() == null ? e.toString() : e.getMessage();
-        if (nested instanceof Utf8Input.MalformedUtf8Exception) {
+        if (nested instanceof Utf8Input.MalformedUtf8Exception m) {
+            if (m.atLine > 0) {
+                // where the invalid byte is, not where the parser was in its buffer
+                return new GPXParseException(source, m.atLine, m.atColumn, reason(m.getMessage()), e);
+            }
             message = nested.getMessage();
         } else if (nested instanceof CharacterCodingException) {
             message = "a byte sequence invalid in the document's encoding (" + nested + ")";
@@ -550,6 +577,11 @@ public final class GPXFileReader {
         int marker = message.indexOf("Message: ");
         if (marker >= 0) {
             message = message.substring(marker + "Message: ".length());
+        }
+        // Aalto and Woodstox append the position, which the error carries already
+        int at = message.indexOf("\n at [row,col");
+        if (at >= 0) {
+            message = message.substring(0, at);
         }
         message = explainNamespaceError(message.strip());
         return new GPXParseException(
@@ -567,6 +599,18 @@ public final class GPXFileReader {
 
     /** The JDK reports namespace errors as bare message keys ("…#ElementPrefixUnbound?p&p:e"). */
     private static String explainNamespaceError(String message) {
+        // Aalto: "Unbound namespace prefix 'p' (for element name 'p:e')", worded as the JDK's below
+        String aalto = "Unbound namespace prefix '";
+        if (message.startsWith(aalto)) {
+            int q = message.indexOf('\'', aalto.length());
+            String element = " (for element name '";
+            int e = message.indexOf(element);
+            if (q > 0 && e > q && message.endsWith("')")) {
+                return "the prefix \"" + message.substring(aalto.length(), q) + "\" of element <"
+                        + message.substring(e + element.length(), message.length() - 2)
+                        + "> is not bound to a namespace";
+            }
+        }
         String marker = "REC-xml-names-19990114#";
         int k = message.indexOf(marker);
         if (k < 0) {
