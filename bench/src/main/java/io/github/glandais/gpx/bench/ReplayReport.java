@@ -6,6 +6,7 @@ import io.github.glandais.gpx.data.PropertyKeys;
 import io.github.glandais.gpx.io.TrackFiles;
 import io.github.glandais.gpx.io.write.GPXFileWriter;
 import io.github.glandais.gpx.virtual.MovingTime;
+import io.github.glandais.gpx.virtual.RideSummary;
 import io.github.glandais.gpx.virtual.rider.AirDensityRule;
 import io.github.glandais.gpx.virtual.rider.RiderCalibration;
 import io.github.glandais.gpx.virtual.rider.RiderProfile;
@@ -28,7 +29,10 @@ import java.util.stream.Stream;
  *       MovingTime}), with the air density fixed at 1.225 kg/m³ and from the file;
  *   <li>each ride cut in two halves written as GPX (time, elevation, power, temperature, as a user
  *       would cut it) and read back; calibrated ({@code calibrate --method timematch}) on one, the
- *       other replayed with the profile, both ways.
+ *       other replayed with the profile, both ways. The virtual moving time is {@link RideSummary}'s
+ *       (time inside segments, what {@code virtualize --json} prints); the next column scores the
+ *       same output by {@link MovingTime}, the real moving time's own definition, and the last gives
+ *       the other half's power dropouts while riding ({@link RiderCalibration#dropouts}).
  * </ol>
  *
  * Rides with power on fewer than half of their points, without positions or with less than 10
@@ -111,8 +115,9 @@ public final class ReplayReport {
             names.add(name);
         }
         out.printf(Locale.ROOT, "%nmedian |error| (ρ from file): %.1f %%%n%n", median(errors));
-        out.println("| ride | calibrated on | factor | other half, default rider | other half, calibrated |");
-        out.println("|---|---|---|---|---|");
+        out.println("| ride | calibrated on | factor | other half, default rider | other half, calibrated |"
+                + " (output scored by MovingTime) | other half's power dropouts |");
+        out.println("|---|---|---|---|---|---|---|");
         Path dir = Files.createTempDirectory("replay-report");
         List<Double> halfErrors = new ArrayList<>();
         int within = 0;
@@ -132,19 +137,26 @@ public final class ReplayReport {
                 GPXPath other = half[1 - h];
                 double real = MovingTime.movingTimeS(other);
                 double before = 100 * (calibration.replayMovingTimeS(other, RiderProfile.defaults()) - real) / real;
-                double after = 100 * (calibration.replayMovingTimeS(other, p) - real) / real;
+                GPXPath virtual = calibration.replay(other, p);
+                double after = 100 * (RideSummary.of(virtual).movingTimeS() - real) / real;
+                // the same output scored by the definition of the real moving time
+                double scored = 100 * (MovingTime.movingTimeS(virtual) - real) / real;
+                RiderCalibration.PowerDropouts dropouts = RiderCalibration.dropouts(other);
                 halfErrors.add(Math.abs(after));
                 if (Math.abs(after) <= 5) {
                     within++;
                 }
                 out.printf(
                         Locale.ROOT,
-                        "| %s | half %d | %.3f | %+.1f %% | %+.1f %% |%n",
+                        "| %s | half %d | %.3f | %+.1f %% | %+.1f %% | %+.1f %% | %d (%.0f s) |%n",
                         names.get(r),
                         h + 1,
                         p.resistanceFactor(),
                         before,
-                        after);
+                        after,
+                        scored,
+                        dropouts.runs(),
+                        dropouts.seconds());
             }
         }
         out.printf(
