@@ -33,7 +33,8 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * Reads GPX 1.0 and 1.1 documents into a {@link GPX}, streaming with the JDK's StAX parser.
+ * Reads GPX 1.0 and 1.1 documents into a {@link GPX}, streaming with Aalto's StAX parser, or the
+ * JDK's when Aalto is not on the class or module path (same results; see {@code XmlParsers}).
  *
  * <pre>{@code
  * GPX gpx = new GPXFileReader().read(Path.of("ride.gpx"));
