@@ -204,6 +204,24 @@ final class FastGpxScanner {
         }
     }
 
+    /**
+     * For tests: how many track points of a document the templates read.
+     *
+     * @param bytes the whole document
+     * @param limits the bounds of the read
+     * @return the number of points read through {@link #matchPoint}, or -1 when the full parser
+     *     must read the document
+     */
+    static int templatePoints(byte[] bytes, ReadLimits limits) {
+        FastGpxScanner s = new FastGpxScanner(bytes.clone(), bytes.length, limits);
+        try {
+            s.document();
+            return s.templatePoints;
+        } catch (Fallback | ArrayIndexOutOfBoundsException e) {
+            return -1;
+        }
+    }
+
     private static Fallback fallback() {
         return Fallback.INSTANCE;
     }
@@ -434,11 +452,32 @@ final class FastGpxScanner {
     }
 
     private void readSegment(GPXPath path, int segment) throws Fallback {
-        while (next() == START) {
+        while (true) {
+            if (nodeFirst[0] >= 0 && !pendingEnd) {
+                skipText();
+                if (matchPoint(path, segment)) {
+                    continue;
+                }
+            }
+            if (next() != START) {
+                return;
+            }
             if ((kind & NS_GPX) == 0) {
                 skipElement();
             } else if (local("trkpt")) {
-                readPoint(path, segment);
+                if (learning) {
+                    int start = nameStart - 1;
+                    recording = true;
+                    recordOk = true;
+                    recCount = 0;
+                    readPoint(path, segment);
+                    recording = false;
+                    if (recordOk) {
+                        learn(start, pos);
+                    }
+                } else {
+                    readPoint(path, segment);
+                }
             } else {
                 skipKnown(GpxParser.SEGMENT_CHILDREN);
             }
@@ -482,17 +521,25 @@ final class FastGpxScanner {
         }
         double lat = coordinate(latAt, 90);
         double lon = coordinate(lonAt, 180);
+        if (recording) {
+            boolean latFirst = attrValueStart[latAt] < attrValueStart[lonAt];
+            record(SLOT_LAT + (latFirst ? 0 : 1), latFirst ? latAt : lonAt);
+            record(SLOT_LAT + (latFirst ? 1 : 0), latFirst ? lonAt : latAt);
+        }
         while (next() == START) {
             if ((kind & NS_GPX) == 0) {
                 readExtensions();
             } else if (local("ele")) {
                 v[ELE] = readNumber();
+                recordText(ELE);
             } else if (local("time")) {
                 v[TIME] = readTime(waypoint);
+                recordText(TIME);
             } else if (local("extensions")) {
                 readExtensions();
             } else if (local("speed")) {
                 v[SPEED] = readNumber();
+                recordText(SPEED);
             } else if (waypoint) {
                 // anything else a waypoint carries is the full parser's to read
                 if (local("name")) {
@@ -552,6 +599,7 @@ final class FastGpxScanner {
                 int key = extensionKey();
                 if (key >= 0) {
                     values[key] = readNumber();
+                    recordText(key);
                     if (depth == stop) {
                         return;
                     }
@@ -614,6 +662,7 @@ final class FastGpxScanner {
             pendingEnd = false;
             depth--;
             plainLen = 0;
+            valueAt = NO_VALUE;
             return pos;
         }
         final byte[] buf = b;
@@ -623,9 +672,11 @@ final class FastGpxScanner {
             p++;
         }
         if (buf[p] != '<' || buf[p + 1] != '/' || p - s > limits.maxTextChars()) {
+            valueAt = NOT_PLAIN;
             return -1;
         }
         plainLen = p - s;
+        valueAt = s;
         pos = p;
         endTag();
         return s;
@@ -698,6 +749,347 @@ final class FastGpxScanner {
         while (depth > stop) {
             next();
         }
+    }
+
+    // ---------------------------------------------------------------- track point templates
+
+    /*
+     * A track point is read twice as fast when its markup is predicted. The points read by the
+     * general code above teach a trie of "gaps": the bytes between two values of a point (from the
+     * point's "<" to its first value, between values, from the last value to the end of its
+     * "</trkpt>"), each ending on a slot saying what the next value is (lat, lon, ele, time, an
+     * extension channel) or that the point ends. The next point is then matched against the trie:
+     * each gap is one comparison of bytes (eight at a time), each value is scanned and parsed in
+     * place. A gap is learned only from a point the general code read in full, at the same depth
+     * of the same kind of element, and only if it holds no attribute value, comment, PI, CDATA,
+     * reference or non-ASCII byte (so that every '<' and '>' in it is markup): the same bytes then
+     * mean the same tags, end tags, names, namespaces, depths and sizes, which the general code
+     * already checked. What still depends on the values is checked again here: the size of the
+     * start tag holding an attribute value, the text cap, the number and time grammars, the
+     * coordinate ranges, the point count limits. Any mismatch reads the point with the general
+     * code from its start (nothing was consumed), which decides as before.
+     */
+
+    private static final int SLOT_END = -1;
+    private static final int SLOT_LAT = PropertyKeys.COUNT;
+    private static final int SLOT_LON = SLOT_LAT + 1;
+    private static final int MAX_NODES = 256;
+    private static final int MAX_GAP = 1024;
+    private static final int MAX_TEMPLATE_BYTES = 16 * 1024;
+    private static final int MAX_RECORDED = 64;
+    /** The longest value a template reads (longer ones go through the general code). */
+    private static final int MAX_VALUE = 64;
+
+    private static final int NO_VALUE = -1;
+    private static final int NOT_PLAIN = -2;
+
+    /** Bytes of a value a template reads: ASCII letters, digits, {@code . + - :}. */
+    private static final boolean[] VALUE = new boolean[256];
+    /** Bytes a learned gap may hold (besides its quotes): whitespace, name characters, {@code : < / > =}. */
+    private static final boolean[] GAP = new boolean[256];
+
+    static {
+        for (int c = 0; c < 256; c++) {
+            VALUE[c] = NAME[c] && c != '_';
+            GAP[c] = NAME[c];
+        }
+        VALUE['+'] = true;
+        VALUE[':'] = true;
+        for (char c : new char[] {' ', '\t', '\n', '\r', ':', '<', '/', '>', '='}) {
+            GAP[c] = true;
+        }
+    }
+
+    // the trie: node 0 is the root (no gap); a node's gap leads to its slot
+    private byte[] tmpl = new byte[1024];
+    private int tmplLen;
+    private final int[] nodeOff = new int[MAX_NODES];
+    private final int[] nodeLen = new int[MAX_NODES];
+    private final int[] nodeSlot = new int[MAX_NODES];
+    private final int[] nodeFirst = newFilled(MAX_NODES);
+    private final int[] nodeNext = newFilled(MAX_NODES);
+    /** Offset in the gap of the '<' opening the start tag that holds the slot's attribute, or -1. */
+    private final int[] nodeLt = newFilled(MAX_NODES);
+    /** Offset in the gap of the '>' closing the start tag of the previous attribute slot, or -1. */
+    private final int[] nodeGt = newFilled(MAX_NODES);
+
+    private int nodeCount = 1;
+    private int templatePoints;
+    private boolean learning = true;
+
+    // the values of the point being read by the general code, when it is recorded
+    private boolean recording;
+    private boolean recordOk;
+    private int recCount;
+    private final int[] recStart = new int[MAX_RECORDED];
+    private final int[] recLen = new int[MAX_RECORDED];
+    private final int[] recSlot = new int[MAX_RECORDED];
+    /** Where {@link #plainText} found the value: its offset, {@link #NO_VALUE} or {@link #NOT_PLAIN}. */
+    private int valueAt;
+
+    private static int[] newFilled(int n) {
+        int[] a = new int[n];
+        Arrays.fill(a, -1);
+        return a;
+    }
+
+    private void record(int slot, int attr) {
+        add(slot, attrValueStart[attr], attrValueLen[attr]);
+    }
+
+    /** After {@link #readNumber} or {@link #readTime} of a point's value. */
+    private void recordText(int slot) {
+        if (!recording) {
+            return;
+        }
+        if (valueAt == NOT_PLAIN) {
+            recordOk = false;
+        } else if (valueAt >= 0) {
+            add(slot, valueAt, plainLen);
+        }
+        // an empty element has no value: its bytes stay in the gap
+    }
+
+    private void add(int slot, int start, int len) {
+        if (recCount == MAX_RECORDED) {
+            recordOk = false;
+            return;
+        }
+        recSlot[recCount] = slot;
+        recStart[recCount] = start;
+        recLen[recCount] = len;
+        recCount++;
+    }
+
+    /** Adds the gaps of the point the general code read in {@code b[start, stop)} to the trie. */
+    private void learn(int start, int stop) {
+        int node = 0;
+        int from = start;
+        for (int r = 0; r <= recCount; r++) {
+            int to = r < recCount ? recStart[r] : stop;
+            int slot = r < recCount ? recSlot[r] : SLOT_END;
+            if (to < from || !learnable(from, to, r > 0 && recSlot[r - 1] >= SLOT_LAT, slot >= SLOT_LAT)) {
+                return; // the point still counts: what was added before stays valid
+            }
+            int child = find(node, from, to - from, slot);
+            if (child < 0) {
+                child = addNode(node, from, to - from, slot, r > 0 && recSlot[r - 1] >= SLOT_LAT);
+                if (child < 0) {
+                    learning = false;
+                    return;
+                }
+            }
+            node = child;
+            if (r < recCount) {
+                from = recStart[r] + recLen[r];
+            }
+        }
+    }
+
+    private boolean learnable(int from, int to, boolean afterAttribute, boolean beforeAttribute) {
+        int s = from;
+        int e = to;
+        if (e - s > MAX_GAP) {
+            return false;
+        }
+        if (afterAttribute) {
+            if (s == e || (b[s] != '"' && b[s] != '\'')) {
+                return false;
+            }
+            s++;
+        }
+        if (beforeAttribute) {
+            if (e == s || (b[e - 1] != '"' && b[e - 1] != '\'')) {
+                return false;
+            }
+            e--;
+        }
+        for (int i = s; i < e; i++) {
+            if (!GAP[b[i] & 0xFF]) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private int find(int node, int from, int len, int slot) {
+        for (int c = nodeFirst[node]; c >= 0; c = nodeNext[c]) {
+            if (nodeSlot[c] == slot
+                    && nodeLen[c] == len
+                    && Arrays.equals(tmpl, nodeOff[c], nodeOff[c] + len, b, from, from + len)) {
+                return c;
+            }
+        }
+        return -1;
+    }
+
+    private int addNode(int parent, int from, int len, int slot, boolean afterAttribute) {
+        if (nodeCount == MAX_NODES || tmplLen + len > MAX_TEMPLATE_BYTES) {
+            return -1;
+        }
+        if (tmplLen + len > tmpl.length) {
+            tmpl = Arrays.copyOf(tmpl, Math.max(tmplLen + len, tmpl.length * 2));
+        }
+        System.arraycopy(b, from, tmpl, tmplLen, len);
+        int n = nodeCount++;
+        nodeOff[n] = tmplLen;
+        nodeLen[n] = len;
+        nodeSlot[n] = slot;
+        tmplLen += len;
+        if (slot >= SLOT_LAT) {
+            for (int i = len - 1; i >= 0; i--) {
+                if (b[from + i] == '<') {
+                    nodeLt[n] = i;
+                    break;
+                }
+            }
+        }
+        if (afterAttribute) {
+            for (int i = 0; i < len; i++) {
+                if (b[from + i] == '>') {
+                    nodeGt[n] = i;
+                    break;
+                }
+            }
+        }
+        // appended last among its siblings: the first learned layout is tried first
+        if (nodeFirst[parent] < 0) {
+            nodeFirst[parent] = n;
+        } else {
+            int c = nodeFirst[parent];
+            while (nodeNext[c] >= 0) {
+                c = nodeNext[c];
+            }
+            nodeNext[c] = n;
+        }
+        return n;
+    }
+
+    /**
+     * A track point at {@link #pos} read through the trie, added to {@code path}.
+     *
+     * @return whether it was (otherwise nothing was consumed)
+     */
+    private boolean matchPoint(GPXPath path, int segment) {
+        if (path.size() >= limits.maxPointsPerPath() || documentPoints >= limits.maxPointsPerDocument()) {
+            return false;
+        }
+        final byte[] buf = b;
+        final byte[] t = tmpl;
+        final int stop = end;
+        final int maxTag = limits.maxAttributeBytes();
+        final int maxValue = Math.min(MAX_VALUE, limits.maxTextChars());
+        double[] v = values;
+        v[ELE] = Double.NaN;
+        v[TIME] = Double.NaN;
+        v[SPEED] = Double.NaN;
+        v[HR] = Double.NaN;
+        v[CAD] = Double.NaN;
+        v[TEMP] = Double.NaN;
+        v[POWER] = Double.NaN;
+        double lat = Double.NaN;
+        double lon = Double.NaN;
+        int p = pos;
+        int node = 0;
+        int openTag = p;
+        while (true) {
+            int c = nodeFirst[node];
+            while (c >= 0 && !sameAt(buf, p, stop, t, nodeOff[c], nodeLen[c])) {
+                c = nodeNext[c];
+            }
+            if (c < 0) {
+                return false;
+            }
+            int gt = nodeGt[c];
+            if (gt >= 0 && p + gt + 1 - openTag >= maxTag) {
+                return false;
+            }
+            int lt = nodeLt[c];
+            if (lt >= 0) {
+                openTag = p + lt;
+            }
+            p += nodeLen[c];
+            int slot = nodeSlot[c];
+            if (slot == SLOT_END) {
+                break;
+            }
+            int s = p;
+            while (p < stop && VALUE[buf[p] & 0xFF]) {
+                p++;
+            }
+            int n = p - s;
+            if (n > maxValue) {
+                return false;
+            }
+            if (slot == TIME) {
+                if (n == 0) {
+                    v[TIME] = Double.NaN;
+                } else if (times.parse(buf, s, n)) {
+                    v[TIME] = times.epochSecond + times.nanos / 1e9;
+                } else {
+                    return false;
+                }
+            } else {
+                double x = n == 0 ? Double.NaN : NumberParser.parse(buf, s, n);
+                if (slot == SLOT_LAT) {
+                    if (!(x >= -90 && x <= 90)) {
+                        return false;
+                    }
+                    lat = x;
+                } else if (slot == SLOT_LON) {
+                    if (!(x >= -180 && x <= 180)) {
+                        return false;
+                    }
+                    lon = x;
+                } else if (n == 0) {
+                    v[slot] = Double.NaN;
+                } else if (Double.isNaN(x) || Double.isInfinite(x)) {
+                    return false;
+                } else {
+                    v[slot] = x;
+                }
+            }
+            node = c;
+        }
+        if (Double.isNaN(lat) || Double.isNaN(lon)) {
+            return false; // not learned that way, but cheap to be sure
+        }
+        pos = p;
+        templatePoints++;
+        int i = path.addPoint(lat, lon);
+        documentPoints++;
+        for (PropertyKeys k : READ_KEYS) {
+            double x = v[k.ordinal()];
+            if (!Double.isNaN(x)) {
+                path.set(k, i, x);
+            }
+        }
+        if (segment != 0) {
+            path.setSegment(i, segment);
+        }
+        return true;
+    }
+
+    /** @return whether {@code buf[p, p + n)} (within {@code stop}) equals {@code t[off, off + n)} */
+    private static boolean sameAt(byte[] buf, int p, int stop, byte[] t, int off, int n) {
+        if (p + n > stop) {
+            return false;
+        }
+        if (n < 8) {
+            for (int i = 0; i < n; i++) {
+                if (buf[p + i] != t[off + i]) {
+                    return false;
+                }
+            }
+            return true;
+        }
+        int last = n - 8;
+        for (int i = 0; i < last; i += 8) {
+            if ((long) LONGS.get(buf, p + i) != (long) LONGS.get(t, off + i)) {
+                return false;
+            }
+        }
+        return (long) LONGS.get(buf, p + last) == (long) LONGS.get(t, off + last);
     }
 
     // ---------------------------------------------------------------- tokens
