@@ -1014,6 +1014,51 @@ final class FastGpxScanner {
                 break;
             }
             int s = p;
+            if (slot != TIME) {
+                // the common number, [-]digits[.digits], read in place in one pass
+                int q = s;
+                boolean negative = buf[q] == '-';
+                if (negative) {
+                    q++;
+                }
+                int d0 = q;
+                long m = 0;
+                int d;
+                while ((d = buf[q] - '0') >= 0 && d <= 9) {
+                    m = m * 10 + d;
+                    q++;
+                }
+                int digits = q - d0;
+                int frac = 0;
+                if (buf[q] == '.') {
+                    int f0 = ++q;
+                    while ((d = buf[q] - '0') >= 0 && d <= 9) {
+                        m = m * 10 + d;
+                        q++;
+                    }
+                    frac = q - f0;
+                    digits += frac;
+                }
+                if (digits > 0 && digits <= 15 && !VALUE[buf[q] & 0xFF]) {
+                    double x = NumberParser.plainDecimal(m, frac, negative);
+                    p = q;
+                    if (slot == SLOT_LAT) {
+                        if (!(x >= -90 && x <= 90)) {
+                            return false;
+                        }
+                        lat = x;
+                    } else if (slot == SLOT_LON) {
+                        if (!(x >= -180 && x <= 180)) {
+                            return false;
+                        }
+                        lon = x;
+                    } else {
+                        v[slot] = x;
+                    }
+                    node = c;
+                    continue;
+                }
+            }
             while (p < stop && VALUE[buf[p] & 0xFF]) {
                 p++;
             }

@@ -26,6 +26,20 @@ final class NumberParser {
 
     private NumberParser() {}
 
+    /**
+     * The value of a plain decimal already split by the caller, as {@link #parse(byte[], int, int)}
+     * computes it: {@code [-]digits[.digits]} with at most 15 digits in all (so the mantissa is exact).
+     *
+     * @param mantissa the digits without the point, as an integer
+     * @param fracDigits how many of them follow the point, in [0, 15]
+     * @param negative whether a minus sign precedes them
+     * @return the value, bit for bit the one {@link #parse(byte[], int, int)} returns for that text
+     */
+    static double plainDecimal(long mantissa, int fracDigits, boolean negative) {
+        double v = fracDigits == 0 ? (double) mantissa : mantissa / POW10[fracDigits];
+        return negative ? -v : v;
+    }
+
     /** @return whether {@code c} is XML whitespace (space, tab, CR, LF) */
     static boolean isXmlWhitespace(int c) {
         return c == ' ' || c == '\n' || c == '\r' || c == '\t';
