@@ -453,10 +453,15 @@ final class FastGpxScanner {
 
     private void readSegment(GPXPath path, int segment) throws Fallback {
         while (true) {
-            if (nodeFirst[0] >= 0 && !pendingEnd) {
+            if (predicting && nodeFirst[0] >= 0 && !pendingEnd) {
                 skipText();
                 if (matchPoint(path, segment)) {
                     continue;
+                }
+                // a document whose points the templates do not predict stops trying them
+                if (++templateMisses > 256 && templateMisses > 4 * templatePoints) {
+                    predicting = false;
+                    learning = false;
                 }
             }
             if (next() != START) {
@@ -815,6 +820,8 @@ final class FastGpxScanner {
 
     private int nodeCount = 1;
     private int templatePoints;
+    private int templateMisses;
+    private boolean predicting = true;
     private boolean learning = true;
 
     // the values of the point being read by the general code, when it is recorded

@@ -556,4 +556,27 @@ class FastPathDifferentialTest {
         assertEquals(null, FastPathDifferential.difference(bytes, DEFAULTS));
         assertTrue(FastGpxScanner.templatePoints(bytes, DEFAULTS) >= 49);
     }
+
+    /** Points whose markup differs every time (a value the templates do not read) fill the trie, then stop it. */
+    @Test
+    void unpredictablePointsReadTheSame() {
+        Random r = new Random(9);
+        StringBuilder doc = new StringBuilder(GPX_HEAD);
+        for (int i = 0; i < 1500; i++) {
+            doc.append("<trkpt lat=\"")
+                    .append(r.nextInt(80))
+                    .append("\" lon=\"")
+                    .append(r.nextInt(170))
+                    .append("\"><hdop>")
+                    .append(r.nextInt(1_000_000))
+                    .append("</hdop><ele>")
+                    .append(i)
+                    .append("</ele></trkpt>\n");
+        }
+        doc.append(GPX_TAIL);
+        byte[] bytes = doc.toString().getBytes(StandardCharsets.UTF_8);
+        assertEquals(null, FastPathDifferential.difference(bytes, DEFAULTS));
+        assertTrue(FastPathDifferential.fast(bytes, DEFAULTS));
+        assertTrue(FastGpxScanner.templatePoints(bytes, DEFAULTS) < 100);
+    }
 }
