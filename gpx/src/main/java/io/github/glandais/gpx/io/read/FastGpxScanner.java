@@ -31,6 +31,11 @@ import java.util.Arrays;
  * accepts it checks as the full parser would (well-formedness, UTF-8 validity, XML characters,
  * matching end tags, duplicate attributes, bound prefixes).
  *
+ * <p>Track points are predicted: the markup between the values of the points read in full is
+ * learned into a trie and each next point is matched against it, its values parsed in place; a
+ * point that differs in any byte of its markup is read by the general code from its start (see
+ * "track point templates" below), so the prediction changes the speed only.
+ *
  * <p>One instance per read (not thread-safe).
  */
 final class FastGpxScanner {
