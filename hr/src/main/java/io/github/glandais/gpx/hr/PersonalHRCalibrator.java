@@ -27,7 +27,12 @@ import java.util.Locale;
  * #MAX_SLOPE_STANDARD_ERROR_BPM_PER_W} bpm/W, the slope is fixed at the population median {@value
  * #POPULATION_BPM_PER_W} bpm/W and the four others are refitted. The model's calibration warns when
  * its own mean absolute error exceeds {@value #WARN_ERROR_BPM} bpm, a parameter ends on a bound, the
- * slope was fixed, or the ride lasts more than {@value #WARN_RIDE_S} s.
+ * slope was fixed, or the ride lasts more than {@value #WARN_RIDE_S} s. When the window's heart rate
+ * does not follow its power (own error above {@value #UNTRUSTED_ERROR_BPM} bpm on a window of at
+ * most an hour, or above {@value #WARN_ERROR_BPM} bpm with the slope fixed or on its lower bound), its
+ * trustworthy part is fitted instead (minutes 5–20, else 10–20, when that fit is good); without one,
+ * a heart rate that does not respond to the power (the second case) gives the {@link
+ * #populationFallback population's} model, flagged in its calibration and warned.
  *
  * <p>Deterministic and thread-safe (stateless).
  */
@@ -53,6 +58,33 @@ public final class PersonalHRCalibrator {
 
     /** A calibration's own mean absolute error above this is a warning, bpm. */
     public static final double WARN_ERROR_BPM = 4.5;
+
+    /**
+     * A calibration's own mean absolute error above this (twice {@link #WARN_ERROR_BPM}) on a window of
+     * at most {@link #MAX_LATE_PART_WINDOW_S}, or above {@link #WARN_ERROR_BPM} with the slope not
+     * identifiable (fixed) or on its lower bound, makes the calibration try the window's trustworthy
+     * part (minutes 5–20, else 10–20); when there is none and the heart rate does not respond to the
+     * power (the second case), {@link #populationFallback} replaces the fit, bpm.
+     */
+    public static final double UNTRUSTED_ERROR_BPM = 9.0;
+
+    /** The longest window whose trustworthy part is looked for, s. */
+    public static final double MAX_LATE_PART_WINDOW_S = 3600;
+
+    /** Where the trustworthy part of an untrusted window may start, s of recorded time. */
+    private static final double[] LATE_PART_STARTS_S = {300, 600};
+
+    /** Least time of samples in the trustworthy part of an untrusted window, s. */
+    public static final double MIN_LATE_PART_S = 10 * 60.0;
+
+    /** The median rise time constant of the corpus riders' 20-minute fits, s. */
+    public static final double POPULATION_TAU_UP_S = 37;
+
+    /** The median fall time constant of the corpus riders' 20-minute fits, s. */
+    public static final double POPULATION_TAU_DOWN_S = 50;
+
+    /** The median slow weight of the corpus riders' 20-minute fits (rounded up from 0.05). */
+    public static final double POPULATION_SLOW_WEIGHT = 0.1;
 
     /** A ride longer than this is a warning (the model has no drift), s. */
     public static final double WARN_RIDE_S = 4 * 3600.0;
@@ -132,14 +164,14 @@ public final class PersonalHRCalibrator {
                     MIN_COVERAGE_S / 60));
         }
         Problem pb = new Problem(s, n, windowEnd);
-        double[] u = pb.bestOfStarts(null);
+        double[] u = pb.bestOfStarts(null, null);
         Double se = pb.slopeStandardError(u);
         boolean fixed = se == null || se > MAX_SLOPE_STANDARD_ERROR_BPM_PER_W;
         List<String> warnings = new ArrayList<>();
         if (fixed) {
             double[] fixedU = new double[P];
             fixedU[B] = scale(B, POPULATION_BPM_PER_W);
-            u = pb.bestOfStarts(fixedU);
+            u = pb.bestOfStarts(fixedU, slopeOnly());
             warnings.add(String.format(
                     Locale.ROOT,
                     "slope poorly determined (standard error %s bpm/W > %.2f): fixed at the population median"
@@ -150,6 +182,16 @@ public final class PersonalHRCalibrator {
         }
         double[] theta = unscale(u);
         ErrorMetrics err = pb.errors(u);
+        boolean noResponse = (fixed || u[B] <= 1e-3) && err.maeBpm() > WARN_ERROR_BPM;
+        if ((noResponse || err.maeBpm() > UNTRUSTED_ERROR_BPM) && window <= MAX_LATE_PART_WINDOW_S) {
+            PersonalHRModel late = latePart(s, label, window, windowEnd, n, err);
+            if (late != null) {
+                return late;
+            }
+        }
+        if (noResponse) {
+            return untrusted(s, pb, label, window, windowEnd, n, err, se, fixed, theta, warnings);
+        }
         if (err.maeBpm() > WARN_ERROR_BPM) {
             warnings.add(String.format(
                     Locale.ROOT,
@@ -184,6 +226,202 @@ public final class PersonalHRCalibrator {
         return new PersonalHRModel(theta[0], theta[1], theta[2], theta[3], theta[4], cal);
     }
 
+    /**
+     * Fits the parameters on the samples up to {@code windowEndS} with some held.
+     *
+     * @param s the ride
+     * @param windowEndS the last elapsed time fitted, s
+     * @param fixedTheta the values of the held parameters (others ignored), null when none is held
+     * @param held which parameters are held, null when none
+     * @return the parameters (a, b, τ↑, τ↓, w), null when there are fewer than 10 samples
+     */
+    static double[] fitTheta(RideSeries s, double windowEndS, double[] fixedTheta, boolean[] held) {
+        int n = 0;
+        while (n < s.sampleS.length && s.sampleS[n] <= windowEndS) {
+            n++;
+        }
+        if (n < 10) {
+            return null;
+        }
+        Problem pb = new Problem(s, n, windowEndS);
+        double[] fixedU = null;
+        if (held != null) {
+            fixedU = new double[P];
+            for (int j = 0; j < P; j++) {
+                fixedU[j] = held[j] ? scale(j, fixedTheta[j]) : 0;
+            }
+        }
+        return unscale(pb.bestOfStarts(fixedU, held));
+    }
+
+    /**
+     * The window is not trusted as a whole: the fit on its part after minute 5, else 10, of recorded
+     * time when that part is trustworthy (own error at most {@link #WARN_ERROR_BPM}, a slope standard
+     * error at most {@link #MAX_SLOPE_STANDARD_ERROR_BPM_PER_W}, the slope off its lower bound, at
+     * least {@value #MIN_LATE_PART_S} s of samples), else {@code null}.
+     */
+    private static PersonalHRModel latePart(
+            RideSeries s, String label, double window, double windowEnd, int n, ErrorMetrics wholeError) {
+        for (double fromRecorded : LATE_PART_STARTS_S) {
+            double from = s.elapsedAtRecorded(fromRecorded);
+            int first = 0;
+            while (first < n && s.sampleS[first] < from) {
+                first++;
+            }
+            if ((n - first) * Samples.STEP_S < MIN_LATE_PART_S) {
+                continue;
+            }
+            Problem pb = new Problem(s, first, n, windowEnd);
+            double[] u = pb.bestOfStarts(null, null);
+            Double se = pb.slopeStandardError(u);
+            ErrorMetrics err = pb.errors(u);
+            if (se == null
+                    || se > MAX_SLOPE_STANDARD_ERROR_BPM_PER_W
+                    || u[B] <= 1e-3
+                    || err.maeBpm() > WARN_ERROR_BPM) {
+                continue;
+            }
+            double[] theta = unscale(u);
+            List<String> warnings = new ArrayList<>();
+            warnings.add(String.format(
+                    Locale.ROOT,
+                    "the heart rate of the first %.0f min of the calibration window does not follow its power"
+                            + " (a fit of the whole window misses it by %.1f bpm on average): calibrated on"
+                            + " minutes %.0f-%.0f only (%d samples, from the heart rate recorded at minute"
+                            + " %.0f)",
+                    fromRecorded / 60,
+                    wholeError.maeBpm(),
+                    fromRecorded / 60,
+                    window / 60,
+                    n - first,
+                    fromRecorded / 60));
+            for (int j = 0; j < P; j++) {
+                if (u[j] <= 1e-3 || u[j] >= 1 - 1e-3) {
+                    warnings.add(String.format(
+                            Locale.ROOT,
+                            "%s ended on its bound (%s, range %s to %s)",
+                            NAMES[j],
+                            fmt(theta[j]),
+                            fmt(LO[j]),
+                            fmt(HI[j])));
+                }
+            }
+            if (s.lastS > WARN_RIDE_S) {
+                warnings.add(String.format(
+                        Locale.ROOT,
+                        "the ride lasts %.1f h (more than %.0f h): the model has no cardiac drift, late errors"
+                                + " grow",
+                        s.lastS / 3600,
+                        WARN_RIDE_S / 3600));
+            }
+            PersonalHRModel.Calibration cal = new PersonalHRModel.Calibration(
+                    label, window, windowEnd, s.lastS, n - first, err, se, false, warnings, false);
+            return new PersonalHRModel(theta[0], theta[1], theta[2], theta[3], theta[4], cal);
+        }
+        return null;
+    }
+
+    /**
+     * The window's heart rate does not follow its power: the population's parameters replace the fit.
+     */
+    private static PersonalHRModel untrusted(
+            RideSeries s,
+            Problem pb,
+            String label,
+            double window,
+            double windowEnd,
+            int n,
+            ErrorMetrics fitError,
+            Double se,
+            boolean fixed,
+            double[] fitted,
+            List<String> warnings) {
+        PersonalHRModel pop = populationFallback(HRModel.defaultModel());
+        double[] theta = {pop.restBpm(), pop.bpmPerW(), pop.tauUpS(), pop.tauDownS(), pop.slowWeight()};
+        double[] u = new double[P];
+        for (int j = 0; j < P; j++) {
+            u[j] = scale(j, theta[j]);
+        }
+        ErrorMetrics err = pb.errors(u);
+        warnings.add(String.format(
+                Locale.ROOT,
+                "the heart rate of the calibration window does not follow its power (the best fit misses it"
+                        + " by %.1f bpm on average%s; a fit: a %.0f, b %.3f, tau up %.0f s, tau down %.0f s, w"
+                        + " %.2f): the window is not trusted (a strap with poor contact, dropouts?), the model"
+                        + " is the population's level and slope (a %.1f bpm, b %.3f bpm/W) with the corpus"
+                        + " riders' median dynamics, %.1f bpm from the window's heart rate; calibrate on"
+                        + " another ride",
+                fitError.maeBpm(),
+                fixed
+                        ? ", with the slope fixed"
+                                + (se == null ? "" : String.format(Locale.ROOT, ", its standard error %.3f bpm/W", se))
+                        : "",
+                fitted[0],
+                fitted[1],
+                fitted[2],
+                fitted[3],
+                fitted[4],
+                theta[0],
+                theta[1],
+                err.maeBpm()));
+        if (s.lastS > WARN_RIDE_S) {
+            warnings.add(String.format(
+                    Locale.ROOT,
+                    "the ride lasts %.1f h (more than %.0f h): the model has no cardiac drift, late errors grow",
+                    s.lastS / 3600,
+                    WARN_RIDE_S / 3600));
+        }
+        PersonalHRModel.Calibration cal =
+                new PersonalHRModel.Calibration(label, window, windowEnd, s.lastS, n, err, se, fixed, warnings, true);
+        return new PersonalHRModel(theta[0], theta[1], theta[2], theta[3], theta[4], cal);
+    }
+
+    /**
+     * The personal model a rider gets when there is nothing trustworthy to calibrate on: the
+     * population model's steady state (its intercept and the sum of its power coefficients; with
+     * heart-rate features, the fixed point {@code (c₀ + Σc_p·P) / (1 − Σc_hr)}; an elapsed-time term
+     * is left out) as {@code restBpm} and {@code bpmPerW}, clamped to their bounds, with the median
+     * dynamics of the corpus riders' fits ({@value #POPULATION_TAU_UP_S} s, {@value
+     * #POPULATION_TAU_DOWN_S} s, w {@value #POPULATION_SLOW_WEIGHT}).
+     *
+     * @param population the population model (e.g. {@link HRModel#defaultModel()})
+     * @return the model, without calibration
+     * @throws IllegalArgumentException if the population model's heart-rate coefficients sum to 1 or
+     *     more (no steady state)
+     */
+    public static PersonalHRModel populationFallback(HRModel population) {
+        double hrSum = 0;
+        double powerSum = 0;
+        double[] c = population.coefficients();
+        List<Field> f = population.features();
+        for (int i = 0; i < f.size(); i++) {
+            if (f.get(i).propertyKey() == PropertyKeys.heartRate) {
+                hrSum += c[i];
+            } else if (f.get(i).propertyKey() == PropertyKeys.power) {
+                powerSum += c[i];
+            }
+        }
+        if (!(hrSum < 1)) {
+            throw new IllegalArgumentException("the population model " + population.name()
+                    + " has no steady state (heart-rate coefficients sum to " + hrSum + ")");
+        }
+        double a = population.intercept() / (1 - hrSum);
+        double b = powerSum / (1 - hrSum);
+        return new PersonalHRModel(
+                Math.max(LO[0], Math.min(HI[0], a)),
+                Math.max(LO[1], Math.min(HI[1], b)),
+                POPULATION_TAU_UP_S,
+                POPULATION_TAU_DOWN_S,
+                POPULATION_SLOW_WEIGHT,
+                null);
+    }
+
+    private static boolean[] slopeOnly() {
+        boolean[] held = new boolean[P];
+        held[B] = true;
+        return held;
+    }
+
     private static String fmt(double v) {
         return String.format(Locale.ROOT, "%.4g", v);
     }
@@ -211,16 +449,25 @@ public final class PersonalHRCalibrator {
         private final double[] grid;
 
         Problem(RideSeries s, int n, double window) {
+            this(s, 0, n, window);
+        }
+
+        /**
+         * The samples {@code [first, n)}; from the first heart rate when {@code first} is 0, else from
+         * the recorded heart rate of sample {@code first} at its time (the slow power mean still runs
+         * from elapsed 0).
+         */
+        Problem(RideSeries s, int first, int n, double window) {
             this.steps = Math.min(s.power1s.length, (int) Math.ceil(window) + 1);
             this.power = s.power1s;
-            this.idx = new int[n];
-            this.y = new double[n];
-            for (int i = 0; i < n; i++) {
-                idx[i] = Math.min(steps - 1, (int) Math.round(s.sampleS[i]));
-                y[i] = s.sampleHr[i];
+            this.idx = new int[n - first];
+            this.y = new double[n - first];
+            for (int i = first; i < n; i++) {
+                idx[i - first] = Math.min(steps - 1, (int) Math.round(s.sampleS[i]));
+                y[i - first] = s.sampleHr[i];
             }
-            this.startHr = s.firstHr;
-            this.start = PersonalHRModel.startIndex(s.firstHrS);
+            this.startHr = first == 0 ? s.firstHr : s.sampleHr[first];
+            this.start = PersonalHRModel.startIndex(first == 0 ? s.firstHrS : s.sampleS[first]);
             this.grid = new double[steps];
         }
 
@@ -251,8 +498,13 @@ public final class PersonalHRCalibrator {
             return a.result();
         }
 
-        /** Starts: one from a straight line of heart rate on the last minute's power, three fixed. */
-        double[] bestOfStarts(double[] fixedU) {
+        /**
+         * Starts: one from a straight line of heart rate on the last minute's power, three fixed.
+         *
+         * @param fixedU the scaled values of the held parameters (others ignored), null when none
+         * @param held which parameters are held at {@code fixedU}, null when none
+         */
+        double[] bestOfStarts(double[] fixedU, boolean[] held) {
             List<double[]> starts = new ArrayList<>();
             double[] line = lineStart();
             if (line != null) {
@@ -268,10 +520,14 @@ public final class PersonalHRCalibrator {
                 for (int j = 0; j < P; j++) {
                     u[j] = Math.max(0, Math.min(1, scale(j, st[j])));
                 }
-                if (fixedU != null) {
-                    u[B] = fixedU[B];
+                if (held != null) {
+                    for (int j = 0; j < P; j++) {
+                        if (held[j]) {
+                            u[j] = fixedU[j];
+                        }
+                    }
                 }
-                double[] res = levenbergMarquardt(u, fixedU != null);
+                double[] res = levenbergMarquardt(u, held);
                 double[] r = new double[idx.length];
                 residuals(res, r);
                 double l = loss(r);
@@ -316,7 +572,7 @@ public final class PersonalHRCalibrator {
         }
 
         /** Projected Levenberg–Marquardt on the robust loss (IRLS weights), parameters scaled to [0, 1]. */
-        double[] levenbergMarquardt(double[] u0, boolean slopeFixed) {
+        double[] levenbergMarquardt(double[] u0, boolean[] heldParams) {
             int n = idx.length;
             double[] u = u0.clone();
             double[] r = new double[n];
@@ -331,7 +587,7 @@ public final class PersonalHRCalibrator {
                 for (int i = 0; i < n; i++) {
                     wgt[i] = 1 / Math.sqrt(1 + r[i] * r[i] / s2);
                 }
-                jacobian(u, jac, r, slopeFixed);
+                jacobian(u, jac, r, heldParams);
                 double[] g = new double[P];
                 double[][] h = new double[P][P];
                 for (int a = 0; a < P; a++) {
@@ -350,7 +606,8 @@ public final class PersonalHRCalibrator {
                 boolean[] free = new boolean[P];
                 int nf = 0;
                 for (int j = 0; j < P; j++) {
-                    boolean held = (slopeFixed && j == B) || (u[j] <= 0 && g[j] > 0) || (u[j] >= 1 && g[j] < 0);
+                    boolean held =
+                            (heldParams != null && heldParams[j]) || (u[j] <= 0 && g[j] > 0) || (u[j] >= 1 && g[j] < 0);
                     free[j] = !held && h[j][j] > 0;
                     if (free[j]) {
                         nf++;
@@ -399,13 +656,13 @@ public final class PersonalHRCalibrator {
         }
 
         /** Central differences inside [0, 1], one-sided at the bounds; held parameters get 0. */
-        private void jacobian(double[] u, double[][] jac, double[] r, boolean slopeFixed) {
+        private void jacobian(double[] u, double[][] jac, double[] r, boolean[] heldParams) {
             int n = idx.length;
             double[] up = new double[n];
             double[] dn = new double[n];
             double[] v = u.clone();
             for (int j = 0; j < P; j++) {
-                if (slopeFixed && j == B) {
+                if (heldParams != null && heldParams[j]) {
                     Arrays.fill(jac[j], 0);
                     continue;
                 }
@@ -436,7 +693,7 @@ public final class PersonalHRCalibrator {
             double[] r = new double[n];
             residuals(u, r);
             double[][] jac = new double[P][n];
-            jacobian(u, jac, r, false);
+            jacobian(u, jac, r, null);
             double[][] h = new double[P][P];
             for (int a = 0; a < P; a++) {
                 for (int b = 0; b < P; b++) {
