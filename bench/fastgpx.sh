@@ -56,6 +56,9 @@ peer="$here/target/fastgpx-peer.py"
 cat > "$peer" <<'PY'
 # One round of fastgpx 0.8.0 on the file: best wall time (perf_counter) and best thread CPU time
 # (thread_time) of N loads each, printed as "wall X ms" and "cpu Y ms" for ReadTimer's rounds.
+# Each load's result is kept until the next load has returned (`g = fastgpx.load(f)`, as a caller
+# holds its document): a result dropped at once hands its memory back to the system and the next
+# load pays ~12 000 page faults (42 instead of 13 ms here), which is not fastgpx's speed.
 import os, sys, time
 import fastgpx
 f, k = sys.argv[1], int(sys.argv[2])
@@ -64,11 +67,11 @@ g = fastgpx.load(f)
 wall = cpu = float("inf")
 for _ in range(k):
     t = time.perf_counter()
-    fastgpx.load(f)
+    g = fastgpx.load(f)
     wall = min(wall, time.perf_counter() - t)
 for _ in range(k):
     t = time.thread_time()
-    fastgpx.load(f)
+    g = fastgpx.load(f)
     cpu = min(cpu, time.thread_time() - t)
 pts = sum(len(s.points) for t in g.tracks for s in t.segments)
 print(f"fastgpx 0.8.0: wall {wall * 1e3:.1f} ms, cpu {cpu * 1e3:.1f} ms, {n / wall / 1e6:.0f} MB/s, {pts} points (lat,lon,ele,time)")
