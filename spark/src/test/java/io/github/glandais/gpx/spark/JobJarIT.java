@@ -53,7 +53,12 @@ class JobJarIT {
             assertTrue(
                     zip.stream().anyMatch(e -> e.getName().startsWith("io/github/glandais/gpx/spark/shaded/jackson/")));
             assertFalse(zip.stream().anyMatch(e -> e.getName().startsWith("org/apache/spark/")), "no Spark inside");
-            assertFalse(zip.stream().anyMatch(e -> e.getName().startsWith("com/fasterxml/")), "Jackson relocated");
+            assertFalse(
+                    zip.stream().anyMatch(e -> e.getName().startsWith("com/fasterxml/jackson/")), "Jackson relocated");
+            // the readers' XML parser travels with the job, without its StAX service registration
+            // (XMLInputFactory.newFactory() on the cluster stays the cluster's)
+            assertTrue(zip.getEntry("com/fasterxml/aalto/stax/InputFactoryImpl.class") != null, "Aalto inside");
+            assertTrue(zip.getEntry("META-INF/services/javax.xml.stream.XMLInputFactory") == null, "no StAX service");
             assertFalse(zip.stream().anyMatch(e -> e.getName().startsWith("org/slf4j/")), "the cluster's SLF4J");
         }
 
