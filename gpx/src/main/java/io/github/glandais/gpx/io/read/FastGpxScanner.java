@@ -568,17 +568,7 @@ final class FastGpxScanner {
         if (waypoint) {
             gpx.getWaypoints().add(new GPXWaypoint(wptName, lat, lon, v[ELE], wptTime, wptDesc, wptSym));
         } else {
-            int i = path.addPoint(lat, lon);
-            documentPoints++;
-            for (PropertyKeys k : READ_KEYS) {
-                double x = v[k.ordinal()];
-                if (!Double.isNaN(x)) {
-                    path.set(k, i, x);
-                }
-            }
-            if (segment != 0) {
-                path.setSegment(i, segment);
-            }
+            addPoint(path, segment, lat, lon);
         }
     }
 
@@ -1113,10 +1103,16 @@ final class FastGpxScanner {
         }
         pos = p;
         templatePoints++;
+        addPoint(path, segment, lat, lon);
+        return true;
+    }
+
+    /** Appends a track point read at {@code lat, lon} with the values of {@link #values} to {@code path}. */
+    private void addPoint(GPXPath path, int segment, double lat, double lon) {
         int i = path.addPoint(lat, lon);
         documentPoints++;
         for (PropertyKeys k : READ_KEYS) {
-            double x = v[k.ordinal()];
+            double x = values[k.ordinal()];
             if (!Double.isNaN(x)) {
                 path.set(k, i, x);
             }
@@ -1124,7 +1120,6 @@ final class FastGpxScanner {
         if (segment != 0) {
             path.setSegment(i, segment);
         }
-        return true;
     }
 
     /** @return whether {@code buf[p, p + n)} (within {@code stop}) equals {@code t[off, off + n)} */
