@@ -19,7 +19,7 @@ import javax.xml.stream.XMLStreamReader;
 
 /**
  * One streaming read of a GPX document (not thread-safe; {@link GPXFileReader} makes one per
- * read). Every event goes through {@link #next()}, which keeps the element depth, so a point that
+ * read). Every event goes through {@link #next()}, which keeps the element depth (a {@link StaxCursor}), so a point that
  * turns out unreadable can be skipped to its end tag in lenient mode.
  */
 final class GpxParser {
@@ -95,15 +95,13 @@ final class GpxParser {
     private static final int SPEED = PropertyKeys.speed.ordinal();
 
     private final XMLStreamReader r;
-    /** Whether the parser is not the JDK's: names are then bounded as the JDK's parser bounds them. */
-    private final boolean checkNames;
 
     private final String source;
     private final boolean lenient;
     private final boolean namespaceAware;
     private final ReadLimits limits;
 
-    private int depth;
+    private final StaxCursor cursor;
     private long documentPoints;
     private String gpxNs = "";
     private char[] text = new char[128];
@@ -125,7 +123,7 @@ final class GpxParser {
 
     GpxParser(XMLStreamReader r, String source, boolean lenient, boolean namespaceAware, ReadLimits limits) {
         this.r = r;
-        this.checkNames = XmlParsers.checksNames(r);
+        this.cursor = new StaxCursor(r, source, limits);
         this.limits = limits;
         this.source = source;
         this.lenient = lenient;
@@ -391,7 +389,7 @@ final class GpxParser {
                         "maxPointsPerDocument");
             }
         }
-        int pointDepth = depth;
+        int pointDepth = cursor.depth();
         try {
             readPointBody(path, segment, element);
         } catch (GPXParseException e) {
@@ -400,7 +398,7 @@ final class GpxParser {
             }
             skippedPoints++;
             warn(e.getMessage() + " (<" + element + "> skipped)");
-            while (depth >= pointDepth) {
+            while (cursor.depth() >= pointDepth) {
                 next();
             }
         }
@@ -515,20 +513,20 @@ final class GpxParser {
      * local name in an accepted namespace, at any depth, sets its property.
      */
     private void readExtensions() throws XMLStreamException, GPXParseException {
-        int stop = depth - 1;
+        int stop = cursor.depth() - 1;
         int e = XMLStreamConstants.START_ELEMENT;
         while (true) {
             if (e == XMLStreamConstants.START_ELEMENT) {
                 int key = extensionKey();
                 if (key >= 0) {
                     values[key] = readNumber(localName());
-                    if (depth == stop) {
+                    if (cursor.depth() == stop) {
                         return;
                     }
                 }
             }
             e = next();
-            if (e == XMLStreamConstants.END_ELEMENT && depth == stop) {
+            if (e == XMLStreamConstants.END_ELEMENT && cursor.depth() == stop) {
                 return;
             }
         }
@@ -656,14 +654,14 @@ final class GpxParser {
     private void readText() throws XMLStreamException, GPXParseException {
         textLen = 0;
         long chars = 0;
-        int inside = depth;
+        int inside = cursor.depth();
         while (true) {
             int e = next();
             switch (e) {
                 case XMLStreamConstants.CHARACTERS:
                 case XMLStreamConstants.CDATA:
                 case XMLStreamConstants.SPACE:
-                    if (depth == inside) {
+                    if (cursor.depth() == inside) {
                         // past the cap the text is counted, not kept, to its end tag, where it is refused:
                         // there every StAX parser stands at the same line and column (they split a text
                         // into different events)
@@ -675,7 +673,7 @@ final class GpxParser {
                     }
                     break;
                 case XMLStreamConstants.END_ELEMENT:
-                    if (depth < inside) {
+                    if (cursor.depth() < inside) {
                         if (chars > limits.maxTextChars()) {
                             throw limit(
                                     "characters in the text of one element",
@@ -701,44 +699,18 @@ final class GpxParser {
     }
 
     private void skipElement() throws XMLStreamException {
-        int stop = depth - 1;
-        while (depth > stop) {
+        int stop = cursor.depth() - 1;
+        while (cursor.depth() > stop) {
             next();
         }
     }
 
     private int nextTag() throws XMLStreamException, GPXParseException {
-        while (true) {
-            int e = next();
-            if (e == XMLStreamConstants.START_ELEMENT || e == XMLStreamConstants.END_ELEMENT) {
-                return e;
-            }
-            if (e == XMLStreamConstants.END_DOCUMENT) {
-                throw error("unexpected end of document");
-            }
-        }
+        return cursor.nextTag();
     }
 
     private int next() throws XMLStreamException {
-        int e;
-        try {
-            e = r.next();
-        } catch (RuntimeException ex) {
-            throw StaxEvents.unchecked(ex);
-        }
-        if (e == XMLStreamConstants.START_ELEMENT) {
-            if (++depth > limits.maxElementDepth()) {
-                throw limit("levels of element nesting", depth, limits.maxElementDepth(), "maxElementDepth");
-            }
-            if (checkNames) {
-                StaxEvents.checkNameLengths(r);
-            }
-        } else if (e == XMLStreamConstants.END_ELEMENT) {
-            depth--;
-        } else if (e == XMLStreamConstants.PROCESSING_INSTRUCTION && checkNames) {
-            StaxEvents.checkNameLengths(r);
-        }
-        return e;
+        return cursor.next();
     }
 
     private boolean isGpxElement() {

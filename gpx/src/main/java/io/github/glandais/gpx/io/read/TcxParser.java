@@ -19,7 +19,7 @@ import javax.xml.stream.XMLStreamReader;
 /**
  * One streaming read of a Training Center Database document (not thread-safe; {@link
  * TcxFileReader} makes one per read). Every event goes through {@link #next()}, which keeps the
- * element depth, so that an unreadable trackpoint can be skipped to its end tag in lenient mode.
+ * element depth (a {@link StaxCursor}), so that an unreadable trackpoint can be skipped to its end tag in lenient mode.
  */
 final class TcxParser {
 
@@ -45,14 +45,12 @@ final class TcxParser {
     private static final int CADENCE = PropertyKeys.cadence.ordinal();
 
     private final XMLStreamReader r;
-    /** Whether the parser is not the JDK's: names are then bounded as the JDK's parser bounds them. */
-    private final boolean checkNames;
 
     private final String source;
     private final boolean lenient;
     private final ReadLimits limits;
 
-    private int depth;
+    private final StaxCursor cursor;
     private long documentPoints;
     private char[] text = new char[128];
     private int textLen;
@@ -73,7 +71,7 @@ final class TcxParser {
 
     TcxParser(XMLStreamReader r, String source, boolean lenient, ReadLimits limits) {
         this.r = r;
-        this.checkNames = XmlParsers.checksNames(r);
+        this.cursor = new StaxCursor(r, source, limits);
         this.source = source;
         this.lenient = lenient;
         this.limits = limits;
@@ -238,7 +236,7 @@ final class TcxParser {
                         "maxPointsPerDocument");
             }
         }
-        int pointDepth = depth;
+        int pointDepth = cursor.depth();
         try {
             if (path != null) {
                 readTrackpointBody(path, segment);
@@ -251,7 +249,7 @@ final class TcxParser {
             }
             skippedPoints++;
             warn(e.getMessage() + " (<" + (path == null ? "CoursePoint" : "Trackpoint") + "> skipped)");
-            while (depth >= pointDepth) {
+            while (cursor.depth() >= pointDepth) {
                 next();
             }
         }
@@ -410,10 +408,10 @@ final class TcxParser {
      * namespaces (any prefix); everything else is ignored.
      */
     private void readExtensions() throws XMLStreamException, GPXParseException {
-        int stop = depth - 1;
+        int stop = cursor.depth() - 1;
         while (true) {
             int e = next();
-            if (e == XMLStreamConstants.END_ELEMENT && depth == stop) {
+            if (e == XMLStreamConstants.END_ELEMENT && cursor.depth() == stop) {
                 return;
             }
             if (e == XMLStreamConstants.START_ELEMENT && ns().startsWith(AX_NS_PREFIX)) {
@@ -477,12 +475,12 @@ final class TcxParser {
     private void readText() throws XMLStreamException, GPXParseException {
         textLen = 0;
         long chars = 0;
-        int inside = depth;
+        int inside = cursor.depth();
         while (true) {
             int e = next();
             switch (e) {
                 case XMLStreamConstants.CHARACTERS, XMLStreamConstants.CDATA, XMLStreamConstants.SPACE -> {
-                    if (depth == inside) {
+                    if (cursor.depth() == inside) {
                         // past the cap the text is counted, not kept, to its end tag, where it is refused:
                         // there every StAX parser stands at the same line and column (they split a text
                         // into different events)
@@ -494,7 +492,7 @@ final class TcxParser {
                     }
                 }
                 case XMLStreamConstants.END_ELEMENT -> {
-                    if (depth < inside) {
+                    if (cursor.depth() < inside) {
                         if (chars > limits.maxTextChars()) {
                             throw limit(
                                     "characters in the text of one element",
@@ -522,8 +520,8 @@ final class TcxParser {
     }
 
     private void skipElement() throws XMLStreamException, GPXParseException {
-        int stop = depth - 1;
-        while (depth > stop) {
+        int stop = cursor.depth() - 1;
+        while (cursor.depth() > stop) {
             if (next() == XMLStreamConstants.END_DOCUMENT) {
                 throw error("unexpected end of document");
             }
@@ -531,37 +529,11 @@ final class TcxParser {
     }
 
     private int nextTag() throws XMLStreamException, GPXParseException {
-        while (true) {
-            int e = next();
-            if (e == XMLStreamConstants.START_ELEMENT || e == XMLStreamConstants.END_ELEMENT) {
-                return e;
-            }
-            if (e == XMLStreamConstants.END_DOCUMENT) {
-                throw error("unexpected end of document");
-            }
-        }
+        return cursor.nextTag();
     }
 
     private int next() throws XMLStreamException {
-        int e;
-        try {
-            e = r.next();
-        } catch (RuntimeException ex) {
-            throw StaxEvents.unchecked(ex);
-        }
-        if (e == XMLStreamConstants.START_ELEMENT) {
-            if (++depth > limits.maxElementDepth()) {
-                throw limit("levels of element nesting", depth, limits.maxElementDepth(), "maxElementDepth");
-            }
-            if (checkNames) {
-                StaxEvents.checkNameLengths(r);
-            }
-        } else if (e == XMLStreamConstants.END_ELEMENT) {
-            depth--;
-        } else if (e == XMLStreamConstants.PROCESSING_INSTRUCTION && checkNames) {
-            StaxEvents.checkNameLengths(r);
-        }
-        return e;
+        return cursor.next();
     }
 
     /** @return whether the current element is a Training Center Database one with that local name */
